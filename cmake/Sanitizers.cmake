@@ -1,0 +1,11 @@
+# GLSHIM_SANITIZE=address (ASan + UBSan) or thread (TSan) instruments every target of the build.
+set(GLSHIM_SANITIZE "" CACHE STRING "Sanitizer build: address or thread (empty: none)")
+if(GLSHIM_SANITIZE STREQUAL "address")
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+elseif(GLSHIM_SANITIZE STREQUAL "thread")
+  add_compile_options(-fsanitize=thread -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=thread)
+elseif(NOT GLSHIM_SANITIZE STREQUAL "")
+  message(FATAL_ERROR "GLSHIM_SANITIZE must be address, thread or empty")
+endif()

@@ -1,0 +1,74 @@
+/* glshim public control API: contexts, backend choice and CPU lighting (GL 2.1 §2.14). */
+#ifndef GLSHIM_GLSHIM_H
+#define GLSHIM_GLSHIM_H
+
+#include <stddef.h>
+
+#if defined(__GNUC__)
+#define GLSHIM_API __attribute__((visibility("default")))
+#else
+#define GLSHIM_API
+#endif
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+#define GLSHIM_VERSION_MAJOR 0
+#define GLSHIM_VERSION_MINOR 1
+#define GLSHIM_VERSION_PATCH 0
+
+/* Which renderer receives the lit primitives. */
+typedef enum GlshimBackend {
+    GLSHIM_BACKEND_NULL = 0, /* no GL at all: state, queries and glshimLightVertices only */
+    GLSHIM_BACKEND_FORWARD = 1,
+    GLSHIM_BACKEND_CORE = 2
+} GlshimBackend;
+
+typedef struct GlshimContextDesc {
+    GlshimBackend backend;
+    int width;  /* drawable size, used by backends that create a surface */
+    int height;
+} GlshimContextDesc;
+
+typedef struct GlshimContext GlshimContext;
+
+/* Creates a context. desc may be NULL (null backend). Returns NULL if the backend is not
+ * available. The new context is not made current. */
+GLSHIM_API GlshimContext* glshimCreateContext(const GlshimContextDesc* desc);
+
+/* Makes ctx current on the calling thread (NULL releases). Returns 1 on success. */
+GLSHIM_API int glshimMakeCurrent(GlshimContext* ctx);
+
+/* The calling thread's current context, or NULL. */
+GLSHIM_API GlshimContext* glshimGetCurrentContext(void);
+
+/* Destroys ctx. If it is current on the calling thread, the thread is left without a
+ * current context. */
+GLSHIM_API void glshimDestroyContext(GlshimContext* ctx);
+
+/* Lights n object-space vertices with the current context's lighting state and its current
+ * modelview matrix, as GL 2.1 §2.14 defines (see the spec notes in the README).
+ *   positions: 4n floats (x, y, z, w)      normals: 3n floats (object space)
+ *   colors:    4n floats (RGBA, the per-vertex current color that color material tracks
+ *              and that is used unlit when lighting is disabled), or NULL for the current
+ *              color
+ * Each output takes 4n floats (RGBA, clamped to [0,1]); any output may be NULL.
+ * The back outputs equal the front ones unless two-sided lighting is enabled. The context's
+ * state is not changed (a tracked color-material property is evaluated per vertex, as for a
+ * color array). Returns 0 on success, or the GL error it raised into the context
+ * (GL_INVALID_VALUE for n < 0 or a NULL input with n > 0; GL_INVALID_OPERATION with no
+ * current context is returned without being recorded). */
+GLSHIM_API unsigned int glshimLightVertices(int n, const float* positions, const float* normals,
+                                            const float* colors, float* out_front_primary,
+                                            float* out_front_secondary, float* out_back_primary,
+                                            float* out_back_secondary);
+
+/* "MAJOR.MINOR.PATCH". */
+GLSHIM_API const char* glshimVersion(void);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif /* GLSHIM_GLSHIM_H */

@@ -1,0 +1,67 @@
+// glPushAttrib / glPopAttrib for the groups glshim owns: GL 2.1 §6.1.15, Table 6.x attribute columns.
+#include "api/common.hpp"
+
+namespace glshim::api {
+namespace {
+
+void saveEnables(const Context& c, state::AttribEntry::Enables& e) {
+    e.lighting = c.lighting.lightingEnabled;
+    e.lights = c.lighting.lightEnabled;
+    e.colorMaterial = c.lighting.colorMaterialEnabled;
+    e.normalize = c.transform.normalizeEnabled;
+    e.rescaleNormal = c.transform.rescaleNormalEnabled;
+    e.other = c.other;
+}
+
+void restoreEnables(Context& c, const state::AttribEntry::Enables& e) {
+    const bool cmWas = c.lighting.colorMaterialEnabled;
+    c.lighting.lightingEnabled = e.lighting;
+    c.lighting.lightEnabled = e.lights;
+    c.lighting.colorMaterialEnabled = e.colorMaterial;
+    c.transform.normalizeEnabled = e.normalize;
+    c.transform.rescaleNormalEnabled = e.rescaleNormal;
+    c.other = e.other;
+    // Re-enabling tracking behaves as glEnable(GL_COLOR_MATERIAL) does (§2.14.3).
+    if (e.colorMaterial && !cmWas) applyColorMaterial(c);
+}
+
+}  // namespace
+}  // namespace glshim::api
+
+using namespace glshim::api;
+
+GLSHIM_EXPORT void glPushAttrib(GLbitfield mask) {
+    Context* c = ctxOutsideBeginEnd();
+    if (!c) return;
+    if (static_cast<int>(c->attribStack.size()) >= glshim::state::kMaxAttribStackDepth)
+        return c->setError(GL_STACK_OVERFLOW);
+    glshim::state::AttribEntry e;
+    e.mask = mask;
+    if (mask & GL_LIGHTING_BIT) e.lighting = c->lighting;
+    if (mask & GL_ENABLE_BIT) saveEnables(*c, e.enables);
+    if (mask & GL_TRANSFORM_BIT) e.transform = c->transform;
+    if (mask & GL_CURRENT_BIT) e.current = c->current;
+    if (mask & GL_VIEWPORT_BIT) e.viewport = c->viewport;
+    if (mask & GL_POLYGON_BIT) e.polygon = c->polygon;
+    c->attribStack.push_back(std::move(e));
+}
+
+GLSHIM_EXPORT void glPopAttrib(void) {
+    Context* c = ctxOutsideBeginEnd();
+    if (!c) return;
+    if (c->attribStack.empty()) return c->setError(GL_STACK_UNDERFLOW);
+    const glshim::state::AttribEntry e = std::move(c->attribStack.back());
+    c->attribStack.pop_back();
+    if (e.mask & GL_ENABLE_BIT) restoreEnables(*c, e.enables);
+    // NOTE: the saved lighting group (materials included) is copied back last, so with tracking
+    // enabled the popped material wins until the next glColor (spec notes §10). Eye-space
+    // positions come back as saved, not re-transformed.
+    if (e.mask & GL_LIGHTING_BIT) c->lighting = e.lighting;
+    if (e.mask & GL_TRANSFORM_BIT) {
+        // GL_TRANSFORM_BIT holds NORMALIZE/RESCALE_NORMAL too; restore the whole group.
+        c->transform = e.transform;
+    }
+    if (e.mask & GL_CURRENT_BIT) c->current = e.current;
+    if (e.mask & GL_VIEWPORT_BIT) c->viewport = e.viewport;
+    if (e.mask & GL_POLYGON_BIT) c->polygon = e.polygon;
+}

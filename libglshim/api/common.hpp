@@ -1,0 +1,58 @@
+// Shared helpers of the GL entry points: context access, Begin/End checks, value conversions (§2.5, Table 2.9).
+#pragma once
+
+#include <GL/gl.h>
+#include <GL/glext.h>
+
+#include <cmath>
+#include <cstdint>
+#include <limits>
+
+#include "state/context.hpp"
+
+#define GLSHIM_EXPORT extern "C" __attribute__((visibility("default")))
+
+namespace glshim::api {
+
+using state::Context;
+namespace state = glshim::state;
+
+// The current context, or nullptr when there is none (the call is then ignored).
+inline Context* ctx() { return state::current(); }
+
+// The current context for a command that is illegal between Begin and End (§2.6.3): nullptr
+// (after recording GL_INVALID_OPERATION) when inside, or when there is no context.
+inline Context* ctxOutsideBeginEnd() {
+    Context* c = state::current();
+    if (c && c->insideBeginEnd) {
+        c->setError(GL_INVALID_OPERATION);
+        return nullptr;
+    }
+    return c;
+}
+
+// Signed integer → float, Table 2.9: (2c + 1) / (2^b − 1).
+inline float signedToFloat(GLint c) { return static_cast<float>((2.0 * c + 1.0) / 4294967295.0); }
+inline float signedToFloat(GLshort c) { return static_cast<float>((2.0 * c + 1.0) / 65535.0); }
+inline float signedToFloat(GLbyte c) { return static_cast<float>((2.0 * c + 1.0) / 255.0); }
+inline float unsignedToFloat(GLuint c) { return static_cast<float>(c / 4294967295.0); }
+inline float unsignedToFloat(GLushort c) { return static_cast<float>(c / 65535.0); }
+inline float unsignedToFloat(GLubyte c) { return static_cast<float>(c / 255.0); }
+
+inline GLint clampToInt(double v) {
+    if (std::isnan(v)) return 0;
+    if (v >= 2147483647.0) return std::numeric_limits<GLint>::max();
+    if (v <= -2147483648.0) return std::numeric_limits<GLint>::min();
+    return static_cast<GLint>(v);
+}
+
+// Color (and normal, depth range) → integer, §6.1.2: c = ((2^32 − 1) f − 1) / 2, rounded half up.
+inline GLint colorToInt(float f) { return clampToInt(std::floor((4294967295.0 * f - 1.0) / 2.0 + 0.5)); }
+
+// Other float state → integer: nearest, half up (§6.1.2), clamped.
+inline GLint roundToInt(double f) { return clampToInt(std::floor(f + 0.5)); }
+
+// Copies the current color into the tracked material properties (§2.14.3); material.cpp.
+void applyColorMaterial(Context& c);
+
+}  // namespace glshim::api

@@ -1,0 +1,138 @@
+// Current normal, color and secondary color: GL 2.1 §2.7 (current values), Table 2.9 conversions, §2.14.3.
+#include "api/common.hpp"
+
+namespace glshim::api {
+namespace {
+
+// Component conversion of Table 2.9: signed types (2c+1)/(2^b−1), unsigned c/(2^b−1), floats as given.
+inline float conv(GLfloat c) { return c; }
+inline float conv(GLdouble c) { return static_cast<float>(c); }
+inline float conv(GLbyte c) { return signedToFloat(c); }
+inline float conv(GLshort c) { return signedToFloat(c); }
+inline float conv(GLint c) { return signedToFloat(c); }
+inline float conv(GLubyte c) { return unsignedToFloat(c); }
+inline float conv(GLushort c) { return unsignedToFloat(c); }
+inline float conv(GLuint c) { return unsignedToFloat(c); }
+
+void setColor(Context* c, const glm::vec4& v) {
+    c->current.color = v;
+    // NOTE: while tracking, the selected material properties follow the current color (§2.14.3).
+    if (c->lighting.colorMaterialEnabled) applyColorMaterial(*c);
+}
+
+template <int N, typename T>
+void colorv(const T* v) {
+    Context* c = ctx();
+    if (!c) return;
+    if (!v) return c->setError(GL_INVALID_VALUE);
+    setColor(c, glm::vec4(conv(v[0]), conv(v[1]), conv(v[2]), N == 4 ? conv(v[N - 1]) : 1.0f));
+}
+
+template <typename T>
+void secondaryColorv(const T* v) {
+    Context* c = ctx();
+    if (!c) return;
+    if (!v) return c->setError(GL_INVALID_VALUE);
+    c->current.secondaryColor = glm::vec4(conv(v[0]), conv(v[1]), conv(v[2]), 1.0f);
+}
+
+template <typename T>
+void normalv(const T* v) {
+    Context* c = ctx();
+    if (!c) return;
+    if (!v) return c->setError(GL_INVALID_VALUE);
+    c->current.normal = glm::vec3(conv(v[0]), conv(v[1]), conv(v[2]));
+}
+
+}  // namespace
+}  // namespace glshim::api
+
+using namespace glshim::api;
+
+#define GLSHIM_COLOR_ENTRY_POINTS(suffix, T)                                                        \
+    GLSHIM_EXPORT void glColor3##suffix(T r, T g, T b) {                                            \
+        const T v[3] = {r, g, b};                                                                   \
+        colorv<3>(v);                                                                               \
+    }                                                                                               \
+    GLSHIM_EXPORT void glColor4##suffix(T r, T g, T b, T a) {                                       \
+        const T v[4] = {r, g, b, a};                                                                \
+        colorv<4>(v);                                                                               \
+    }                                                                                               \
+    GLSHIM_EXPORT void glColor3##suffix##v(const T* v) { colorv<3>(v); }                            \
+    GLSHIM_EXPORT void glColor4##suffix##v(const T* v) { colorv<4>(v); }                            \
+    GLSHIM_EXPORT void glSecondaryColor3##suffix(T r, T g, T b) {                                   \
+        const T v[3] = {r, g, b};                                                                   \
+        secondaryColorv(v);                                                                         \
+    }                                                                                               \
+    GLSHIM_EXPORT void glSecondaryColor3##suffix##v(const T* v) { secondaryColorv(v); }
+
+GLSHIM_COLOR_ENTRY_POINTS(b, GLbyte)
+GLSHIM_COLOR_ENTRY_POINTS(s, GLshort)
+GLSHIM_COLOR_ENTRY_POINTS(i, GLint)
+GLSHIM_COLOR_ENTRY_POINTS(f, GLfloat)
+GLSHIM_COLOR_ENTRY_POINTS(d, GLdouble)
+GLSHIM_COLOR_ENTRY_POINTS(ub, GLubyte)
+GLSHIM_COLOR_ENTRY_POINTS(us, GLushort)
+GLSHIM_COLOR_ENTRY_POINTS(ui, GLuint)
+
+#define GLSHIM_NORMAL_ENTRY_POINTS(suffix, T)                                                       \
+    GLSHIM_EXPORT void glNormal3##suffix(T x, T y, T z) {                                           \
+        const T v[3] = {x, y, z};                                                                   \
+        normalv(v);                                                                                 \
+    }                                                                                               \
+    GLSHIM_EXPORT void glNormal3##suffix##v(const T* v) { normalv(v); }
+
+GLSHIM_NORMAL_ENTRY_POINTS(b, GLbyte)
+GLSHIM_NORMAL_ENTRY_POINTS(s, GLshort)
+GLSHIM_NORMAL_ENTRY_POINTS(i, GLint)
+GLSHIM_NORMAL_ENTRY_POINTS(f, GLfloat)
+GLSHIM_NORMAL_ENTRY_POINTS(d, GLdouble)
+
+// Texture coordinates and the edge flag are carried, not interpreted (§2.7).
+namespace glshim::api {
+namespace {
+template <int N, typename T>
+void texCoordv(const T* v) {
+    Context* c = ctx();
+    if (!c) return;
+    if (!v) return c->setError(GL_INVALID_VALUE);
+    glm::vec4 t(0.0f, 0.0f, 0.0f, 1.0f);
+    for (int k = 0; k < N; ++k) t[k] = static_cast<float>(v[k]);  // texture coordinates convert directly
+    c->current.texCoord = t;
+}
+}  // namespace
+}  // namespace glshim::api
+
+#define GLSHIM_TEXCOORD_ENTRY_POINTS(suffix, T)                                                     \
+    GLSHIM_EXPORT void glTexCoord1##suffix(T s) { texCoordv<1>(&s); }                               \
+    GLSHIM_EXPORT void glTexCoord2##suffix(T s, T t) {                                              \
+        const T v[2] = {s, t};                                                                      \
+        texCoordv<2>(v);                                                                            \
+    }                                                                                               \
+    GLSHIM_EXPORT void glTexCoord3##suffix(T s, T t, T r) {                                         \
+        const T v[3] = {s, t, r};                                                                   \
+        texCoordv<3>(v);                                                                            \
+    }                                                                                               \
+    GLSHIM_EXPORT void glTexCoord4##suffix(T s, T t, T r, T q) {                                    \
+        const T v[4] = {s, t, r, q};                                                                \
+        texCoordv<4>(v);                                                                            \
+    }                                                                                               \
+    GLSHIM_EXPORT void glTexCoord1##suffix##v(const T* v) { texCoordv<1>(v); }                      \
+    GLSHIM_EXPORT void glTexCoord2##suffix##v(const T* v) { texCoordv<2>(v); }                      \
+    GLSHIM_EXPORT void glTexCoord3##suffix##v(const T* v) { texCoordv<3>(v); }                      \
+    GLSHIM_EXPORT void glTexCoord4##suffix##v(const T* v) { texCoordv<4>(v); }
+
+GLSHIM_TEXCOORD_ENTRY_POINTS(s, GLshort)
+GLSHIM_TEXCOORD_ENTRY_POINTS(i, GLint)
+GLSHIM_TEXCOORD_ENTRY_POINTS(f, GLfloat)
+GLSHIM_TEXCOORD_ENTRY_POINTS(d, GLdouble)
+
+GLSHIM_EXPORT void glEdgeFlag(GLboolean flag) {
+    if (Context* c = ctx()) c->current.edgeFlag = flag != GL_FALSE;
+}
+GLSHIM_EXPORT void glEdgeFlagv(const GLboolean* flag) {
+    Context* c = ctx();
+    if (!c) return;
+    if (!flag) return c->setError(GL_INVALID_VALUE);
+    c->current.edgeFlag = *flag != GL_FALSE;
+}

@@ -1,0 +1,106 @@
+// glEnable, glDisable, glIsEnabled, glFrontFace: GL 2.1 §2.14.1, §2.14.3, §2.11.3, §3.5.1, Table 6.x.
+#include "api/common.hpp"
+#include "api/enables.hpp"
+
+namespace glshim::api {
+
+// GL 2.1 (and later compatibility) capabilities glshim records without interpreting, with their
+// initial values. Anything not here and not owned below is GL_INVALID_ENUM.
+bool otherCapInitial(GLenum cap, bool* initial) {
+    switch (cap) {
+        case GL_DITHER:
+        case GL_MULTISAMPLE: *initial = true; return true;
+        case GL_ALPHA_TEST: case GL_AUTO_NORMAL: case GL_BLEND: case GL_CLIP_PLANE0: case GL_CLIP_PLANE1:
+        case GL_CLIP_PLANE2: case GL_CLIP_PLANE3: case GL_CLIP_PLANE4: case GL_CLIP_PLANE5:
+        case GL_COLOR_LOGIC_OP: case GL_CULL_FACE: case GL_DEPTH_TEST: case GL_FOG: case GL_INDEX_LOGIC_OP:
+        case GL_LINE_SMOOTH: case GL_LINE_STIPPLE: case GL_MAP1_COLOR_4: case GL_MAP1_INDEX:
+        case GL_MAP1_NORMAL: case GL_MAP1_TEXTURE_COORD_1: case GL_MAP1_TEXTURE_COORD_2:
+        case GL_MAP1_TEXTURE_COORD_3: case GL_MAP1_TEXTURE_COORD_4: case GL_MAP1_VERTEX_3:
+        case GL_MAP1_VERTEX_4: case GL_MAP2_COLOR_4: case GL_MAP2_INDEX: case GL_MAP2_NORMAL:
+        case GL_MAP2_TEXTURE_COORD_1: case GL_MAP2_TEXTURE_COORD_2: case GL_MAP2_TEXTURE_COORD_3:
+        case GL_MAP2_TEXTURE_COORD_4: case GL_MAP2_VERTEX_3: case GL_MAP2_VERTEX_4: case GL_POINT_SMOOTH:
+        case GL_POINT_SPRITE: case GL_POLYGON_OFFSET_FILL: case GL_POLYGON_OFFSET_LINE:
+        case GL_POLYGON_OFFSET_POINT: case GL_POLYGON_SMOOTH: case GL_POLYGON_STIPPLE:
+        case GL_SAMPLE_ALPHA_TO_COVERAGE: case GL_SAMPLE_ALPHA_TO_ONE: case GL_SAMPLE_COVERAGE:
+        case GL_SCISSOR_TEST: case GL_STENCIL_TEST: case GL_TEXTURE_1D: case GL_TEXTURE_2D:
+        case GL_TEXTURE_3D: case GL_TEXTURE_CUBE_MAP: case GL_TEXTURE_GEN_S: case GL_TEXTURE_GEN_T:
+        case GL_TEXTURE_GEN_R: case GL_TEXTURE_GEN_Q: case GL_VERTEX_PROGRAM_POINT_SIZE:
+        case GL_VERTEX_PROGRAM_TWO_SIDE: case GL_COLOR_TABLE: case GL_CONVOLUTION_1D:
+        case GL_CONVOLUTION_2D: case GL_SEPARABLE_2D: case GL_HISTOGRAM: case GL_MINMAX:
+        case GL_POST_CONVOLUTION_COLOR_TABLE: case GL_POST_COLOR_MATRIX_COLOR_TABLE:
+        case GL_RASTERIZER_DISCARD: case GL_PRIMITIVE_RESTART: case GL_DEPTH_CLAMP:
+        case GL_FRAMEBUFFER_SRGB: case GL_TEXTURE_CUBE_MAP_SEAMLESS: case GL_TEXTURE_RECTANGLE:
+            *initial = false;
+            return true;
+        default: return false;
+    }
+}
+
+// The enable flag glshim owns for cap, or nullptr.
+bool* ownedEnable(Context& c, GLenum cap) {
+    if (cap >= GL_LIGHT0 && cap < GL_LIGHT0 + state::kMaxLights)
+        return &c.lighting.lightEnabled[cap - GL_LIGHT0];
+    switch (cap) {
+        case GL_LIGHTING: return &c.lighting.lightingEnabled;
+        case GL_COLOR_MATERIAL: return &c.lighting.colorMaterialEnabled;
+        case GL_NORMALIZE: return &c.transform.normalizeEnabled;
+        case GL_RESCALE_NORMAL: return &c.transform.rescaleNormalEnabled;
+        case GL_COLOR_SUM: return &c.other.colorSumEnabled;
+        default: return nullptr;
+    }
+}
+
+bool queryEnable(Context& c, GLenum cap, bool* value) {
+    if (bool* owned = ownedEnable(c, cap)) {
+        *value = *owned;
+        return true;
+    }
+    bool initial = false;
+    if (!otherCapInitial(cap, &initial)) return false;
+    const auto it = c.other.caps.find(cap);
+    *value = it == c.other.caps.end() ? initial : it->second;
+    return true;
+}
+
+namespace {
+
+void setEnable(GLenum cap, bool value) {
+    Context* c = ctxOutsideBeginEnd();
+    if (!c) return;
+    if (bool* owned = ownedEnable(*c, cap)) {
+        const bool was = *owned;
+        *owned = value;
+        // NOTE: enabling color material copies the current color at once (§2.14.3).
+        if (cap == GL_COLOR_MATERIAL && value && !was) applyColorMaterial(*c);
+        return;
+    }
+    bool initial = false;
+    if (!otherCapInitial(cap, &initial)) return c->setError(GL_INVALID_ENUM);
+    c->other.caps[cap] = value;
+}
+
+}  // namespace
+}  // namespace glshim::api
+
+using namespace glshim::api;
+
+GLSHIM_EXPORT void glEnable(GLenum cap) { setEnable(cap, true); }
+GLSHIM_EXPORT void glDisable(GLenum cap) { setEnable(cap, false); }
+
+GLSHIM_EXPORT GLboolean glIsEnabled(GLenum cap) {
+    Context* c = ctxOutsideBeginEnd();
+    if (!c) return GL_FALSE;
+    bool v = false;
+    if (!queryEnable(*c, cap, &v)) {
+        c->setError(GL_INVALID_ENUM);
+        return GL_FALSE;
+    }
+    return v ? GL_TRUE : GL_FALSE;
+}
+
+GLSHIM_EXPORT void glFrontFace(GLenum mode) {
+    Context* c = ctxOutsideBeginEnd();
+    if (!c) return;
+    if (mode != GL_CW && mode != GL_CCW) return c->setError(GL_INVALID_ENUM);
+    c->polygon.frontFace = mode;
+}

@@ -1,0 +1,130 @@
+// glGet{Boolean,Integer,Float,Double}v and glGetError: GL 2.1 §6.1.1–6.1.2, §2.5, state tables 6.5–6.14.
+#include <type_traits>
+
+#include "api/common.hpp"
+#include "api/enables.hpp"
+
+namespace glshim::api {
+namespace {
+
+// How a value converts between the get forms (§6.1.2).
+enum class Kind { Bool, Int, Enum, Float, Color };
+
+struct Query {
+    Kind kind = Kind::Float;
+    int count = 0;
+    double v[16] = {};
+};
+
+void putMatrix(Query& q, const glm::mat4& m, bool transpose) {
+    q.kind = Kind::Float;
+    q.count = 16;
+    for (int col = 0; col < 4; ++col)
+        for (int row = 0; row < 4; ++row) q.v[transpose ? row * 4 + col : col * 4 + row] = m[col][row];
+}
+
+template <typename V>
+void put(Query& q, Kind kind, const V& vec, int n) {
+    q.kind = kind;
+    q.count = n;
+    for (int k = 0; k < n; ++k) q.v[k] = static_cast<double>(vec[k]);
+}
+
+void put1(Query& q, Kind kind, double v) {
+    q.kind = kind;
+    q.count = 1;
+    q.v[0] = v;
+}
+
+bool query(Context& c, GLenum pname, Query& q) {
+    bool enabled = false;
+    if (queryEnable(c, pname, &enabled)) {
+        put1(q, Kind::Bool, enabled ? 1.0 : 0.0);
+        return true;
+    }
+    const state::LightingGroup& g = c.lighting;
+    switch (pname) {
+        case GL_LIGHT_MODEL_AMBIENT: put(q, Kind::Color, g.modelAmbient, 4); return true;
+        case GL_LIGHT_MODEL_LOCAL_VIEWER: put1(q, Kind::Bool, g.localViewer); return true;
+        case GL_LIGHT_MODEL_TWO_SIDE: put1(q, Kind::Bool, g.twoSide); return true;
+        case GL_LIGHT_MODEL_COLOR_CONTROL: put1(q, Kind::Enum, g.colorControl); return true;
+        case GL_COLOR_MATERIAL_FACE: put1(q, Kind::Enum, g.colorMaterialFace); return true;
+        case GL_COLOR_MATERIAL_PARAMETER: put1(q, Kind::Enum, g.colorMaterialMode); return true;
+        case GL_SHADE_MODEL: put1(q, Kind::Enum, g.shadeModel); return true;
+        case GL_FRONT_FACE: put1(q, Kind::Enum, c.polygon.frontFace); return true;
+        case GL_MATRIX_MODE: put1(q, Kind::Enum, c.transform.matrixMode); return true;
+        case GL_MAX_LIGHTS: put1(q, Kind::Int, state::kMaxLights); return true;
+        case GL_CURRENT_NORMAL: put(q, Kind::Color, c.current.normal, 3); return true;
+        case GL_CURRENT_COLOR: put(q, Kind::Color, c.current.color, 4); return true;
+        case GL_CURRENT_SECONDARY_COLOR: put(q, Kind::Color, c.current.secondaryColor, 4); return true;
+        case GL_CURRENT_TEXTURE_COORDS: put(q, Kind::Float, c.current.texCoord, 4); return true;
+        case GL_EDGE_FLAG: put1(q, Kind::Bool, c.current.edgeFlag); return true;
+        case GL_MODELVIEW_MATRIX: putMatrix(q, c.modelview.top(), false); return true;
+        case GL_PROJECTION_MATRIX: putMatrix(q, c.projection.top(), false); return true;
+        case GL_TEXTURE_MATRIX: putMatrix(q, c.texture.top(), false); return true;
+        case GL_TRANSPOSE_MODELVIEW_MATRIX: putMatrix(q, c.modelview.top(), true); return true;
+        case GL_TRANSPOSE_PROJECTION_MATRIX: putMatrix(q, c.projection.top(), true); return true;
+        case GL_TRANSPOSE_TEXTURE_MATRIX: putMatrix(q, c.texture.top(), true); return true;
+        case GL_MODELVIEW_STACK_DEPTH: put1(q, Kind::Int, c.modelview.depth()); return true;
+        case GL_PROJECTION_STACK_DEPTH: put1(q, Kind::Int, c.projection.depth()); return true;
+        case GL_TEXTURE_STACK_DEPTH: put1(q, Kind::Int, c.texture.depth()); return true;
+        case GL_MAX_MODELVIEW_STACK_DEPTH: put1(q, Kind::Int, c.modelview.maxDepth); return true;
+        case GL_MAX_PROJECTION_STACK_DEPTH: put1(q, Kind::Int, c.projection.maxDepth); return true;
+        case GL_MAX_TEXTURE_STACK_DEPTH: put1(q, Kind::Int, c.texture.maxDepth); return true;
+        case GL_ATTRIB_STACK_DEPTH: put1(q, Kind::Int, static_cast<double>(c.attribStack.size())); return true;
+        case GL_MAX_ATTRIB_STACK_DEPTH: put1(q, Kind::Int, state::kMaxAttribStackDepth); return true;
+        case GL_VIEWPORT: put(q, Kind::Int, c.viewport.viewport, 4); return true;
+        case GL_MAX_VIEWPORT_DIMS: {
+            const int dims[2] = {state::kMaxViewportDim, state::kMaxViewportDim};
+            put(q, Kind::Int, dims, 2);
+            return true;
+        }
+        case GL_DEPTH_RANGE: put(q, Kind::Color, c.viewport.depthRange, 2); return true;
+        default: return false;
+    }
+}
+
+template <typename T>
+void get(GLenum pname, T* out) {
+    Context* c = ctxOutsideBeginEnd();
+    if (!c) return;
+    Query q;
+    if (!query(*c, pname, q)) return c->setError(GL_INVALID_ENUM);
+    if (!out) return c->setError(GL_INVALID_VALUE);
+    for (int k = 0; k < q.count; ++k) {
+        const double v = q.v[k];
+        if constexpr (std::is_same_v<T, GLboolean>) {
+            out[k] = v != 0.0 ? GL_TRUE : GL_FALSE;  // NaN != 0 too
+        } else if constexpr (std::is_same_v<T, GLint>) {
+            switch (q.kind) {
+                case Kind::Color: out[k] = colorToInt(static_cast<float>(v)); break;
+                case Kind::Float: out[k] = roundToInt(v); break;
+                default: out[k] = static_cast<GLint>(v); break;
+            }
+        } else {
+            out[k] = static_cast<T>(v);
+        }
+    }
+}
+
+}  // namespace
+}  // namespace glshim::api
+
+using namespace glshim::api;
+
+GLSHIM_EXPORT void glGetBooleanv(GLenum pname, GLboolean* data) { get(pname, data); }
+GLSHIM_EXPORT void glGetIntegerv(GLenum pname, GLint* data) { get(pname, data); }
+GLSHIM_EXPORT void glGetFloatv(GLenum pname, GLfloat* data) { get(pname, data); }
+GLSHIM_EXPORT void glGetDoublev(GLenum pname, GLdouble* data) { get(pname, data); }
+
+GLSHIM_EXPORT GLenum glGetError(void) {
+    Context* c = ctx();
+    if (!c) return GL_NO_ERROR;
+    if (c->insideBeginEnd) {
+        c->setError(GL_INVALID_OPERATION);
+        return GL_NO_ERROR;
+    }
+    const GLenum e = c->error;
+    c->error = GL_NO_ERROR;
+    return e;
+}

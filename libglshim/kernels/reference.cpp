@@ -1,0 +1,217 @@
+// Scalar reference evaluator: GL 2.1 §2.14.1 (Table 2.10), §2.11.3 normals, §2.14.6 clamping,
+// with this project's rules where the spec leaves a choice (spec notes §10).
+#include "kernels/reference.hpp"
+
+#include <cmath>
+
+namespace glshim::kernels {
+
+namespace {
+
+using glm::dmat4;
+using glm::dvec3;
+using glm::dvec4;
+
+// unit(x), with the zero vector (and anything non-finite in length) kept as it is.
+dvec3 unit(const dvec3& v) {
+    // NOTE: scale by the largest component first so |v|² cannot overflow or underflow.
+    const double m = std::fmax(std::fabs(v.x), std::fmax(std::fabs(v.y), std::fabs(v.z)));
+    if (!(m > 0.0) || !std::isfinite(m)) return m == 0.0 ? dvec3(0.0) : v;
+    const dvec3 s = v / m;
+    return s / std::sqrt(glm::dot(s, s));
+}
+
+double length(const dvec3& v) {
+    const double m = std::fmax(std::fabs(v.x), std::fmax(std::fabs(v.y), std::fabs(v.z)));
+    if (!(m > 0.0) || !std::isfinite(m)) return m;
+    const dvec3 s = v / m;
+    return m * std::sqrt(glm::dot(s, s));
+}
+
+double dotPlus(const dvec3& a, const dvec3& b) { return std::fmax(glm::dot(a, b), 0.0); }
+
+// x^e for x ≥ 0 with 0^0 = 1 (§2.1.1).
+double powSpec(double x, double e) {
+    if (e == 0.0) return 1.0;
+    return std::pow(x, e);
+}
+
+// a·x with 0·∞ = 0: the attenuation-saturation rule of §10.
+double mul0(double a, double x) { return (a == 0.0 || x == 0.0) ? 0.0 : a * x; }
+dvec3 mul0(double a, const dvec3& x) { return {mul0(a, x.x), mul0(a, x.y), mul0(a, x.z)}; }
+
+// Clamp to [0,1] with NaN → 0 (§2.14.6, §10).
+float clamp01(double v) {
+    if (!(v > 0.0)) return 0.0f;  // also NaN
+    if (v >= 1.0) return 1.0f;
+    return static_cast<float>(v);
+}
+
+dvec3 rgb(const glm::vec4& c) { return {c.r, c.g, c.b}; }
+
+void store(float* out, std::size_t i, const dvec3& c, double alpha) {
+    if (!out) return;
+    out[4 * i + 0] = clamp01(c.x);
+    out[4 * i + 1] = clamp01(c.y);
+    out[4 * i + 2] = clamp01(c.z);
+    out[4 * i + 3] = clamp01(alpha);
+}
+
+// cos(cutoff) in double, exact at 90 and 0 (§10).
+double cosCutoff(double degrees) {
+    if (degrees == 90.0) return 0.0;
+    if (degrees == 0.0) return 1.0;
+    return std::cos(degrees * (3.14159265358979323846 / 180.0));
+}
+
+struct Side {
+    dvec3 primary{0.0};
+    dvec3 secondary{0.0};
+    double alpha = 1.0;
+};
+
+// Lights one side (front: n, front material; back: −n, back material).
+Side lightSide(const state::LightingGroup& g, const state::Material& m, const dvec3& V, const dvec3& n) {
+    Side out;
+    const dvec3 ecm = rgb(m.emission), acm = rgb(m.ambient), dcm = rgb(m.diffuse), scm = rgb(m.specular);
+    const double srm = m.shininess;
+    dvec3 pri = ecm + acm * rgb(g.modelAmbient);
+    dvec3 sec(0.0);
+    const bool separate = g.colorControl == GL_SEPARATE_SPECULAR_COLOR;
+
+    for (int i = 0; i < state::kMaxLights; ++i) {
+        if (!g.lightEnabled[static_cast<std::size_t>(i)]) continue;
+        const state::Light& L = g.lights[static_cast<std::size_t>(i)];
+        const dvec4 P(L.position);
+
+        // VP_i = dir(V → P_pli) (§1.2); V is already dehomogenized.
+        dvec3 VP;
+        double dist = 0.0;
+        if (P.w != 0.0) {
+            const dvec3 d = dvec3(P) / P.w - V;
+            dist = length(d);
+            VP = unit(d);  // a light exactly at the vertex gives VP = 0 (§10)
+        } else {
+            VP = unit(dvec3(P));
+        }
+
+        // att_i (eq. 2.4): directional lights are never attenuated.
+        double att = 1.0;
+        if (P.w != 0.0) {
+            const double denom = L.constantAttenuation + L.linearAttenuation * dist +
+                                 L.quadraticAttenuation * dist * dist;
+            att = denom == 0.0 ? HUGE_VAL : 1.0 / denom;  // 0 → saturate (§10)
+        }
+
+        // spot_i (eq. 2.5), unclamped cone test, inclusive, cos exact at 90 (§10).
+        double spot = 1.0;
+        if (L.spotCutoff != 180.0f) {
+            const dvec3 PV = -VP;
+            const double d = glm::dot(PV, unit(dvec3(L.spotDirection)));
+            if (d >= cosCutoff(L.spotCutoff))
+                spot = powSpec(std::fmax(d, 0.0), L.spotExponent);
+            else
+                spot = 0.0;
+        }
+        const double attSpot = mul0(att, spot);
+        if (attSpot == 0.0) continue;
+
+        const double nDotVP = dotPlus(n, VP);
+        const double f = glm::dot(n, VP) > 0.0 ? 1.0 : 0.0;  // eq. 2.2
+
+        dvec3 h = g.localViewer ? VP + unit(-V) : VP + dvec3(0.0, 0.0, 1.0);  // eq. 2.3
+        const dvec3 hHat = unit(h);
+        const double spec = f == 0.0 ? 0.0 : powSpec(dotPlus(n, hHat), srm);
+
+        const dvec3 ambient = acm * rgb(L.ambient);
+        const dvec3 diffuse = nDotVP * (dcm * rgb(L.diffuse));
+        const dvec3 specular = spec * (scm * rgb(L.specular));
+
+        if (separate) {
+            pri += mul0(attSpot, ambient + diffuse);
+            sec += mul0(attSpot, specular);
+        } else {
+            pri += mul0(attSpot, ambient + diffuse + specular);
+        }
+    }
+    out.primary = pri;
+    out.secondary = sec;
+    out.alpha = m.diffuse.a;  // §1.5: alpha of d_cm only
+    return out;
+}
+
+}  // namespace
+
+void lightReference(const ReferenceInputs& in, const VertexBatch& batch, const LitColors& out) {
+    const state::LightingGroup& g = *in.lighting;
+    const dmat4 M(in.modelview);
+
+    // Normals go through the inverse transpose (§2.11.3); a singular M uses the identity (§10).
+    dmat4 inv(1.0);
+    const double det = glm::determinant(M);
+    if (det != 0.0 && std::isfinite(det)) {
+        inv = glm::inverse(M);
+        bool finite = true;
+        for (int c = 0; c < 4; ++c)
+            for (int r = 0; r < 4; ++r) finite = finite && std::isfinite(inv[c][r]);
+        if (!finite) inv = dmat4(1.0);
+    }
+    // RESCALE_NORMAL factor from the third row of M⁻¹ (column-major inv[col][row]).
+    double rescale = 1.0;
+    if (in.rescaleNormalEnabled) {
+        const double s = inv[0][2] * inv[0][2] + inv[1][2] * inv[1][2] + inv[2][2] * inv[2][2];
+        if (s > 0.0 && std::isfinite(s)) rescale = 1.0 / std::sqrt(s);
+    }
+
+    const state::ColorMaterialMasks cm = state::colorMaterialMasks(g);
+
+    for (std::size_t i = 0; i < batch.count; ++i) {
+        const float* c = batch.color ? batch.color + 4 * i : nullptr;
+        const glm::vec4 color = c ? glm::vec4(c[0], c[1], c[2], c[3]) : in.currentColor;
+
+        if (!g.lightingEnabled) {
+            // Lighting off: the current colors, clamped (§2.14.6).
+            const dvec3 p = rgb(color), s = rgb(in.currentSecondaryColor);
+            store(out.frontPrimary, i, p, color.a);
+            store(out.backPrimary, i, p, color.a);
+            store(out.frontSecondary, i, s, in.currentSecondaryColor.a);
+            store(out.backSecondary, i, s, in.currentSecondaryColor.a);
+            continue;
+        }
+
+        state::Material mat[2] = {g.material[0], g.material[1]};
+        state::applyMaterialColor(mat[0], cm.face[0], color);
+        state::applyMaterialColor(mat[1], cm.face[1], color);
+
+        const float* p = batch.position + 4 * i;
+        const dvec4 Ve = M * dvec4(p[0], p[1], p[2], p[3]);
+
+        const float* nn = batch.normal + 3 * i;
+        const dvec3 nObj(nn[0], nn[1], nn[2]);
+        // n' = n · M_u⁻¹ (row vector), i.e. the transpose of the inverse times n.
+        dvec3 n(glm::dot(nObj, dvec3(inv[0])), glm::dot(nObj, dvec3(inv[1])), glm::dot(nObj, dvec3(inv[2])));
+        n *= rescale;
+        if (in.normalizeEnabled) n = unit(n);  // a zero normal stays zero (§10)
+
+        Side front, back;
+        if (Ve.w == 0.0) {
+            // Undefined in the spec; §10: the unlit result, emission + scene ambient.
+            for (int s = 0; s < 2; ++s) {
+                Side& side = s == 0 ? front : back;
+                side.primary = rgb(mat[s].emission) + rgb(mat[s].ambient) * rgb(g.modelAmbient);
+                side.alpha = mat[s].diffuse.a;
+            }
+        } else {
+            const dvec3 V = dvec3(Ve) / Ve.w;
+            front = lightSide(g, mat[0], V, n);
+            back = g.twoSide ? lightSide(g, mat[1], V, -n) : front;
+        }
+        if (!g.twoSide) back = front;
+        store(out.frontPrimary, i, front.primary, front.alpha);
+        store(out.frontSecondary, i, front.secondary, 1.0);
+        store(out.backPrimary, i, back.primary, back.alpha);
+        store(out.backSecondary, i, back.secondary, 1.0);
+    }
+}
+
+}  // namespace glshim::kernels

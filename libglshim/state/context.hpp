@@ -1,0 +1,117 @@
+// The per-context GL state glshim owns, and the thread-local current context (GL 2.1 §2.5, §6).
+#pragma once
+
+#include <GL/gl.h>
+
+#include <array>
+#include <cstdint>
+#include <map>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "glshim/glshim.h"
+#include "state/lighting_state.hpp"
+
+namespace glshim::state {
+
+inline constexpr int kMaxModelviewStackDepth = 32;
+inline constexpr int kMaxProjectionStackDepth = 2;
+inline constexpr int kMaxTextureStackDepth = 2;
+inline constexpr int kMaxAttribStackDepth = 16;
+inline constexpr int kMaxViewportDim = 16384;
+
+struct MatrixStack {
+    std::vector<glm::mat4> entries{glm::mat4(1.0f)};  // back() is the top
+    int maxDepth = 1;
+    glm::mat4& top() { return entries.back(); }
+    const glm::mat4& top() const { return entries.back(); }
+    int depth() const { return static_cast<int>(entries.size()); }
+    bool operator==(const MatrixStack&) const = default;
+};
+
+// GL_CURRENT_BIT (the parts glshim owns): Table 6.5.
+struct CurrentGroup {
+    glm::vec4 color{1.0f, 1.0f, 1.0f, 1.0f};
+    glm::vec4 secondaryColor{0.0f, 0.0f, 0.0f, 1.0f};
+    glm::vec3 normal{0.0f, 0.0f, 1.0f};
+    glm::vec4 texCoord{0.0f, 0.0f, 0.0f, 1.0f};
+    bool edgeFlag = true;
+    bool operator==(const CurrentGroup&) const = default;
+};
+
+// GL_TRANSFORM_BIT (the parts glshim owns): matrix mode and the normal enables.
+struct TransformGroup {
+    GLenum matrixMode = GL_MODELVIEW;
+    bool normalizeEnabled = false;
+    bool rescaleNormalEnabled = false;
+    bool operator==(const TransformGroup&) const = default;
+};
+
+// GL_VIEWPORT_BIT.
+struct ViewportGroup {
+    std::array<int, 4> viewport{0, 0, 0, 0};
+    std::array<float, 2> depthRange{0.0f, 1.0f};
+    bool operator==(const ViewportGroup&) const = default;
+};
+
+// GL_POLYGON_BIT (the parts glshim owns).
+struct PolygonGroup {
+    GLenum frontFace = GL_CCW;
+    bool operator==(const PolygonGroup&) const = default;
+};
+
+// Enables glshim does not interpret but records (GL_ENABLE_BIT saves them too).
+struct OtherEnables {
+    std::map<GLenum, bool> caps;  // only caps that were set; others have their initial value
+    bool colorSumEnabled = false;
+    bool operator==(const OtherEnables&) const = default;
+};
+
+struct AttribEntry {
+    GLbitfield mask = 0;
+    LightingGroup lighting;  // GL_LIGHTING_BIT
+    // GL_ENABLE_BIT: the enables of every group.
+    struct Enables {
+        bool lighting = false;
+        std::array<bool, kMaxLights> lights{};
+        bool colorMaterial = false;
+        bool normalize = false;
+        bool rescaleNormal = false;
+        OtherEnables other;
+    } enables;
+    TransformGroup transform;  // GL_TRANSFORM_BIT
+    CurrentGroup current;      // GL_CURRENT_BIT
+    ViewportGroup viewport;    // GL_VIEWPORT_BIT
+    PolygonGroup polygon;      // GL_POLYGON_BIT
+};
+
+struct Context {
+    explicit Context(GlshimBackend b);
+
+    GlshimBackend backend;
+    LightingGroup lighting;
+    CurrentGroup current;
+    TransformGroup transform;
+    ViewportGroup viewport;
+    PolygonGroup polygon;
+    OtherEnables other;
+    MatrixStack modelview, projection, texture;
+    std::vector<AttribEntry> attribStack;
+
+    GLenum error = GL_NO_ERROR;
+    bool insideBeginEnd = false;
+    GLenum beginMode = 0;
+
+    // Records err if no error is pending (GL 2.1 §2.5: the first error sticks).
+    void setError(GLenum err) {
+        if (error == GL_NO_ERROR) error = err;
+    }
+    MatrixStack& currentStack();
+};
+
+// The calling thread's current context (thread-local), or nullptr.
+Context* current();
+void setCurrent(Context* ctx);
+
+}  // namespace glshim::state

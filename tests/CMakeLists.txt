@@ -1,0 +1,17 @@
+# The test suite: every test is registered with ctest (`./run tests`).
+include(GoogleTest)
+
+# glshim_add_gtest(<name> <sources...>): a GoogleTest executable linked against libglshim.so.
+function(glshim_add_gtest name)
+  add_executable(${name} ${ARGN})
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/tests)
+  target_compile_definitions(${name} PRIVATE GL_GLEXT_PROTOTYPES)
+  target_link_libraries(${name} PRIVATE glshim glm::glm GTest::gtest GTest::gtest_main glshim_warnings)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+endfunction()
+
+foreach(dir abi api kernels mesa)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
+    add_subdirectory(${dir})
+  endif()
+endforeach()
