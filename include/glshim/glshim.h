@@ -22,7 +22,8 @@ extern "C" {
 typedef enum GlshimBackend {
     GLSHIM_BACKEND_NULL = 0, /* no GL at all: state, queries and glshimLightVertices only */
     GLSHIM_BACKEND_FORWARD = 1,
-    GLSHIM_BACKEND_CORE = 2
+    GLSHIM_BACKEND_CORE = 2,
+    GLSHIM_BACKEND_CAPTURE = 3 /* no GL: records the lit primitives for inspection (tests) */
 } GlshimBackend;
 
 typedef struct GlshimContextDesc {
@@ -63,6 +64,45 @@ GLSHIM_API unsigned int glshimLightVertices(int n, const float* positions, const
                                             const float* colors, float* out_front_primary,
                                             float* out_front_secondary, float* out_back_primary,
                                             float* out_back_secondary);
+
+/* Lighting work done by a context since its creation (or the last reset). */
+typedef struct GlshimStats {
+    unsigned long long vertices_lit;       /* vertices that went through the lighting evaluator */
+    unsigned long long lighting_batches;   /* evaluator invocations */
+    unsigned long long vertices_submitted; /* vertices that reached primitive assembly */
+    unsigned long long primitives;         /* points, lines and triangles emitted */
+    unsigned long long draws;              /* Begin/End blocks and draw calls */
+} GlshimStats;
+
+/* Fills *out for ctx (NULL: the current context). Returns 0 if there is no such context. */
+GLSHIM_API int glshimGetStats(GlshimContext* ctx, GlshimStats* out);
+GLSHIM_API void glshimResetStats(GlshimContext* ctx);
+
+/* One vertex of a captured lit primitive: object-space position, the chosen colors. */
+typedef struct GlshimCapturedVertex {
+    float position[4];
+    float color[4];
+    float secondary_color[4];
+    float tex_coord[4];
+    int edge_flag;
+} GlshimCapturedVertex;
+
+/* One batch of independent primitives handed to the backend. */
+typedef struct GlshimCapturedDraw {
+    unsigned int primitive;   /* GL_POINTS, GL_LINES or GL_TRIANGLES */
+    unsigned int source_mode; /* the glBegin / draw mode it came from */
+    int flat;                 /* flat shading: each primitive carries its provoking vertex's colors */
+    int separate_specular;    /* secondary colors are to be added (separate specular or color sum) */
+    float modelview[16];
+    float projection[16];
+    int vertex_count;
+    const GlshimCapturedVertex* vertices; /* valid until glshimCaptureClear or context destruction */
+} GlshimCapturedDraw;
+
+/* The capture backend's record (GLSHIM_BACKEND_CAPTURE contexts only; others report 0). */
+GLSHIM_API int glshimCaptureCount(GlshimContext* ctx);
+GLSHIM_API int glshimCaptureGet(GlshimContext* ctx, int index, GlshimCapturedDraw* out);
+GLSHIM_API void glshimCaptureClear(GlshimContext* ctx);
 
 /* "MAJOR.MINOR.PATCH". */
 GLSHIM_API const char* glshimVersion(void);

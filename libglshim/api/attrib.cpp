@@ -1,5 +1,6 @@
 // glPushAttrib / glPopAttrib for the groups glshim owns: GL 2.1 §6.1.15, Table 6.x attribute columns.
 #include "api/common.hpp"
+#include "api/lists.hpp"
 
 namespace glshim::api {
 namespace {
@@ -31,6 +32,7 @@ void restoreEnables(Context& c, const state::AttribEntry::Enables& e) {
 using namespace glshim::api;
 
 GLSHIM_EXPORT void glPushAttrib(GLbitfield mask) {
+    GLSHIM_COMPILE(glPushAttrib(mask));
     Context* c = ctxOutsideBeginEnd();
     if (!c) return;
     if (static_cast<int>(c->attribStack.size()) >= glshim::state::kMaxAttribStackDepth)
@@ -43,10 +45,12 @@ GLSHIM_EXPORT void glPushAttrib(GLbitfield mask) {
     if (mask & GL_CURRENT_BIT) e.current = c->current;
     if (mask & GL_VIEWPORT_BIT) e.viewport = c->viewport;
     if (mask & GL_POLYGON_BIT) e.polygon = c->polygon;
+    if (mask & GL_LIST_BIT) e.listBase = c->lists.listBase;
     c->attribStack.push_back(std::move(e));
 }
 
 GLSHIM_EXPORT void glPopAttrib(void) {
+    GLSHIM_COMPILE(glPopAttrib());
     Context* c = ctxOutsideBeginEnd();
     if (!c) return;
     if (c->attribStack.empty()) return c->setError(GL_STACK_UNDERFLOW);
@@ -64,4 +68,5 @@ GLSHIM_EXPORT void glPopAttrib(void) {
     if (e.mask & GL_CURRENT_BIT) c->current = e.current;
     if (e.mask & GL_VIEWPORT_BIT) c->viewport = e.viewport;
     if (e.mask & GL_POLYGON_BIT) c->polygon = e.polygon;
+    if (e.mask & GL_LIST_BIT) c->lists.listBase = e.listBase;
 }

@@ -52,6 +52,12 @@ inline GLint colorToInt(float f) { return clampToInt(std::floor((4294967295.0 * 
 // Other float state → integer: nearest, half up (§6.1.2), clamped.
 inline GLint roundToInt(double f) { return clampToInt(std::floor(f + 0.5)); }
 
+// Specifies a vertex with the current values (between Begin and End); immediate.cpp.
+void submitVertex(Context& c, const glm::vec4& position);
+
+// Sets the current color, and the tracked material properties with it (§2.14.3); current.cpp.
+void setCurrentColor(Context& c, const glm::vec4& color);
+
 // Copies the current color into the tracked material properties (§2.14.3); material.cpp.
 void applyColorMaterial(Context& c);
 

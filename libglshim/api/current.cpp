@@ -1,7 +1,15 @@
 // Current normal, color and secondary color: GL 2.1 §2.7 (current values), Table 2.9 conversions, §2.14.3.
 #include "api/common.hpp"
+#include "api/lists.hpp"
 
 namespace glshim::api {
+
+void setCurrentColor(Context& c, const glm::vec4& v) {
+    c.current.color = v;
+    // NOTE: while tracking, the selected material properties follow the current color (§2.14.3).
+    if (c.lighting.colorMaterialEnabled) applyColorMaterial(c);
+}
+
 namespace {
 
 // Component conversion of Table 2.9: signed types (2c+1)/(2^b−1), unsigned c/(2^b−1), floats as given.
@@ -14,34 +22,39 @@ inline float conv(GLubyte c) { return unsignedToFloat(c); }
 inline float conv(GLushort c) { return unsignedToFloat(c); }
 inline float conv(GLuint c) { return unsignedToFloat(c); }
 
-void setColor(Context* c, const glm::vec4& v) {
-    c->current.color = v;
-    // NOTE: while tracking, the selected material properties follow the current color (§2.14.3).
-    if (c->lighting.colorMaterialEnabled) applyColorMaterial(*c);
-}
 
 template <int N, typename T>
 void colorv(const T* v) {
     Context* c = ctx();
     if (!c) return;
-    if (!v) return c->setError(GL_INVALID_VALUE);
-    setColor(c, glm::vec4(conv(v[0]), conv(v[1]), conv(v[2]), N == 4 ? conv(v[N - 1]) : 1.0f));
+    if (!v) return nullArgument(*c);
+    geometry::VertexIn a;
+    a.color = glm::vec4(conv(v[0]), conv(v[1]), conv(v[2]), N == 4 ? conv(v[N - 1]) : 1.0f);
+    if (recordAttrib(*c, kAttrColor, a, [a](Context& cc) { glColor4fv(&a.color[0]); (void)cc; })) return;
+    setCurrentColor(*c, a.color);
 }
 
 template <typename T>
 void secondaryColorv(const T* v) {
     Context* c = ctx();
     if (!c) return;
-    if (!v) return c->setError(GL_INVALID_VALUE);
-    c->current.secondaryColor = glm::vec4(conv(v[0]), conv(v[1]), conv(v[2]), 1.0f);
+    if (!v) return nullArgument(*c);
+    geometry::VertexIn a;
+    a.secondaryColor = glm::vec4(conv(v[0]), conv(v[1]), conv(v[2]), 1.0f);
+    if (recordAttrib(*c, kAttrSecondaryColor, a, [a](Context&) { glSecondaryColor3fv(&a.secondaryColor[0]); }))
+        return;
+    c->current.secondaryColor = a.secondaryColor;
 }
 
 template <typename T>
 void normalv(const T* v) {
     Context* c = ctx();
     if (!c) return;
-    if (!v) return c->setError(GL_INVALID_VALUE);
-    c->current.normal = glm::vec3(conv(v[0]), conv(v[1]), conv(v[2]));
+    if (!v) return nullArgument(*c);
+    geometry::VertexIn a;
+    a.normal = glm::vec3(conv(v[0]), conv(v[1]), conv(v[2]));
+    if (recordAttrib(*c, kAttrNormal, a, [a](Context&) { glNormal3fv(&a.normal[0]); })) return;
+    c->current.normal = a.normal;
 }
 
 }  // namespace
@@ -95,9 +108,12 @@ template <int N, typename T>
 void texCoordv(const T* v) {
     Context* c = ctx();
     if (!c) return;
-    if (!v) return c->setError(GL_INVALID_VALUE);
+    if (!v) return nullArgument(*c);
     glm::vec4 t(0.0f, 0.0f, 0.0f, 1.0f);
     for (int k = 0; k < N; ++k) t[k] = static_cast<float>(v[k]);  // texture coordinates convert directly
+    geometry::VertexIn a;
+    a.texCoord = t;
+    if (recordAttrib(*c, kAttrTexCoord, a, [a](Context&) { glTexCoord4fv(&a.texCoord[0]); })) return;
     c->current.texCoord = t;
 }
 }  // namespace
@@ -127,12 +143,23 @@ GLSHIM_TEXCOORD_ENTRY_POINTS(i, GLint)
 GLSHIM_TEXCOORD_ENTRY_POINTS(f, GLfloat)
 GLSHIM_TEXCOORD_ENTRY_POINTS(d, GLdouble)
 
+namespace glshim::api {
+namespace {
+void edgeFlag(Context& c, bool flag) {
+    geometry::VertexIn a;
+    a.edgeFlag = flag;
+    if (recordAttrib(c, kAttrEdgeFlag, a, [flag](Context&) { glEdgeFlag(flag ? GL_TRUE : GL_FALSE); })) return;
+    c.current.edgeFlag = flag;
+}
+}  // namespace
+}  // namespace glshim::api
+
 GLSHIM_EXPORT void glEdgeFlag(GLboolean flag) {
-    if (Context* c = ctx()) c->current.edgeFlag = flag != GL_FALSE;
+    if (Context* c = ctx()) edgeFlag(*c, flag != GL_FALSE);
 }
 GLSHIM_EXPORT void glEdgeFlagv(const GLboolean* flag) {
     Context* c = ctx();
     if (!c) return;
-    if (!flag) return c->setError(GL_INVALID_VALUE);
-    c->current.edgeFlag = *flag != GL_FALSE;
+    if (!flag) return nullArgument(*c);
+    edgeFlag(*c, *flag != GL_FALSE);
 }

@@ -1,5 +1,6 @@
 // glEnable, glDisable, glIsEnabled, glFrontFace: GL 2.1 §2.14.1, §2.14.3, §2.11.3, §3.5.1, Table 6.x.
 #include "api/common.hpp"
+#include "api/lists.hpp"
 #include "api/enables.hpp"
 
 namespace glshim::api {
@@ -84,8 +85,12 @@ void setEnable(GLenum cap, bool value) {
 
 using namespace glshim::api;
 
-GLSHIM_EXPORT void glEnable(GLenum cap) { setEnable(cap, true); }
-GLSHIM_EXPORT void glDisable(GLenum cap) { setEnable(cap, false); }
+GLSHIM_EXPORT void glEnable(GLenum cap) {
+    GLSHIM_COMPILE(glEnable(cap));
+    setEnable(cap, true); }
+GLSHIM_EXPORT void glDisable(GLenum cap) {
+    GLSHIM_COMPILE(glDisable(cap));
+    setEnable(cap, false); }
 
 GLSHIM_EXPORT GLboolean glIsEnabled(GLenum cap) {
     Context* c = ctxOutsideBeginEnd();
@@ -99,6 +104,7 @@ GLSHIM_EXPORT GLboolean glIsEnabled(GLenum cap) {
 }
 
 GLSHIM_EXPORT void glFrontFace(GLenum mode) {
+    GLSHIM_COMPILE(glFrontFace(mode));
     Context* c = ctxOutsideBeginEnd();
     if (!c) return;
     if (mode != GL_CW && mode != GL_CCW) return c->setError(GL_INVALID_ENUM);

@@ -4,6 +4,7 @@
 #include <glm/glm.hpp>
 
 #include "api/common.hpp"
+#include "api/lists.hpp"
 
 namespace glshim::api {
 namespace {
@@ -31,6 +32,8 @@ int lightPnameSize(GLenum pname) {
 }
 
 bool isColorPname(GLenum pname) { return pname == GL_AMBIENT || pname == GL_DIFFUSE || pname == GL_SPECULAR; }
+
+int lightModelSize(GLenum pname) { return pname == GL_LIGHT_MODEL_AMBIENT ? 4 : 1; }
 
 // Validates light and pname; returns the light index or −1 after recording the error.
 int checkLight(Context* c, GLenum light, GLenum pname, bool scalar) {
@@ -177,14 +180,30 @@ void lightModel(GLenum pname, const void* params, bool scalar, bool isInt) {
 
 using namespace glshim::api;
 
-GLSHIM_EXPORT void glLightf(GLenum light, GLenum pname, GLfloat param) { lightv(light, pname, &param, true); }
-GLSHIM_EXPORT void glLighti(GLenum light, GLenum pname, GLint param) { lightiv(light, pname, &param, true); }
-GLSHIM_EXPORT void glLightfv(GLenum light, GLenum pname, const GLfloat* params) { lightv(light, pname, params, false); }
-GLSHIM_EXPORT void glLightiv(GLenum light, GLenum pname, const GLint* params) { lightiv(light, pname, params, false); }
+GLSHIM_EXPORT void glLightf(GLenum light, GLenum pname, GLfloat param) {
+    GLSHIM_COMPILE(glLightf(light, pname, param));
+    lightv(light, pname, &param, true); }
+GLSHIM_EXPORT void glLighti(GLenum light, GLenum pname, GLint param) {
+    GLSHIM_COMPILE(glLighti(light, pname, param));
+    lightiv(light, pname, &param, true); }
+GLSHIM_EXPORT void glLightfv(GLenum light, GLenum pname, const GLfloat* params) {
+    GLSHIM_COMPILE_V(GLfloat, 4, lightPnameSize(pname), params, glLightfv(light, pname, P_));
+    lightv(light, pname, params, false); }
+GLSHIM_EXPORT void glLightiv(GLenum light, GLenum pname, const GLint* params) {
+    GLSHIM_COMPILE_V(GLint, 4, lightPnameSize(pname), params, glLightiv(light, pname, P_));
+    lightiv(light, pname, params, false); }
 GLSHIM_EXPORT void glGetLightfv(GLenum light, GLenum pname, GLfloat* params) { getLight(light, pname, params); }
 GLSHIM_EXPORT void glGetLightiv(GLenum light, GLenum pname, GLint* params) { getLight(light, pname, params); }
 
-GLSHIM_EXPORT void glLightModelf(GLenum pname, GLfloat param) { lightModel(pname, &param, true, false); }
-GLSHIM_EXPORT void glLightModeli(GLenum pname, GLint param) { lightModel(pname, &param, true, true); }
-GLSHIM_EXPORT void glLightModelfv(GLenum pname, const GLfloat* params) { lightModel(pname, params, false, false); }
-GLSHIM_EXPORT void glLightModeliv(GLenum pname, const GLint* params) { lightModel(pname, params, false, true); }
+GLSHIM_EXPORT void glLightModelf(GLenum pname, GLfloat param) {
+    GLSHIM_COMPILE(glLightModelf(pname, param));
+    lightModel(pname, &param, true, false); }
+GLSHIM_EXPORT void glLightModeli(GLenum pname, GLint param) {
+    GLSHIM_COMPILE(glLightModeli(pname, param));
+    lightModel(pname, &param, true, true); }
+GLSHIM_EXPORT void glLightModelfv(GLenum pname, const GLfloat* params) {
+    GLSHIM_COMPILE_V(GLfloat, 4, lightModelSize(pname), params, glLightModelfv(pname, P_));
+    lightModel(pname, params, false, false); }
+GLSHIM_EXPORT void glLightModeliv(GLenum pname, const GLint* params) {
+    GLSHIM_COMPILE_V(GLint, 4, lightModelSize(pname), params, glLightModeliv(pname, P_));
+    lightModel(pname, params, false, true); }

@@ -2,6 +2,7 @@
 #include <type_traits>
 
 #include "api/common.hpp"
+#include "api/lists.hpp"
 
 namespace glshim::api {
 namespace {
@@ -49,6 +50,9 @@ unsigned pnameBits(GLenum pname) {
 
 void storeMaterial(Context* c, unsigned faces, GLenum pname, const float* p) {
     if (pname == GL_SHININESS && (p[0] < 0.0f || p[0] > 128.0f)) return c->setError(GL_INVALID_VALUE);
+    // NOTE: between Begin and End the change applies from the next vertex on: light the
+    // vertices specified so far with the old material first (never collapsed per batch).
+    if (c->insideBeginEnd) c->pipeline.flushLighting(*c);
     const state::ColorMaterialMasks cm = state::colorMaterialMasks(c->lighting);
     for (unsigned f = 0; f < 2; ++f) {
         if (!(faces & (1u << f))) continue;
@@ -121,14 +125,23 @@ void applyColorMaterial(Context& c) {
 
 using namespace glshim::api;
 
-GLSHIM_EXPORT void glMaterialf(GLenum face, GLenum pname, GLfloat param) { material(face, pname, &param, true); }
-GLSHIM_EXPORT void glMateriali(GLenum face, GLenum pname, GLint param) { material(face, pname, &param, true); }
-GLSHIM_EXPORT void glMaterialfv(GLenum face, GLenum pname, const GLfloat* params) { material(face, pname, params, false); }
-GLSHIM_EXPORT void glMaterialiv(GLenum face, GLenum pname, const GLint* params) { material(face, pname, params, false); }
+GLSHIM_EXPORT void glMaterialf(GLenum face, GLenum pname, GLfloat param) {
+    GLSHIM_COMPILE(glMaterialf(face, pname, param));
+    material(face, pname, &param, true); }
+GLSHIM_EXPORT void glMateriali(GLenum face, GLenum pname, GLint param) {
+    GLSHIM_COMPILE(glMateriali(face, pname, param));
+    material(face, pname, &param, true); }
+GLSHIM_EXPORT void glMaterialfv(GLenum face, GLenum pname, const GLfloat* params) {
+    GLSHIM_COMPILE_V(GLfloat, 4, materialPnameSize(pname), params, glMaterialfv(face, pname, P_));
+    material(face, pname, params, false); }
+GLSHIM_EXPORT void glMaterialiv(GLenum face, GLenum pname, const GLint* params) {
+    GLSHIM_COMPILE_V(GLint, 4, materialPnameSize(pname), params, glMaterialiv(face, pname, P_));
+    material(face, pname, params, false); }
 GLSHIM_EXPORT void glGetMaterialfv(GLenum face, GLenum pname, GLfloat* params) { getMaterial(face, pname, params); }
 GLSHIM_EXPORT void glGetMaterialiv(GLenum face, GLenum pname, GLint* params) { getMaterial(face, pname, params); }
 
 GLSHIM_EXPORT void glColorMaterial(GLenum face, GLenum mode) {
+    GLSHIM_COMPILE(glColorMaterial(face, mode));
     Context* c = ctxOutsideBeginEnd();
     if (!c) return;
     if (faceBits(face) == 0 || state::colorMaterialModeBits(mode) == 0) return c->setError(GL_INVALID_ENUM);
@@ -139,6 +152,7 @@ GLSHIM_EXPORT void glColorMaterial(GLenum face, GLenum mode) {
 }
 
 GLSHIM_EXPORT void glShadeModel(GLenum mode) {
+    GLSHIM_COMPILE(glShadeModel(mode));
     Context* c = ctxOutsideBeginEnd();
     if (!c) return;
     if (mode != GL_FLAT && mode != GL_SMOOTH) return c->setError(GL_INVALID_ENUM);

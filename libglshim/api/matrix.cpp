@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "api/common.hpp"
+#include "api/lists.hpp"
 
 namespace glshim::api {
 namespace {
@@ -97,37 +98,86 @@ void ortho(double l, double r, double b, double t, double n, double f) {
 using namespace glshim::api;
 
 GLSHIM_EXPORT void glMatrixMode(GLenum mode) {
+    GLSHIM_COMPILE(glMatrixMode(mode));
     Context* c = ctxOutsideBeginEnd();
     if (!c) return;
     if (mode != GL_MODELVIEW && mode != GL_PROJECTION && mode != GL_TEXTURE) return c->setError(GL_INVALID_ENUM);
     c->transform.matrixMode = mode;
 }
 
-GLSHIM_EXPORT void glLoadIdentity(void) { apply(dmat4(1.0), true); }
-GLSHIM_EXPORT void glLoadMatrixf(const GLfloat* m) { matrixv(m, true, false); }
-GLSHIM_EXPORT void glLoadMatrixd(const GLdouble* m) { matrixv(m, true, false); }
-GLSHIM_EXPORT void glMultMatrixf(const GLfloat* m) { matrixv(m, false, false); }
-GLSHIM_EXPORT void glMultMatrixd(const GLdouble* m) { matrixv(m, false, false); }
-GLSHIM_EXPORT void glLoadTransposeMatrixf(const GLfloat* m) { matrixv(m, true, true); }
-GLSHIM_EXPORT void glLoadTransposeMatrixd(const GLdouble* m) { matrixv(m, true, true); }
-GLSHIM_EXPORT void glMultTransposeMatrixf(const GLfloat* m) { matrixv(m, false, true); }
-GLSHIM_EXPORT void glMultTransposeMatrixd(const GLdouble* m) { matrixv(m, false, true); }
+GLSHIM_EXPORT void glLoadIdentity(void) {
+    GLSHIM_COMPILE(glLoadIdentity());
+    apply(dmat4(1.0), true);
+}
+GLSHIM_EXPORT void glLoadMatrixf(const GLfloat* m) {
+    GLSHIM_COMPILE_V(GLfloat, 16, 16, m, glLoadMatrixf(P_));
+    matrixv(m, true, false);
+}
+GLSHIM_EXPORT void glLoadMatrixd(const GLdouble* m) {
+    GLSHIM_COMPILE_V(GLdouble, 16, 16, m, glLoadMatrixd(P_));
+    matrixv(m, true, false);
+}
+GLSHIM_EXPORT void glMultMatrixf(const GLfloat* m) {
+    GLSHIM_COMPILE_V(GLfloat, 16, 16, m, glMultMatrixf(P_));
+    matrixv(m, false, false);
+}
+GLSHIM_EXPORT void glMultMatrixd(const GLdouble* m) {
+    GLSHIM_COMPILE_V(GLdouble, 16, 16, m, glMultMatrixd(P_));
+    matrixv(m, false, false);
+}
+GLSHIM_EXPORT void glLoadTransposeMatrixf(const GLfloat* m) {
+    GLSHIM_COMPILE_V(GLfloat, 16, 16, m, glLoadTransposeMatrixf(P_));
+    matrixv(m, true, true);
+}
+GLSHIM_EXPORT void glLoadTransposeMatrixd(const GLdouble* m) {
+    GLSHIM_COMPILE_V(GLdouble, 16, 16, m, glLoadTransposeMatrixd(P_));
+    matrixv(m, true, true);
+}
+GLSHIM_EXPORT void glMultTransposeMatrixf(const GLfloat* m) {
+    GLSHIM_COMPILE_V(GLfloat, 16, 16, m, glMultTransposeMatrixf(P_));
+    matrixv(m, false, true);
+}
+GLSHIM_EXPORT void glMultTransposeMatrixd(const GLdouble* m) {
+    GLSHIM_COMPILE_V(GLdouble, 16, 16, m, glMultTransposeMatrixd(P_));
+    matrixv(m, false, true);
+}
 
-GLSHIM_EXPORT void glTranslatef(GLfloat x, GLfloat y, GLfloat z) { apply(translation(x, y, z), false); }
-GLSHIM_EXPORT void glTranslated(GLdouble x, GLdouble y, GLdouble z) { apply(translation(x, y, z), false); }
-GLSHIM_EXPORT void glScalef(GLfloat x, GLfloat y, GLfloat z) { apply(scaling(x, y, z), false); }
-GLSHIM_EXPORT void glScaled(GLdouble x, GLdouble y, GLdouble z) { apply(scaling(x, y, z), false); }
-GLSHIM_EXPORT void glRotatef(GLfloat a, GLfloat x, GLfloat y, GLfloat z) { apply(rotation(a, x, y, z), false); }
-GLSHIM_EXPORT void glRotated(GLdouble a, GLdouble x, GLdouble y, GLdouble z) { apply(rotation(a, x, y, z), false); }
+GLSHIM_EXPORT void glTranslatef(GLfloat x, GLfloat y, GLfloat z) {
+    GLSHIM_COMPILE(glTranslatef(x, y, z));
+    apply(translation(x, y, z), false);
+}
+GLSHIM_EXPORT void glTranslated(GLdouble x, GLdouble y, GLdouble z) {
+    GLSHIM_COMPILE(glTranslated(x, y, z));
+    apply(translation(x, y, z), false);
+}
+GLSHIM_EXPORT void glScalef(GLfloat x, GLfloat y, GLfloat z) {
+    GLSHIM_COMPILE(glScalef(x, y, z));
+    apply(scaling(x, y, z), false);
+}
+GLSHIM_EXPORT void glScaled(GLdouble x, GLdouble y, GLdouble z) {
+    GLSHIM_COMPILE(glScaled(x, y, z));
+    apply(scaling(x, y, z), false);
+}
+GLSHIM_EXPORT void glRotatef(GLfloat a, GLfloat x, GLfloat y, GLfloat z) {
+    GLSHIM_COMPILE(glRotatef(a, x, y, z));
+    apply(rotation(a, x, y, z), false);
+}
+GLSHIM_EXPORT void glRotated(GLdouble a, GLdouble x, GLdouble y, GLdouble z) {
+    GLSHIM_COMPILE(glRotated(a, x, y, z));
+    apply(rotation(a, x, y, z), false);
+}
 
 GLSHIM_EXPORT void glFrustum(GLdouble l, GLdouble r, GLdouble b, GLdouble t, GLdouble n, GLdouble f) {
+    GLSHIM_COMPILE(glFrustum(l, r, b, t, n, f));
     frustum(l, r, b, t, n, f);
 }
 GLSHIM_EXPORT void glOrtho(GLdouble l, GLdouble r, GLdouble b, GLdouble t, GLdouble n, GLdouble f) {
+    GLSHIM_COMPILE(glOrtho(l, r, b, t, n, f));
     ortho(l, r, b, t, n, f);
 }
 
 GLSHIM_EXPORT void glPushMatrix(void) {
+    GLSHIM_COMPILE(glPushMatrix());
     Context* c = ctxOutsideBeginEnd();
     if (!c) return;
     state::MatrixStack& s = c->currentStack();
@@ -136,6 +186,7 @@ GLSHIM_EXPORT void glPushMatrix(void) {
 }
 
 GLSHIM_EXPORT void glPopMatrix(void) {
+    GLSHIM_COMPILE(glPopMatrix());
     Context* c = ctxOutsideBeginEnd();
     if (!c) return;
     state::MatrixStack& s = c->currentStack();
@@ -144,6 +195,7 @@ GLSHIM_EXPORT void glPopMatrix(void) {
 }
 
 GLSHIM_EXPORT void glViewport(GLint x, GLint y, GLsizei w, GLsizei h) {
+    GLSHIM_COMPILE(glViewport(x, y, w, h));
     Context* c = ctxOutsideBeginEnd();
     if (!c) return;
     if (w < 0 || h < 0) return c->setError(GL_INVALID_VALUE);
@@ -151,6 +203,7 @@ GLSHIM_EXPORT void glViewport(GLint x, GLint y, GLsizei w, GLsizei h) {
 }
 
 GLSHIM_EXPORT void glDepthRange(GLclampd n, GLclampd f) {
+    GLSHIM_COMPILE(glDepthRange(n, f));
     Context* c = ctxOutsideBeginEnd();
     if (!c) return;
     auto clamp01 = [](double v) { return static_cast<float>(v > 0.0 ? (v < 1.0 ? v : 1.0) : 0.0); };

@@ -49,12 +49,11 @@ float clamp01(double v) {
 
 dvec3 rgb(const glm::vec4& c) { return {c.r, c.g, c.b}; }
 
-void store(float* out, std::size_t i, const dvec3& c, double alpha) {
-    if (!out) return;
-    out[4 * i + 0] = clamp01(c.x);
-    out[4 * i + 1] = clamp01(c.y);
-    out[4 * i + 2] = clamp01(c.z);
-    out[4 * i + 3] = clamp01(alpha);
+void store(const OutStream* out, std::size_t i, const dvec3& c, double alpha) {
+    out[0].set(i, clamp01(c.x));
+    out[1].set(i, clamp01(c.y));
+    out[2].set(i, clamp01(c.z));
+    out[3].set(i, clamp01(alpha));
 }
 
 // cos(cutoff) in double, exact at 90 and 0 (§10).
@@ -142,6 +141,28 @@ Side lightSide(const state::LightingGroup& g, const state::Material& m, const dv
 
 }  // namespace
 
+VertexBatch VertexBatch::packed(std::size_t n, const float* pos4, const float* nrm3, const float* col4) {
+    VertexBatch b;
+    b.count = n;
+    for (std::size_t k = 0; k < 4; ++k) b.position[k] = {pos4 + k, 4};
+    for (std::size_t k = 0; k < 3; ++k) b.normal[k] = {nrm3 + k, 3};
+    b.hasColor = col4 != nullptr;
+    if (col4)
+        for (std::size_t k = 0; k < 4; ++k) b.color[k] = {col4 + k, 4};
+    return b;
+}
+
+LitColors LitColors::packed(float* fp, float* fs, float* bp, float* bs) {
+    LitColors c;
+    for (std::size_t k = 0; k < 4; ++k) {
+        c.frontPrimary[k] = {fp ? fp + k : nullptr, 4};
+        c.frontSecondary[k] = {fs ? fs + k : nullptr, 4};
+        c.backPrimary[k] = {bp ? bp + k : nullptr, 4};
+        c.backSecondary[k] = {bs ? bs + k : nullptr, 4};
+    }
+    return c;
+}
+
 void lightReference(const ReferenceInputs& in, const VertexBatch& batch, const LitColors& out) {
     const state::LightingGroup& g = *in.lighting;
     const dmat4 M(in.modelview);
@@ -166,8 +187,9 @@ void lightReference(const ReferenceInputs& in, const VertexBatch& batch, const L
     const state::ColorMaterialMasks cm = state::colorMaterialMasks(g);
 
     for (std::size_t i = 0; i < batch.count; ++i) {
-        const float* c = batch.color ? batch.color + 4 * i : nullptr;
-        const glm::vec4 color = c ? glm::vec4(c[0], c[1], c[2], c[3]) : in.currentColor;
+        const glm::vec4 color = batch.hasColor ? glm::vec4(batch.color[0][i], batch.color[1][i], batch.color[2][i],
+                                                           batch.color[3][i])
+                                               : in.currentColor;
 
         if (!g.lightingEnabled) {
             // Lighting off: the current colors, clamped (§2.14.6).
@@ -183,11 +205,8 @@ void lightReference(const ReferenceInputs& in, const VertexBatch& batch, const L
         state::applyMaterialColor(mat[0], cm.face[0], color);
         state::applyMaterialColor(mat[1], cm.face[1], color);
 
-        const float* p = batch.position + 4 * i;
-        const dvec4 Ve = M * dvec4(p[0], p[1], p[2], p[3]);
-
-        const float* nn = batch.normal + 3 * i;
-        const dvec3 nObj(nn[0], nn[1], nn[2]);
+        const dvec4 Ve = M * dvec4(batch.position[0][i], batch.position[1][i], batch.position[2][i], batch.position[3][i]);
+        const dvec3 nObj(batch.normal[0][i], batch.normal[1][i], batch.normal[2][i]);
         // n' = n · M_u⁻¹ (row vector), i.e. the transpose of the inverse times n.
         dvec3 n(glm::dot(nObj, dvec3(inv[0])), glm::dot(nObj, dvec3(inv[1])), glm::dot(nObj, dvec3(inv[2])));
         n *= rescale;

@@ -6,10 +6,15 @@
 #include <array>
 #include <cstdint>
 #include <map>
+#include <memory>
 #include <vector>
 
 #include <glm/glm.hpp>
 
+#include "backends/backend.hpp"
+#include "geometry/pipeline.hpp"
+#include "state/client_arrays.hpp"
+#include "state/display_lists.hpp"
 #include "glshim/glshim.h"
 #include "state/lighting_state.hpp"
 
@@ -84,6 +89,7 @@ struct AttribEntry {
     CurrentGroup current;      // GL_CURRENT_BIT
     ViewportGroup viewport;    // GL_VIEWPORT_BIT
     PolygonGroup polygon;      // GL_POLYGON_BIT
+    GLuint listBase = 0;       // GL_LIST_BIT
 };
 
 struct Context {
@@ -98,6 +104,11 @@ struct Context {
     OtherEnables other;
     MatrixStack modelview, projection, texture;
     std::vector<AttribEntry> attribStack;
+
+    DisplayLists lists;
+    ClientArrays client;  // client arrays, buffer objects, client attrib stack
+    std::unique_ptr<backends::Backend> backendImpl;  // where lit primitives go (nullptr: nowhere)
+    geometry::Pipeline pipeline;
 
     GLenum error = GL_NO_ERROR;
     bool insideBeginEnd = false;

@@ -1,0 +1,78 @@
+// Immediate mode: glBegin / glEnd and glVertex*, GL 2.1 §2.6 (Begin/End), §2.7 (vertex specification).
+#include "api/common.hpp"
+#include "api/lists.hpp"
+
+namespace glshim::api {
+
+// The vertex that a glVertex call specifies now: current values sampled (§2.7).
+void submitVertex(Context& c, const glm::vec4& position) {
+    geometry::VertexIn v;
+    v.position = position;
+    v.normal = c.current.normal;
+    v.color = c.current.color;
+    v.secondaryColor = c.current.secondaryColor;
+    v.texCoord = c.current.texCoord;
+    v.edgeFlag = c.current.edgeFlag;
+    c.pipeline.vertex(c, v);
+}
+
+namespace {
+
+template <int N, typename T>
+void vertexv(const T* v) {
+    Context* c = ctx();
+    if (!c) return;
+    if (!v) return nullArgument(*c);
+    glm::vec4 p(0.0f, 0.0f, 0.0f, 1.0f);
+    for (int k = 0; k < N; ++k) p[k] = static_cast<float>(v[k]);  // positions convert directly
+    if (recordVertex(*c, p, [p](Context&) { glVertex4fv(&p[0]); })) return;
+    // NOTE: outside Begin/End a vertex has no effect on GL state (§2.6.3 leaves it undefined).
+    if (!c->insideBeginEnd) return;
+    submitVertex(*c, p);
+}
+
+}  // namespace
+}  // namespace glshim::api
+
+using namespace glshim::api;
+
+GLSHIM_EXPORT void glBegin(GLenum mode) {
+    if (Context* rc = ctx(); rc && recordBegin(*rc, mode)) return;
+    Context* c = ctxOutsideBeginEnd();
+    if (!c) return;
+    if (mode > GL_POLYGON) return c->setError(GL_INVALID_ENUM);
+    c->insideBeginEnd = true;
+    c->beginMode = mode;
+    c->pipeline.begin(*c, mode);
+}
+
+GLSHIM_EXPORT void glEnd(void) {
+    Context* c = ctx();
+    if (!c) return;
+    if (recordEnd(*c)) return;
+    if (!c->insideBeginEnd) return c->setError(GL_INVALID_OPERATION);
+    c->pipeline.end(*c);
+    c->insideBeginEnd = false;
+}
+
+#define GLSHIM_VERTEX_ENTRY_POINTS(suffix, T)                                                       \
+    GLSHIM_EXPORT void glVertex2##suffix(T x, T y) {                                                \
+        const T v[2] = {x, y};                                                                      \
+        vertexv<2>(v);                                                                              \
+    }                                                                                               \
+    GLSHIM_EXPORT void glVertex3##suffix(T x, T y, T z) {                                           \
+        const T v[3] = {x, y, z};                                                                   \
+        vertexv<3>(v);                                                                              \
+    }                                                                                               \
+    GLSHIM_EXPORT void glVertex4##suffix(T x, T y, T z, T w) {                                      \
+        const T v[4] = {x, y, z, w};                                                                \
+        vertexv<4>(v);                                                                              \
+    }                                                                                               \
+    GLSHIM_EXPORT void glVertex2##suffix##v(const T* v) { vertexv<2>(v); }                          \
+    GLSHIM_EXPORT void glVertex3##suffix##v(const T* v) { vertexv<3>(v); }                          \
+    GLSHIM_EXPORT void glVertex4##suffix##v(const T* v) { vertexv<4>(v); }
+
+GLSHIM_VERTEX_ENTRY_POINTS(s, GLshort)
+GLSHIM_VERTEX_ENTRY_POINTS(i, GLint)
+GLSHIM_VERTEX_ENTRY_POINTS(f, GLfloat)
+GLSHIM_VERTEX_ENTRY_POINTS(d, GLdouble)

@@ -1,0 +1,310 @@
+// Display lists: glGenLists … glCallLists and the recording hooks, GL 2.1 §5.4 (commands compiled
+// in order, errors raised at execution, geometry kept in batch form).
+#include "api/lists.hpp"
+
+#include <cstring>
+
+#include "state/display_lists.hpp"
+
+namespace glshim::api {
+namespace {
+
+using state::DisplayList;
+using state::GeometryBlock;
+
+state::DisplayLists& L(Context& c) { return c.lists; }
+
+// Applies the attributes in `mask` of v to the current values, as the glNormal/glColor/… calls
+// the list recorded would.
+void applyAttribs(Context& c, const geometry::VertexIn& v, unsigned mask) {
+    if (mask & kAttrNormal) c.current.normal = v.normal;
+    if (mask & kAttrColor) setCurrentColor(c, v.color);
+    if (mask & kAttrSecondaryColor) c.current.secondaryColor = v.secondaryColor;
+    if (mask & kAttrTexCoord) c.current.texCoord = v.texCoord;
+    if (mask & kAttrEdgeFlag) c.current.edgeFlag = v.edgeFlag;
+}
+
+// Executes a recorded Begin … End: vertices go to the pipeline in bulk, attributes the list set
+// take effect vertex by vertex, the rest are the current values now.
+void replayBlock(Context& c, const GeometryBlock& b) {
+    if (c.insideBeginEnd) {
+        c.setError(GL_INVALID_OPERATION);  // the recorded glBegin fails; its vertices join the open one
+    } else {
+        c.insideBeginEnd = true;
+        c.beginMode = b.mode;
+        c.pipeline.begin(c, b.mode);
+    }
+    std::size_t m = 0;
+    const std::size_t n = b.vertices.size();
+    for (std::size_t i = 0; i < n; ++i) {
+        for (; m < b.markers.size() && b.markers[m].first == i; ++m) b.markers[m].second(c);
+        const geometry::VertexIn v = b.vertices.at(i);
+        applyAttribs(c, v, b.explicitAttribs[i]);
+        if (c.insideBeginEnd) submitVertex(c, v.position);
+    }
+    for (; m < b.markers.size(); ++m) b.markers[m].second(c);
+    applyAttribs(c, b.tail, b.tailAttribs);
+    if (c.insideBeginEnd) {
+        c.pipeline.end(c);
+        c.insideBeginEnd = false;
+    } else {
+        c.setError(GL_INVALID_OPERATION);  // a marker ended it: the recorded glEnd fails
+    }
+}
+
+void callList(Context& c, GLuint name) {
+    auto& lists = L(c);
+    if (lists.callDepth >= state::kMaxListNesting) return;  // deeper calls are ignored (§5.4)
+    const auto it = lists.lists.find(name);
+    if (it == lists.lists.end()) return;
+    const std::shared_ptr<const DisplayList> keep = it->second;  // survives glDeleteLists in itself
+    // NOTE: commands replayed here are not recorded again (glCallList under
+    // GL_COMPILE_AND_EXECUTE records only the call).
+    ++lists.callDepth;
+    for (const auto& cmd : keep->commands) cmd(c);
+    --lists.callDepth;
+}
+
+// Offset of list i of a glCallLists array of `type`, or false for an invalid type.
+bool listOffset(GLenum type, const void* data, GLsizei i, GLuint* out) {
+    const auto* b = static_cast<const GLubyte*>(data);
+    switch (type) {
+        case GL_BYTE: *out = static_cast<GLuint>(static_cast<const GLbyte*>(data)[i]); return true;
+        case GL_UNSIGNED_BYTE: *out = b[i]; return true;
+        case GL_SHORT: *out = static_cast<GLuint>(static_cast<const GLshort*>(data)[i]); return true;
+        case GL_UNSIGNED_SHORT: *out = static_cast<const GLushort*>(data)[i]; return true;
+        case GL_INT: *out = static_cast<GLuint>(static_cast<const GLint*>(data)[i]); return true;
+        case GL_UNSIGNED_INT: *out = static_cast<const GLuint*>(data)[i]; return true;
+        case GL_FLOAT: *out = static_cast<GLuint>(static_cast<GLint>(static_cast<const GLfloat*>(data)[i])); return true;
+        case GL_2_BYTES: *out = static_cast<GLuint>(b[2 * i] << 8 | b[2 * i + 1]); return true;
+        case GL_3_BYTES: *out = static_cast<GLuint>(b[3 * i] << 16 | b[3 * i + 1] << 8 | b[3 * i + 2]); return true;
+        case GL_4_BYTES:
+            *out = static_cast<GLuint>(b[4 * i]) << 24 | static_cast<GLuint>(b[4 * i + 1]) << 16 |
+                   static_cast<GLuint>(b[4 * i + 2]) << 8 | b[4 * i + 3];
+            return true;
+        default: return false;
+    }
+}
+
+bool validCallListsType(GLenum type) {
+    GLuint dummy = 0;
+    const GLubyte zeros[4] = {0, 0, 0, 0};
+    return listOffset(type, zeros, 0, &dummy);
+}
+
+std::size_t callListsElementSize(GLenum type) {
+    switch (type) {
+        case GL_BYTE:
+        case GL_UNSIGNED_BYTE: return 1;
+        case GL_SHORT:
+        case GL_UNSIGNED_SHORT:
+        case GL_2_BYTES: return 2;
+        case GL_3_BYTES: return 3;
+        default: return 4;
+    }
+}
+
+void callLists(Context& c, GLsizei n, GLenum type, const void* data) {
+    for (GLsizei i = 0; i < n; ++i) {
+        GLuint offset = 0;
+        listOffset(type, data, i, &offset);
+        callList(c, L(c).listBase + offset);
+    }
+}
+
+}  // namespace
+
+bool compiling(const Context& c) { return c.lists.compiling != nullptr && c.lists.callDepth == 0; }
+
+bool recordCommand(Context& c, std::function<void(Context&)> replay) {
+    auto& lists = L(c);
+    if (!compiling(c)) return false;
+    if (lists.block)
+        lists.block->markers.emplace_back(lists.block->vertices.size(), std::move(replay));
+    else
+        lists.compiling->commands.push_back(std::move(replay));
+    return lists.compilingMode == GL_COMPILE;
+}
+
+bool recordGeometry(Context& c, GLenum mode, const geometry::SoaBatch& vertices, unsigned explicitAttribs) {
+    auto& lists = L(c);
+    if (!compiling(c)) return false;
+    if (lists.block) {
+        // A draw call between Begin and End fails when the list runs.
+        return recordCommand(c, [](Context& cc) { cc.setError(GL_INVALID_OPERATION); });
+    }
+    auto block = std::make_shared<GeometryBlock>();
+    block->mode = mode;
+    block->vertices = vertices;
+    block->explicitAttribs.assign(vertices.size(), static_cast<std::uint8_t>(explicitAttribs));
+    lists.compiling->commands.push_back([block](Context& cc) {
+        // A draw call fails between Begin and End (§2.6.3) and draws nothing.
+        if (cc.insideBeginEnd) return cc.setError(GL_INVALID_OPERATION);
+        replayBlock(cc, *block);
+    });
+    return lists.compilingMode == GL_COMPILE;
+}
+
+bool recordBegin(Context& c, GLenum mode) {
+    auto& lists = L(c);
+    if (!compiling(c)) return false;
+    if (lists.block || mode > GL_POLYGON) {
+        // Fails at execution (nested Begin, bad mode): keep it as a plain command.
+        return recordCommand(c, [mode](Context&) { glBegin(mode); });
+    }
+    lists.block = std::make_unique<GeometryBlock>();
+    lists.block->mode = mode;
+    lists.blockAttribs = 0;
+    return lists.compilingMode == GL_COMPILE;
+}
+
+bool recordEnd(Context& c) {
+    auto& lists = L(c);
+    if (!compiling(c)) return false;
+    if (!lists.block) return recordCommand(c, [](Context&) { glEnd(); });
+    std::shared_ptr<const GeometryBlock> block(lists.block.release());
+    lists.compiling->commands.push_back([block](Context& cc) { replayBlock(cc, *block); });
+    return lists.compilingMode == GL_COMPILE;
+}
+
+bool recordAttrib(Context& c, unsigned bit, const geometry::VertexIn& value, std::function<void(Context&)> replay) {
+    auto& lists = L(c);
+    if (!compiling(c)) return false;
+    if (!lists.block) return recordCommand(c, std::move(replay));
+    geometry::VertexIn& cur = lists.blockCurrent;
+    if (bit & kAttrNormal) cur.normal = value.normal;
+    if (bit & kAttrColor) cur.color = value.color;
+    if (bit & kAttrSecondaryColor) cur.secondaryColor = value.secondaryColor;
+    if (bit & kAttrTexCoord) cur.texCoord = value.texCoord;
+    if (bit & kAttrEdgeFlag) cur.edgeFlag = value.edgeFlag;
+    lists.blockAttribs = static_cast<std::uint8_t>(lists.blockAttribs | bit);
+    lists.block->tail = cur;
+    lists.block->tailAttribs = lists.blockAttribs;
+    return lists.compilingMode == GL_COMPILE;
+}
+
+bool recordVertex(Context& c, const glm::vec4& position, std::function<void(Context&)> replay) {
+    auto& lists = L(c);
+    if (!compiling(c)) return false;
+    if (!lists.block) return recordCommand(c, std::move(replay));  // a vertex outside Begin in this list
+    geometry::VertexIn v = lists.blockCurrent;
+    v.position = position;
+    lists.block->vertices.push(v);
+    lists.block->explicitAttribs.push_back(lists.blockAttribs);
+    lists.block->tailAttribs = 0;  // attributes after this vertex start afresh
+    return lists.compilingMode == GL_COMPILE;
+}
+
+}  // namespace glshim::api
+
+using namespace glshim::api;
+
+GLSHIM_EXPORT GLuint glGenLists(GLsizei range) {
+    Context* c = ctxOutsideBeginEnd();
+    if (!c) return 0;
+    if (range < 0) {
+        c->setError(GL_INVALID_VALUE);
+        return 0;
+    }
+    if (range == 0) return 0;
+    auto& lists = c->lists.lists;
+    // The first run of `range` unused names, scanning the gaps between used ones.
+    GLuint candidate = 1;
+    for (const auto& [name, list] : lists) {
+        if (name >= candidate && name - candidate >= static_cast<GLuint>(range)) break;
+        if (name >= candidate) candidate = name + 1;
+    }
+    if (candidate == 0 || 0xFFFFFFFFu - candidate < static_cast<GLuint>(range - 1)) {
+        c->setError(GL_OUT_OF_MEMORY);
+        return 0;
+    }
+    for (GLuint k = 0; k < static_cast<GLuint>(range); ++k) lists[candidate + k] = std::make_shared<DisplayList>();
+    return candidate;
+}
+
+GLSHIM_EXPORT void glNewList(GLuint list, GLenum mode) {
+    Context* c = ctxOutsideBeginEnd();
+    if (!c) return;
+    if (mode != GL_COMPILE && mode != GL_COMPILE_AND_EXECUTE) return c->setError(GL_INVALID_ENUM);
+    if (list == 0) return c->setError(GL_INVALID_VALUE);
+    if (c->lists.compiling) return c->setError(GL_INVALID_OPERATION);
+    c->lists.compiling = std::make_shared<DisplayList>();
+    c->lists.compilingName = list;
+    c->lists.compilingMode = mode;
+    c->lists.block.reset();
+}
+
+GLSHIM_EXPORT void glEndList(void) {
+    Context* c = ctx();
+    if (!c) return;
+    if (c->insideBeginEnd || !c->lists.compiling) return c->setError(GL_INVALID_OPERATION);
+    auto& lists = c->lists;
+    if (lists.block) {
+        // An unterminated glBegin: keep what was recorded, as a block missing its glEnd.
+        std::shared_ptr<const glshim::state::GeometryBlock> block(lists.block.release());
+        lists.compiling->commands.push_back([block](Context& cc) { replayBlock(cc, *block); });
+    }
+    // NOTE: the list is replaced only now, so a list can call its old definition while compiling.
+    lists.lists[lists.compilingName] = std::move(lists.compiling);
+    lists.compiling.reset();
+    lists.compilingName = 0;
+    lists.compilingMode = 0;
+}
+
+GLSHIM_EXPORT void glCallList(GLuint list) {
+    Context* c = ctx();  // legal between Begin and End
+    if (!c) return;
+    if (recordCommand(*c, [list](Context& cc) { callList(cc, list); })) return;
+    callList(*c, list);
+}
+
+GLSHIM_EXPORT void glCallLists(GLsizei n, GLenum type, const GLvoid* lists) {
+    Context* c = ctx();
+    if (!c) return;
+    if (compiling(*c)) {
+        // Compiled with the names dereferenced now; errors surface when the list runs.
+        std::vector<GLubyte> copy;
+        const bool ok = n >= 0 && validCallListsType(type) && lists;
+        if (ok) {
+            const auto* bytes = static_cast<const GLubyte*>(lists);
+            copy.assign(bytes, bytes + static_cast<std::size_t>(n) * callListsElementSize(type));
+        }
+        const bool skip = recordCommand(*c, [n, type, ok, copy = std::move(copy)](Context& cc) {
+            if (n < 0) return cc.setError(GL_INVALID_VALUE);
+            if (!validCallListsType(type)) return cc.setError(GL_INVALID_ENUM);
+            if (!ok) return cc.setError(GL_INVALID_VALUE);
+            callLists(cc, n, type, copy.data());
+        });
+        if (skip) return;
+    }
+    if (n < 0) return c->setError(GL_INVALID_VALUE);
+    if (!validCallListsType(type)) return c->setError(GL_INVALID_ENUM);
+    if (n == 0) return;
+    if (!lists) return c->setError(GL_INVALID_VALUE);
+    callLists(*c, n, type, lists);
+}
+
+GLSHIM_EXPORT void glListBase(GLuint base) {
+    Context* c = ctxOutsideBeginEnd();
+    if (!c) return;
+    if (recordCommand(*c, [base](Context&) { glListBase(base); })) return;
+    c->lists.listBase = base;
+}
+
+GLSHIM_EXPORT void glDeleteLists(GLuint list, GLsizei range) {
+    Context* c = ctxOutsideBeginEnd();
+    if (!c) return;
+    if (range < 0) return c->setError(GL_INVALID_VALUE);
+    auto& lists = c->lists.lists;
+    for (GLsizei k = 0; k < range; ++k) {
+        const GLuint name = list + static_cast<GLuint>(k);
+        if (name < list) break;  // wrapped
+        lists.erase(name);
+    }
+}
+
+GLSHIM_EXPORT GLboolean glIsList(GLuint list) {
+    Context* c = ctxOutsideBeginEnd();
+    if (!c) return GL_FALSE;
+    return c->lists.lists.count(list) ? GL_TRUE : GL_FALSE;
+}

@@ -1,0 +1,79 @@
+// Display-list recording hooks the entry points call (GL 2.1 §5.4).
+#pragma once
+
+#include <array>
+#include <functional>
+
+#include "api/common.hpp"
+#include "geometry/vertex.hpp"
+
+namespace glshim::api {
+
+// Per-vertex attributes a recorded geometry block specifies itself; the others are taken from the
+// current values when the list is executed (as glArrayElement / glBegin…glEnd in a list do).
+enum VertexAttribBits : unsigned {
+    kAttrNormal = 1u << 0,
+    kAttrColor = 1u << 1,
+    kAttrSecondaryColor = 1u << 2,
+    kAttrTexCoord = 1u << 3,
+    kAttrEdgeFlag = 1u << 4,
+};
+
+// While a list is being compiled, appends `replay` to it. Returns true when the command must
+// not also execute now (GL_COMPILE); false when it executes too (GL_COMPILE_AND_EXECUTE) or
+// when no list is being compiled.
+bool recordCommand(Context& c, std::function<void(Context&)> replay);
+
+// While a list is being compiled, records a whole primitive sequence in batch form (a draw call
+// with its arrays dereferenced now). `explicitAttribs` says which attributes come from the
+// vertices; the rest are the current values at execution. Returns as recordCommand does.
+bool recordGeometry(Context& c, GLenum mode, const geometry::SoaBatch& vertices, unsigned explicitAttribs);
+
+// True while compiling (glNewList … glEndList), except while a called list executes.
+bool compiling(const Context& c);
+
+// Immediate-mode recording: glBegin/glEnd open and close a geometry block; attributes and
+// vertices inside it are stored in batch form. Outside a block they record `replay`.
+bool recordBegin(Context& c, GLenum mode);
+bool recordEnd(Context& c);
+bool recordAttrib(Context& c, unsigned bit, const geometry::VertexIn& value, std::function<void(Context&)> replay);
+bool recordVertex(Context& c, const glm::vec4& position, std::function<void(Context&)> replay);
+
+}  // namespace glshim::api
+
+// Records `call` (an expression re-issuing this entry point with by-value arguments) into the list
+// being compiled, and returns from the entry point under GL_COMPILE.
+#define GLSHIM_COMPILE(call)                                                                        \
+    do {                                                                                            \
+        if (::glshim::state::Context* rc_ = ::glshim::state::current();                             \
+            rc_ && ::glshim::api::compiling(*rc_)) {                                                \
+            if (::glshim::api::recordCommand(*rc_, [=](::glshim::state::Context&) { call; })) return; \
+        }                                                                                           \
+    } while (0)
+
+// As GLSHIM_COMPILE for a v-form: copies `count` (≤ N) elements of `ptr` now; `call` uses P_.
+#define GLSHIM_COMPILE_V(T, N, count, ptr, call)                                                    \
+    do {                                                                                            \
+        if (::glshim::state::Context* rc_ = ::glshim::state::current();                             \
+            rc_ && ::glshim::api::compiling(*rc_)) {                                                \
+            std::array<T, N> a_{};                                                                  \
+            const bool has_ = (ptr) != nullptr;                                                     \
+            const int n_ = (count);                                                                 \
+            for (int k_ = 0; has_ && k_ < n_ && k_ < (N); ++k_) a_[static_cast<std::size_t>(k_)] = (ptr)[k_]; \
+            if (::glshim::api::recordCommand(*rc_, [=](::glshim::state::Context&) {                 \
+                    const T* P_ = has_ ? a_.data() : nullptr;                                       \
+                    call;                                                                           \
+                }))                                                                                 \
+                return;                                                                             \
+        }                                                                                           \
+    } while (0)
+
+namespace glshim::api {
+
+// A NULL pointer to a v-form: GL_INVALID_VALUE, when the command executes (spec notes §10).
+inline void nullArgument(Context& c) {
+    if (recordCommand(c, [](Context& cc) { cc.setError(GL_INVALID_VALUE); })) return;
+    c.setError(GL_INVALID_VALUE);
+}
+
+}  // namespace glshim::api

@@ -1,0 +1,226 @@
+// Primitive assembly: GL 2.1 §2.6.1 decompositions, §2.14.1 face choice by window-space area
+// (§3.5.1 rule, zero area is back-facing), §2.14.7 Table 2.12 provoking vertices.
+#include "geometry/assembler.hpp"
+
+#include <array>
+
+namespace glshim::geometry {
+
+namespace {
+
+// Clips a clip-space polygon to the near and far planes (together they imply w ≥ 0).
+std::vector<glm::dvec4> clipNearFar(std::vector<glm::dvec4> poly) {
+    for (int plane = 0; plane < 2; ++plane) {
+        const double sign = plane == 0 ? 1.0 : -1.0;  // z + w ≥ 0, then w − z ≥ 0
+        std::vector<glm::dvec4> out;
+        const std::size_t n = poly.size();
+        for (std::size_t i = 0; i < n; ++i) {
+            const glm::dvec4& a = poly[i];
+            const glm::dvec4& b = poly[(i + 1) % n];
+            const double da = sign * a.z + a.w, db = sign * b.z + b.w;
+            if (da >= 0.0) out.push_back(a);
+            if ((da >= 0.0) != (db >= 0.0)) out.push_back(a + (b - a) * (da / (da - db)));
+        }
+        poly = std::move(out);
+        if (poly.size() < 3) break;
+    }
+    return poly;
+}
+
+}  // namespace
+
+void Assembler::begin(const AssemblyState& s, backends::Backend* backend) {
+    s_ = s;
+    backend_ = backend;
+    mvp_ = glm::dmat4(s.projection) * glm::dmat4(s.modelview);
+    out_ = {};
+    out_.sourceMode = s.mode;
+    out_.flat = s.flat;
+    out_.separateSpecular = s.separateSpecular;
+    out_.modelview = s.modelview;
+    out_.projection = s.projection;
+    switch (s.mode) {
+        case GL_POINTS: out_.primitive = GL_POINTS; break;
+        case GL_LINES:
+        case GL_LINE_STRIP:
+        case GL_LINE_LOOP: out_.primitive = GL_LINES; break;
+        default: out_.primitive = GL_TRIANGLES; break;
+    }
+    pend_.clear();
+    count_ = 0;
+    triangles_ = 0;
+}
+
+// Window-space signed area of the polygon (§2.14.1 / §3.5.1), after clipping if it reaches
+// behind the eye; front iff a > 0 under CCW (a < 0 under CW).
+bool Assembler::isFront(const LitVertex* const* vs, std::size_t n) const {
+    if (!s_.twoSided) return true;
+    std::vector<glm::dvec4> clip(n);
+    bool allPositive = true;
+    for (std::size_t i = 0; i < n; ++i) {
+        clip[i] = mvp_ * glm::dvec4(vs[i]->position);
+        allPositive = allPositive && clip[i].w > 0.0;
+    }
+    if (!allPositive) clip = clipNearFar(std::move(clip));
+    const std::size_t m = clip.size();
+    if (m < 3) return true;  // nothing of it is visible; the choice cannot be seen
+    const double vx = s_.viewport[0], vy = s_.viewport[1], vw = s_.viewport[2], vh = s_.viewport[3];
+    std::vector<glm::dvec2> win(m);
+    for (std::size_t i = 0; i < m; ++i) {
+        const double w = clip[i].w;
+        if (!(w > 0.0)) return true;
+        win[i] = {(clip[i].x / w + 1.0) * 0.5 * vw + vx, (clip[i].y / w + 1.0) * 0.5 * vh + vy};
+    }
+    double a = 0.0;
+    for (std::size_t i = 0; i < m; ++i) {
+        const glm::dvec2& p = win[i];
+        const glm::dvec2& q = win[(i + 1) % m];
+        a += p.x * q.y - q.x * p.y;
+    }
+    if (s_.frontFace == GL_CW) a = -a;
+    return a > 0.0;  // NOTE: zero-area polygons are back-facing in both modes
+}
+
+void Assembler::emitVertex(const LitVertex& v, const LitVertex& provoking, bool front, bool edge) {
+    const LitVertex& src = s_.flat ? provoking : v;
+    backends::OutVertex o;
+    o.position = v.position;
+    o.color = front ? src.frontPrimary : src.backPrimary;
+    o.secondaryColor = front ? src.frontSecondary : src.backSecondary;
+    o.texCoord = v.texCoord;
+    o.edgeFlag = edge;
+    out_.vertices.push_back(o);
+}
+
+void Assembler::emitPoint(const LitVertex& v) {
+    emitVertex(v, v, true, v.edgeFlag);
+    ++primitives_;
+    if (out_.vertices.size() >= kFlushVertices) flush();
+}
+
+void Assembler::emitLine(const LitVertex& a, const LitVertex& b, const LitVertex& provoking) {
+    emitVertex(a, provoking, true, a.edgeFlag);  // lines always take the front color
+    emitVertex(b, provoking, true, b.edgeFlag);
+    ++primitives_;
+    if (out_.vertices.size() >= kFlushVertices) flush();
+}
+
+void Assembler::emitTriangle(const LitVertex& a, const LitVertex& b, const LitVertex& c, const LitVertex& provoking,
+                             bool front, bool ea, bool eb, bool ec) {
+    emitVertex(a, provoking, front, ea);
+    emitVertex(b, provoking, front, eb);
+    emitVertex(c, provoking, front, ec);
+    ++primitives_;
+    if (out_.vertices.size() >= kFlushVertices) flush();
+}
+
+void Assembler::push(const LitVertex& v) {
+    const std::uint64_t i = count_++;
+    switch (s_.mode) {
+        case GL_POINTS: emitPoint(v); return;
+        case GL_LINES:
+            if (!pend_.empty()) {
+                emitLine(pend_[0], v, v);
+                pend_.clear();
+            } else {
+                pend_.push_back(v);
+            }
+            return;
+        case GL_LINE_LOOP:
+        case GL_LINE_STRIP:
+            if (i == 0) first_ = v;
+            else emitLine(prev_, v, v);
+            prev_ = v;
+            return;
+        case GL_TRIANGLES:
+            pend_.push_back(v);
+            if (pend_.size() == 3) {
+                const LitVertex* vs[3] = {&pend_[0], &pend_[1], &pend_[2]};
+                emitTriangle(pend_[0], pend_[1], pend_[2], pend_[2], isFront(vs, 3), pend_[0].edgeFlag,
+                             pend_[1].edgeFlag, pend_[2].edgeFlag);
+                pend_.clear();
+            }
+            return;
+        case GL_TRIANGLE_STRIP:
+            if (i >= 2) {
+                // Odd triangles swap their first two vertices so every triangle keeps the strip's
+                // orientation; the provoking vertex i + 2 stays last.
+                const LitVertex& a = (triangles_ & 1u) ? pend_[1] : pend_[0];
+                const LitVertex& b = (triangles_ & 1u) ? pend_[0] : pend_[1];
+                const LitVertex* vs[3] = {&a, &b, &v};
+                emitTriangle(a, b, v, v, isFront(vs, 3), true, true, true);
+                ++triangles_;
+                pend_[0] = pend_[1];
+                pend_[1] = v;
+            } else {
+                pend_.push_back(v);
+            }
+            return;
+        case GL_TRIANGLE_FAN:
+            if (i == 0) {
+                first_ = v;
+            } else if (i >= 2) {
+                const LitVertex* vs[3] = {&first_, &prev_, &v};
+                emitTriangle(first_, prev_, v, v, isFront(vs, 3), true, true, true);
+            }
+            prev_ = v;
+            return;
+        case GL_QUADS:
+            pend_.push_back(v);
+            if (pend_.size() == 4) {
+                // Quad v0 v1 v2 v3 → (v0 v1 v3), (v1 v2 v3): the provoking v3 stays last in both.
+                const LitVertex* vs[4] = {&pend_[0], &pend_[1], &pend_[2], &pend_[3]};
+                const bool front = isFront(vs, 4);
+                const LitVertex& p = pend_[3];
+                emitTriangle(pend_[0], pend_[1], pend_[3], p, front, pend_[0].edgeFlag, false, pend_[3].edgeFlag);
+                emitTriangle(pend_[1], pend_[2], pend_[3], p, front, pend_[1].edgeFlag, pend_[2].edgeFlag, false);
+                pend_.clear();
+            }
+            return;
+        case GL_QUAD_STRIP:
+            pend_.push_back(v);
+            if (pend_.size() == 4) {
+                // Quad of pairs (v0 v1)(v2 v3) is the polygon v0 v1 v3 v2; provoking v3 (2i + 2).
+                const LitVertex &v0 = pend_[0], &v1 = pend_[1], &v2 = pend_[2], &v3 = pend_[3];
+                const LitVertex* vs[4] = {&v0, &v1, &v3, &v2};
+                const bool front = isFront(vs, 4);
+                emitTriangle(v0, v1, v3, v3, front, true, true, false);
+                emitTriangle(v2, v0, v3, v3, front, true, false, true);
+                pend_.erase(pend_.begin(), pend_.begin() + 2);
+            }
+            return;
+        case GL_POLYGON:
+            // NOTE: the face (and the boundary edge flags) depend on the whole polygon, so its
+            // vertices are kept until glEnd.
+            pend_.push_back(v);
+            return;
+        default: return;
+    }
+}
+
+void Assembler::end() {
+    if (s_.mode == GL_LINE_LOOP && count_ >= 2) emitLine(prev_, first_, first_);  // closing segment: vertex 1
+    if (s_.mode == GL_POLYGON && pend_.size() >= 3) {
+        const std::size_t n = pend_.size();
+        std::vector<const LitVertex*> vs(n);
+        for (std::size_t k = 0; k < n; ++k) vs[k] = &pend_[k];
+        const bool front = isFront(vs.data(), n);
+        // Fan (v_k, v_k+1, v_0): the provoking first vertex stays last in every triangle.
+        for (std::size_t k = 1; k + 1 < n; ++k)
+            emitTriangle(pend_[k], pend_[k + 1], pend_[0], pend_[0], front, pend_[k].edgeFlag,
+                         k + 2 == n ? pend_[k + 1].edgeFlag : false, k == 1 ? pend_[0].edgeFlag : false);
+    }
+    pend_.clear();
+    flush();
+}
+
+void Assembler::flush() {
+    if (out_.vertices.empty() || !backend_) {
+        out_.vertices.clear();
+        return;
+    }
+    backend_->drawPrimitives(out_);
+    out_.vertices.clear();
+}
+
+}  // namespace glshim::geometry

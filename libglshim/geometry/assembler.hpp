@@ -1,0 +1,63 @@
+// Primitive assembly: decomposition, window-space facing and the provoking vertex (GL 2.1 §2.6.1, §2.14.1, §2.14.7, §3.5.1).
+#pragma once
+
+#include <GL/gl.h>
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "backends/backend.hpp"
+#include "geometry/vertex.hpp"
+
+namespace glshim::geometry {
+
+// What assembly needs to know about the draw; constant between glBegin and glEnd.
+struct AssemblyState {
+    GLenum mode = GL_POINTS;
+    bool flat = false;
+    bool twoSided = false;          // lighting on and LIGHT_MODEL_TWO_SIDE: faces matter
+    bool separateSpecular = false;  // secondary colors carry meaning
+    GLenum frontFace = GL_CCW;
+    glm::mat4 modelview{1.0f};
+    glm::mat4 projection{1.0f};
+    std::array<int, 4> viewport{0, 0, 0, 0};
+};
+
+// Consumes lit vertices one at a time in submission order and emits independent points, lines
+// and triangles to a backend, in bounded batches.
+class Assembler {
+public:
+    static constexpr std::size_t kFlushVertices = 3 * 1024;
+
+    void begin(const AssemblyState& s, backends::Backend* backend);
+    void push(const LitVertex& v);
+    // Completes the primitive sequence (line-loop closing segment, polygon) and flushes.
+    void end();
+
+    std::uint64_t primitivesEmitted() const { return primitives_; }
+
+private:
+    bool isFront(const LitVertex* const* vs, std::size_t n) const;
+    void emitPoint(const LitVertex& v);
+    void emitLine(const LitVertex& a, const LitVertex& b, const LitVertex& provoking);
+    // Triangles of one polygon (facing decided once for all of them, from `outline`).
+    void emitTriangle(const LitVertex& a, const LitVertex& b, const LitVertex& c, const LitVertex& provoking,
+                      bool front, bool ea, bool eb, bool ec);
+    void emitVertex(const LitVertex& v, const LitVertex& provoking, bool front, bool edge);
+    void flush();
+
+    AssemblyState s_;
+    glm::dmat4 mvp_{1.0};
+    backends::Backend* backend_ = nullptr;
+    backends::PrimitiveBatch out_;
+    std::vector<LitVertex> pend_;  // vertices of the primitive being completed
+    LitVertex first_, prev_;
+    std::uint64_t count_ = 0;      // vertices pushed since begin
+    std::uint64_t triangles_ = 0;  // strip parity
+    std::uint64_t primitives_ = 0;
+};
+
+}  // namespace glshim::geometry

@@ -1,0 +1,144 @@
+// Geometry pipeline: batches of submitted vertices lit in bulk (GL 2.1 §2.14), then assembled (§2.6.1, §2.14.7).
+#include "geometry/pipeline.hpp"
+
+#include <algorithm>
+
+#include "kernels/reference.hpp"
+#include "state/context.hpp"
+
+namespace glshim::geometry {
+
+namespace {
+
+float clamp01(float v) { return v > 0.0f ? (v < 1.0f ? v : 1.0f) : 0.0f; }  // NaN → 0
+glm::vec4 clamp01(const glm::vec4& v) { return {clamp01(v.x), clamp01(v.y), clamp01(v.z), clamp01(v.w)}; }
+
+}  // namespace
+
+AssemblyState Pipeline::assemblyState(const state::Context& c, GLenum mode) const {
+    AssemblyState s;
+    s.mode = mode;
+    s.flat = c.lighting.shadeModel == GL_FLAT;
+    s.twoSided = c.lighting.lightingEnabled && c.lighting.twoSide;
+    s.separateSpecular = c.lighting.lightingEnabled ? c.lighting.colorControl == GL_SEPARATE_SPECULAR_COLOR
+                                                    : c.other.colorSumEnabled;
+    s.frontFace = c.polygon.frontFace;
+    s.modelview = c.modelview.top();
+    s.projection = c.projection.top();
+    s.viewport = c.viewport.viewport;
+    return s;
+}
+
+void Pipeline::light(state::Context& c, const SoaBatch& in) {
+    const std::size_t n = in.size();
+    lit_.resize(n);
+    for (std::size_t i = 0; i < n; ++i) {
+        LitVertex& v = lit_[i];
+        v.position = {in.px[i], in.py[i], in.pz[i], in.pw[i]};
+        v.texCoord = {in.ts[i], in.tt[i], in.tr[i], in.tq[i]};
+        v.edgeFlag = in.edge[i] != 0;
+    }
+    if (!c.lighting.lightingEnabled) {
+        // Lighting off: no lighting work, the vertex colors clamped (§2.14.6).
+        for (std::size_t i = 0; i < n; ++i) {
+            LitVertex& v = lit_[i];
+            v.frontPrimary = v.backPrimary = clamp01(glm::vec4(in.cr[i], in.cg[i], in.cb[i], in.ca[i]));
+            v.frontSecondary = v.backSecondary = clamp01(glm::vec4(in.sr[i], in.sg[i], in.sb[i], in.sa[i]));
+        }
+        return;
+    }
+    kernels::ReferenceInputs ri;
+    ri.lighting = &c.lighting;
+    ri.normalizeEnabled = c.transform.normalizeEnabled;
+    ri.rescaleNormalEnabled = c.transform.rescaleNormalEnabled;
+    ri.modelview = c.modelview.top();
+    kernels::VertexBatch b;
+    b.count = n;
+    const std::vector<float>* pos[4] = {&in.px, &in.py, &in.pz, &in.pw};
+    const std::vector<float>* nrm[3] = {&in.nx, &in.ny, &in.nz};
+    const std::vector<float>* col[4] = {&in.cr, &in.cg, &in.cb, &in.ca};
+    for (std::size_t k = 0; k < 4; ++k) b.position[k] = {pos[k]->data(), 1};
+    for (std::size_t k = 0; k < 3; ++k) b.normal[k] = {nrm[k]->data(), 1};
+    for (std::size_t k = 0; k < 4; ++k) b.color[k] = {col[k]->data(), 1};
+    b.hasColor = true;
+    out_.resize(16 * n);
+    kernels::LitColors lc;
+    for (std::size_t k = 0; k < 4; ++k) {
+        lc.frontPrimary[k] = {out_.data() + (0 + k) * n, 1};
+        lc.frontSecondary[k] = {out_.data() + (4 + k) * n, 1};
+        lc.backPrimary[k] = {out_.data() + (8 + k) * n, 1};
+        lc.backSecondary[k] = {out_.data() + (12 + k) * n, 1};
+    }
+    kernels::lightReference(ri, b, lc);
+    stats.verticesLit += n;
+    stats.lightingBatches += 1;
+    auto rgba = [&](std::size_t base, std::size_t i) {
+        return glm::vec4(out_[(base + 0) * n + i], out_[(base + 1) * n + i], out_[(base + 2) * n + i],
+                         out_[(base + 3) * n + i]);
+    };
+    for (std::size_t i = 0; i < n; ++i) {
+        LitVertex& v = lit_[i];
+        v.frontPrimary = rgba(0, i);
+        v.frontSecondary = rgba(4, i);
+        v.backPrimary = rgba(8, i);
+        v.backSecondary = rgba(12, i);
+    }
+}
+
+void Pipeline::begin(state::Context& c, GLenum mode) {
+    active_ = true;
+    pending_.clear();
+    assembler_.begin(assemblyState(c, mode), c.backendImpl.get());
+    stats.draws += 1;
+}
+
+void Pipeline::vertex(state::Context& c, const VertexIn& v) {
+    pending_.push(v);
+    stats.verticesSubmitted += 1;
+    if (pending_.size() >= kBatchVertices) flushLighting(c);
+}
+
+void Pipeline::flushLighting(state::Context& c) {
+    if (pending_.empty()) return;
+    light(c, pending_);
+    for (const LitVertex& v : lit_) assembler_.push(v);
+    pending_.clear();
+}
+
+void Pipeline::end(state::Context& c) {
+    flushLighting(c);
+    const std::uint64_t before = assembler_.primitivesEmitted();
+    assembler_.end();
+    stats.primitives += assembler_.primitivesEmitted() - before;
+    active_ = false;
+}
+
+void Pipeline::drawBatch(state::Context& c, GLenum mode, const SoaBatch& vertices) {
+    begin(c, mode);
+    // Light in chunks so long sequences stay in bounded memory.
+    SoaBatch chunk;
+    chunk.reserve(kBatchVertices);
+    for (std::size_t i = 0; i < vertices.size(); ++i) {
+        chunk.push(vertices.at(i));
+        if (chunk.size() == kBatchVertices || i + 1 == vertices.size()) {
+            light(c, chunk);
+            for (const LitVertex& v : lit_) assembler_.push(v);
+            chunk.clear();
+        }
+    }
+    stats.verticesSubmitted += vertices.size();
+    end(c);
+}
+
+void Pipeline::drawIndexed(state::Context& c, GLenum mode, const SoaBatch& unique, const std::uint32_t* indices,
+                           std::size_t count) {
+    light(c, unique);  // each referenced vertex once
+    std::vector<LitVertex> lit = std::move(lit_);
+    begin(c, mode);
+    for (std::size_t i = 0; i < count; ++i) assembler_.push(lit[indices[i]]);
+    stats.verticesSubmitted += count;
+    lit_ = std::move(lit);
+    end(c);
+}
+
+}  // namespace glshim::geometry

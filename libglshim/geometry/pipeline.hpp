@@ -1,0 +1,60 @@
+// The geometry pipeline of one context: SoA batches → bulk lighting → primitive assembly → backend (architecture: data flow).
+#pragma once
+
+#include <GL/gl.h>
+
+#include <cstdint>
+#include <vector>
+
+#include "geometry/assembler.hpp"
+#include "geometry/vertex.hpp"
+
+namespace glshim::state {
+struct Context;
+}
+
+namespace glshim::geometry {
+
+// Lighting work done, for GLSHIM_STATS and for tests that count evaluator work.
+struct Stats {
+    std::uint64_t verticesLit = 0;     // vertices that went through the lighting evaluator
+    std::uint64_t lightingBatches = 0;  // evaluator calls
+    std::uint64_t verticesSubmitted = 0;
+    std::uint64_t primitives = 0;
+    std::uint64_t draws = 0;
+};
+
+class Pipeline {
+public:
+    static constexpr std::size_t kBatchVertices = 1024;
+
+    // A sequence of vertices forming primitives of `mode` (glBegin … glEnd, or a draw call).
+    void begin(state::Context& c, GLenum mode);
+    void vertex(state::Context& c, const VertexIn& v);
+    // Lights what is pending now, before a state change that must not reach those vertices
+    // (glMaterial between Begin and End).
+    void flushLighting(state::Context& c);
+    void end(state::Context& c);
+    bool active() const { return active_; }
+
+    // A whole sequence in one call: `vertices` in submission order.
+    void drawBatch(state::Context& c, GLenum mode, const SoaBatch& vertices);
+    // Indexed: each vertex of `unique` is lit once, then primitives follow `indices` into it.
+    void drawIndexed(state::Context& c, GLenum mode, const SoaBatch& unique, const std::uint32_t* indices,
+                     std::size_t count);
+
+    Stats stats;
+
+private:
+    // Lights vertices [0, n) of `in` into lit_ (resized to n).
+    void light(state::Context& c, const SoaBatch& in);
+    AssemblyState assemblyState(const state::Context& c, GLenum mode) const;
+
+    bool active_ = false;
+    SoaBatch pending_;
+    std::vector<LitVertex> lit_;
+    std::vector<float> out_;  // SoA lit colors: 16 streams of kBatchVertices
+    Assembler assembler_;
+};
+
+}  // namespace glshim::geometry

@@ -1,0 +1,53 @@
+// Display lists: recorded commands and geometry in batch form (GL 2.1 §5.4).
+#pragma once
+
+#include <GL/gl.h>
+
+#include <cstdint>
+#include <functional>
+#include <map>
+#include <memory>
+#include <vector>
+
+#include "geometry/vertex.hpp"
+
+namespace glshim::state {
+
+struct Context;
+
+inline constexpr int kMaxListNesting = 64;
+
+// A glBegin … glEnd sequence (or a dereferenced draw call) stored as one SoA batch.
+struct GeometryBlock {
+    GLenum mode = GL_POINTS;
+    geometry::SoaBatch vertices;
+    std::vector<std::uint8_t> explicitAttribs;  // per vertex: which attributes the list set (api::kAttr*)
+    // Attribute values set after the last vertex, and which (they still change the current values).
+    geometry::VertexIn tail;
+    std::uint8_t tailAttribs = 0;
+    // Commands between Begin and End other than attributes and vertices (glMaterial, …), run
+    // before the vertex with the given index.
+    std::vector<std::pair<std::size_t, std::function<void(Context&)>>> markers;
+};
+
+struct DisplayList {
+    // Each element is a command replayed in order; geometry blocks replay in batch form.
+    std::vector<std::function<void(Context&)>> commands;
+};
+
+struct DisplayLists {
+    std::map<GLuint, std::shared_ptr<const DisplayList>> lists;  // names in use (empty lists too)
+    GLuint listBase = 0;
+
+    // While compiling (glNewList … glEndList).
+    GLuint compilingName = 0;
+    GLenum compilingMode = 0;
+    std::shared_ptr<DisplayList> compiling;
+    std::unique_ptr<GeometryBlock> block;  // an open glBegin in the list being compiled
+    geometry::VertexIn blockCurrent;       // attribute values the open block has set
+    std::uint8_t blockAttribs = 0;
+
+    int callDepth = 0;  // glCallList nesting during execution
+};
+
+}  // namespace glshim::state
