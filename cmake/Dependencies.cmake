@@ -1,5 +1,6 @@
 # Every dependency is a Debian 12 package; `./run` installs them (see the README).
 find_package(glm REQUIRED)            # libglm-dev
+find_package(PNG REQUIRED)            # libpng-dev: glshimWritePNG
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)   # libosmesa6-dev
 if(GLSHIM_BUILD_TESTS)

@@ -12,7 +12,7 @@ target_include_directories(glshim
   PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(glshim PRIVATE GL_GLEXT_PROTOTYPES GLM_FORCE_CTOR_INIT)
-target_link_libraries(glshim PRIVATE glm::glm glshim_warnings)
+target_link_libraries(glshim PRIVATE glm::glm PNG::PNG ${CMAKE_DL_LIBS} glshim_warnings)
 set_target_properties(glshim PROPERTIES
   CXX_VISIBILITY_PRESET hidden
   VISIBILITY_INLINES_HIDDEN ON

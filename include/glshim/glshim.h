@@ -34,8 +34,9 @@ typedef struct GlshimContextDesc {
 
 typedef struct GlshimContext GlshimContext;
 
-/* Creates a context. desc may be NULL (null backend). Returns NULL if the backend is not
- * available. The new context is not made current. */
+/* Creates a context. desc may be NULL (null backend). GLSHIM_BACKEND_FORWARD creates a headless
+ * OSMesa compatibility context of width x height that glshim draws into (glshimMakeCurrent makes
+ * both current). Returns NULL if the backend is not available. The new context is not made current. */
 GLSHIM_API GlshimContext* glshimCreateContext(const GlshimContextDesc* desc);
 
 /* Makes ctx current on the calling thread (NULL releases). Returns 1 on success. */
@@ -103,6 +104,14 @@ typedef struct GlshimCapturedDraw {
 GLSHIM_API int glshimCaptureCount(GlshimContext* ctx);
 GLSHIM_API int glshimCaptureGet(GlshimContext* ctx, int index, GlshimCapturedDraw* out);
 GLSHIM_API void glshimCaptureClear(GlshimContext* ctx);
+
+/* Reads RGBA8 pixels of the current context's framebuffer (rows bottom-up, as glReadPixels).
+ * Returns 1 on success. */
+GLSHIM_API int glshimReadPixels(int x, int y, int width, int height, unsigned char* rgba);
+
+/* Writes RGBA8 pixels (rows bottom-up, as glshimReadPixels gives them) to a PNG file.
+ * Returns 1 on success. */
+GLSHIM_API int glshimWritePNG(const char* path, int width, int height, const unsigned char* rgba);
 
 /* "MAJOR.MINOR.PATCH". */
 GLSHIM_API const char* glshimVersion(void);

@@ -1,40 +1,34 @@
 // The glshim control API of include/glshim/glshim.h: contexts and CPU lighting of vertex arrays.
 #include "api/common.hpp"
 #include "backends/capture.hpp"
+#include "backends/headless.hpp"
 #include "kernels/reference.hpp"
+#include "state/handle.hpp"
 
-struct GlshimContext {
-    explicit GlshimContext(GlshimBackend b) : impl(b) {}
-    glshim::state::Context impl;
-};
-
-namespace {
-thread_local GlshimContext* tCurrentHandle = nullptr;
-}
 
 using namespace glshim::api;
 
 GLSHIM_EXPORT GlshimContext* glshimCreateContext(const GlshimContextDesc* desc) {
     const GlshimContextDesc d = desc ? *desc : GlshimContextDesc{GLSHIM_BACKEND_NULL, 0, 0};
-    if ((d.backend != GLSHIM_BACKEND_NULL && d.backend != GLSHIM_BACKEND_CAPTURE) || d.width < 0 || d.height < 0)
-        return nullptr;
-    auto* handle = new GlshimContext(d.backend);
-    if (d.backend == GLSHIM_BACKEND_CAPTURE) handle->impl.backendImpl = std::make_unique<glshim::backends::CaptureBackend>();
-    handle->impl.viewport.viewport = {0, 0, d.width, d.height};
+    if (d.width < 0 || d.height < 0) return nullptr;
+    if (d.backend == GLSHIM_BACKEND_FORWARD || d.backend == GLSHIM_BACKEND_CORE)
+        return glshim::backends::createHeadlessContext(d);
+    GlshimContext* handle = glshim::state::newContext(d.backend);
+    if (handle) handle->impl.viewport.viewport = {0, 0, d.width, d.height};
     return handle;
 }
 
 GLSHIM_EXPORT int glshimMakeCurrent(GlshimContext* ctx) {
-    tCurrentHandle = ctx;
-    glshim::state::setCurrent(ctx ? &ctx->impl : nullptr);
+    glshim::state::makeCurrentHandle(ctx);
     return 1;
 }
 
-GLSHIM_EXPORT GlshimContext* glshimGetCurrentContext(void) { return tCurrentHandle; }
+GLSHIM_EXPORT GlshimContext* glshimGetCurrentContext(void) { return glshim::state::currentHandle(); }
 
 GLSHIM_EXPORT void glshimDestroyContext(GlshimContext* ctx) {
     if (!ctx) return;
-    if (tCurrentHandle == ctx) glshimMakeCurrent(nullptr);
+    if (glshim::state::currentHandle() == ctx) glshim::state::makeCurrentHandle(nullptr);
+    glshim::state::unregisterContext(ctx);
     delete ctx;
 }
 

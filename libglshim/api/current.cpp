@@ -1,5 +1,6 @@
 // Current normal, color and secondary color: GL 2.1 §2.7 (current values), Table 2.9 conversions, §2.14.3.
 #include "api/common.hpp"
+#include "api/convert.hpp"
 #include "api/lists.hpp"
 
 namespace glshim::api {
@@ -12,16 +13,7 @@ void setCurrentColor(Context& c, const glm::vec4& v) {
 
 namespace {
 
-// Component conversion of Table 2.9: signed types (2c+1)/(2^b−1), unsigned c/(2^b−1), floats as given.
-inline float conv(GLfloat c) { return c; }
-inline float conv(GLdouble c) { return static_cast<float>(c); }
-inline float conv(GLbyte c) { return signedToFloat(c); }
-inline float conv(GLshort c) { return signedToFloat(c); }
-inline float conv(GLint c) { return signedToFloat(c); }
-inline float conv(GLubyte c) { return unsignedToFloat(c); }
-inline float conv(GLushort c) { return unsignedToFloat(c); }
-inline float conv(GLuint c) { return unsignedToFloat(c); }
-
+// Component conversion of Table 2.9: conv() of api/convert.hpp.
 
 template <int N, typename T>
 void colorv(const T* v) {

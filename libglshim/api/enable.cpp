@@ -76,8 +76,14 @@ void setEnable(GLenum cap, bool value) {
         return;
     }
     bool initial = false;
-    if (!otherCapInitial(cap, &initial)) return c->setError(GL_INVALID_ENUM);
+    const bool forwards = c->backendImpl && c->backendImpl->forwards();
+    if (!otherCapInitial(cap, &initial)) {
+        // Unknown to glshim: the driver's to accept or reject.
+        if (forwards) return c->backendImpl->enableCap(cap, value);
+        return c->setError(GL_INVALID_ENUM);
+    }
     c->other.caps[cap] = value;
+    if (forwards) c->backendImpl->enableCap(cap, value);
 }
 
 }  // namespace
@@ -97,6 +103,8 @@ GLSHIM_EXPORT GLboolean glIsEnabled(GLenum cap) {
     if (!c) return GL_FALSE;
     bool v = false;
     if (!queryEnable(*c, cap, &v)) {
+        GLboolean driver = GL_FALSE;
+        if (c->backendImpl && c->backendImpl->isEnabledCap(cap, &driver)) return driver;
         c->setError(GL_INVALID_ENUM);
         return GL_FALSE;
     }

@@ -93,7 +93,18 @@ void get(GLenum pname, T* out) {
     Context* c = ctxOutsideBeginEnd();
     if (!c) return;
     Query q;
-    if (!query(*c, pname, q)) return c->setError(GL_INVALID_ENUM);
+    if (!query(*c, pname, q)) {
+        // Not glshim's state: the driver's answer, if there is a driver.
+        if (out && c->backendImpl) {
+            bool answered = false;
+            if constexpr (std::is_same_v<T, GLboolean>) answered = c->backendImpl->getBooleanv(pname, out);
+            else if constexpr (std::is_same_v<T, GLint>) answered = c->backendImpl->getIntegerv(pname, out);
+            else if constexpr (std::is_same_v<T, GLfloat>) answered = c->backendImpl->getFloatv(pname, out);
+            else answered = c->backendImpl->getDoublev(pname, out);
+            if (answered) return;
+        }
+        return c->setError(GL_INVALID_ENUM);
+    }
     if (!out) return c->setError(GL_INVALID_VALUE);
     for (int k = 0; k < q.count; ++k) {
         const double v = q.v[k];
@@ -128,7 +139,9 @@ GLSHIM_EXPORT GLenum glGetError(void) {
         c->setError(GL_INVALID_OPERATION);
         return GL_NO_ERROR;
     }
+    // glshim's pending error first, then the driver's (issue: queries merge cleanly).
     const GLenum e = c->error;
     c->error = GL_NO_ERROR;
-    return e;
+    if (e != GL_NO_ERROR) return e;
+    return c->backendImpl ? c->backendImpl->takeError() : GL_NO_ERROR;
 }

@@ -3,6 +3,7 @@
 
 #include <GL/gl.h>
 
+#include <array>
 #include <vector>
 
 #include <glm/glm.hpp>
@@ -31,10 +32,33 @@ struct PrimitiveBatch {
     std::vector<OutVertex> vertices;
 };
 
+// The state a driver below glshim needs to match the program's view of GL: what glshim owns but
+// the driver's own commands (clip planes, texgen, raster position, culling) depend on.
+struct DriverSync {
+    glm::mat4 modelview{1.0f}, projection{1.0f}, texture{1.0f};
+    std::array<int, 4> viewport{0, 0, 0, 0};
+    std::array<float, 2> depthRange{0.0f, 1.0f};
+    GLenum frontFace = GL_CCW;
+    glm::vec4 color{1.0f};           // the color a forwarded glRasterPos samples (lit when lighting is on)
+    glm::vec4 secondaryColor{0, 0, 0, 1};
+};
+
 class Backend {
 public:
     virtual ~Backend() = default;
     virtual void drawPrimitives(const PrimitiveBatch& batch) = 0;
+
+    // Backends over a driver (forward) see every command glshim does not own; others drop them.
+    virtual bool forwards() const { return false; }
+    virtual void sync(const DriverSync&) {}
+    // Capabilities, queries and errors glshim does not answer itself.
+    virtual void enableCap(GLenum, bool) {}
+    virtual bool isEnabledCap(GLenum, GLboolean*) { return false; }
+    virtual bool getBooleanv(GLenum, GLboolean*) { return false; }
+    virtual bool getIntegerv(GLenum, GLint*) { return false; }
+    virtual bool getFloatv(GLenum, GLfloat*) { return false; }
+    virtual bool getDoublev(GLenum, GLdouble*) { return false; }
+    virtual GLenum takeError() { return GL_NO_ERROR; }
 };
 
 }  // namespace glshim::backends

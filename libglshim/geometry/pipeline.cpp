@@ -2,6 +2,7 @@
 #include "geometry/pipeline.hpp"
 
 #include <algorithm>
+#include <chrono>
 
 #include "kernels/reference.hpp"
 #include "state/context.hpp"
@@ -69,7 +70,10 @@ void Pipeline::light(state::Context& c, const SoaBatch& in) {
         lc.backPrimary[k] = {out_.data() + (8 + k) * n, 1};
         lc.backSecondary[k] = {out_.data() + (12 + k) * n, 1};
     }
+    const auto t0 = std::chrono::steady_clock::now();
     kernels::lightReference(ri, b, lc);
+    stats.lightingSeconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    stats.kernelKeys.insert(0);  // the scalar reference evaluator is the only kernel so far
     stats.verticesLit += n;
     stats.lightingBatches += 1;
     auto rgba = [&](std::size_t base, std::size_t i) {
@@ -87,8 +91,10 @@ void Pipeline::light(state::Context& c, const SoaBatch& in) {
 
 void Pipeline::begin(state::Context& c, GLenum mode) {
     active_ = true;
+    if (c.backendImpl && c.backendImpl->forwards()) c.backendImpl->sync(state::driverSync(c, false));
     pending_.clear();
     assembler_.begin(assemblyState(c, mode), c.backendImpl.get());
+    primitivesAtBegin_ = assembler_.primitivesEmitted();
     stats.draws += 1;
 }
 
@@ -107,9 +113,8 @@ void Pipeline::flushLighting(state::Context& c) {
 
 void Pipeline::end(state::Context& c) {
     flushLighting(c);
-    const std::uint64_t before = assembler_.primitivesEmitted();
     assembler_.end();
-    stats.primitives += assembler_.primitivesEmitted() - before;
+    stats.primitives += assembler_.primitivesEmitted() - primitivesAtBegin_;
     active_ = false;
 }
 
@@ -142,3 +147,37 @@ void Pipeline::drawIndexed(state::Context& c, GLenum mode, const SoaBatch& uniqu
 }
 
 }  // namespace glshim::geometry
+
+namespace glshim::state {
+
+backends::DriverSync driverSync(const Context& c, bool litColor) {
+    backends::DriverSync s;
+    s.modelview = c.modelview.top();
+    s.projection = c.projection.top();
+    s.texture = c.texture.top();
+    s.viewport = c.viewport.viewport;
+    s.depthRange = c.viewport.depthRange;
+    s.frontFace = c.polygon.frontFace;
+    s.color = c.current.color;
+    s.secondaryColor = c.current.secondaryColor;
+    if (litColor && c.lighting.lightingEnabled) {
+        // NOTE: the raster position is lit like a vertex (§2.13); glshim lights it at the
+        // object-space origin with the current normal, since the position is the driver's.
+        kernels::ReferenceInputs ri;
+        ri.lighting = &c.lighting;
+        ri.normalizeEnabled = c.transform.normalizeEnabled;
+        ri.rescaleNormalEnabled = c.transform.rescaleNormalEnabled;
+        ri.modelview = c.modelview.top();
+        ri.currentColor = c.current.color;
+        const float pos[4] = {0, 0, 0, 1};
+        const float* n = &c.current.normal[0];
+        float pri[4], sec[4];
+        kernels::lightReference(ri, kernels::VertexBatch::packed(1, pos, n, nullptr),
+                                kernels::LitColors::packed(pri, sec, nullptr, nullptr));
+        s.color = {pri[0], pri[1], pri[2], pri[3]};
+        s.secondaryColor = {sec[0], sec[1], sec[2], sec[3]};
+    }
+    return s;
+}
+
+}  // namespace glshim::state

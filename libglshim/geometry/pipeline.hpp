@@ -4,6 +4,7 @@
 #include <GL/gl.h>
 
 #include <cstdint>
+#include <set>
 #include <vector>
 
 #include "geometry/assembler.hpp"
@@ -22,6 +23,8 @@ struct Stats {
     std::uint64_t verticesSubmitted = 0;
     std::uint64_t primitives = 0;
     std::uint64_t draws = 0;
+    std::set<std::uint32_t> kernelKeys;  // distinct lighting kernel keys used
+    double lightingSeconds = 0.0;        // time spent in the evaluator
 };
 
 class Pipeline {
@@ -55,6 +58,7 @@ private:
     std::vector<LitVertex> lit_;
     std::vector<float> out_;  // SoA lit colors: 16 streams of kBatchVertices
     Assembler assembler_;
+    std::uint64_t primitivesAtBegin_ = 0;
 };
 
 }  // namespace glshim::geometry

@@ -121,6 +121,10 @@ struct Context {
     MatrixStack& currentStack();
 };
 
+// What a driver below glshim must match before a forwarded command or a draw; with
+// `litColor` the color is lit as a raster position at the object-space origin would be.
+backends::DriverSync driverSync(const Context& c, bool litColor);
+
 // The calling thread's current context (thread-local), or nullptr.
 Context* current();
 void setCurrent(Context* ctx);

@@ -15,6 +15,10 @@ bad=0
 for s in $exported; do
   case "$s" in
     glshim[A-Z]*) continue ;;
+    # interposed for context tracking and get-proc-address (README: relinking and preloading)
+    OSMesaMakeCurrent|OSMesaDestroyContext|OSMesaGetProcAddress) continue ;;
+    eglMakeCurrent|eglDestroyContext|eglGetProcAddress) continue ;;
+    glXMakeCurrent|glXMakeContextCurrent|glXDestroyContext|glXGetProcAddress|glXGetProcAddressARB) continue ;;
   esac
   if ! grep -qx "$s" <<<"$gl_names"; then
     echo "FAIL: exported symbol '$s' is neither a GL entry point nor glshim*"

@@ -1,0 +1,180 @@
+// Forward backend: draws glshim's lit primitives through the driver's own GL 1.x client arrays,
+// driver lighting off, and restores every driver state it touches (GL 2.1 §2.8, §3.9 color sum).
+#include "backends/forward/forward_backend.hpp"
+
+#include <cstring>
+
+#include "backends/forward/forwarding.hpp"
+
+namespace glshim::backends {
+
+namespace {
+
+using forward::Proc;
+
+// The driver entry points the backend itself calls (never glshim's own exports).
+struct Driver {
+    Proc<void (*)(GLenum)> enable{"glEnable"}, disable{"glDisable"}, matrixMode{"glMatrixMode"},
+        enableClientState{"glEnableClientState"}, disableClientState{"glDisableClientState"},
+        frontFace{"glFrontFace"}, clientActiveTexture{"glClientActiveTexture"};
+    Proc<GLboolean (*)(GLenum)> isEnabled{"glIsEnabled"};
+    Proc<void (*)(GLenum, GLboolean*)> getBooleanv{"glGetBooleanv"};
+    Proc<void (*)(GLenum, GLint*)> getIntegerv{"glGetIntegerv"};
+    Proc<void (*)(GLenum, GLfloat*)> getFloatv{"glGetFloatv"};
+    Proc<void (*)(GLenum, GLdouble*)> getDoublev{"glGetDoublev"};
+    Proc<GLenum (*)()> getError{"glGetError"};
+    Proc<void (*)(const GLfloat*)> loadMatrixf{"glLoadMatrixf"}, color4fv{"glColor4fv"},
+        secondaryColor3fv{"glSecondaryColor3fv"};
+    Proc<void (*)(GLint, GLint, GLsizei, GLsizei)> viewport{"glViewport"};
+    Proc<void (*)(GLclampd, GLclampd)> depthRange{"glDepthRange"};
+    Proc<void (*)(GLbitfield)> pushClientAttrib{"glPushClientAttrib"};
+    Proc<void (*)()> popClientAttrib{"glPopClientAttrib"};
+    Proc<void (*)(GLenum, GLuint)> bindBuffer{"glBindBuffer"};
+    Proc<void (*)(GLint, GLenum, GLsizei, const void*)> vertexPointer{"glVertexPointer"},
+        colorPointer{"glColorPointer"}, secondaryColorPointer{"glSecondaryColorPointer"},
+        texCoordPointer{"glTexCoordPointer"};
+    Proc<void (*)(GLsizei, const void*)> edgeFlagPointer{"glEdgeFlagPointer"};
+    Proc<void (*)(GLenum, GLint, GLsizei)> drawArrays{"glDrawArrays"};
+};
+
+Driver& driver() {
+    static Driver d;
+    return d;
+}
+
+constexpr GLenum kClientArrays[] = {GL_NORMAL_ARRAY, GL_INDEX_ARRAY, GL_FOG_COORD_ARRAY, GL_EDGE_FLAG_ARRAY,
+                                    GL_SECONDARY_COLOR_ARRAY, GL_TEXTURE_COORD_ARRAY, GL_COLOR_ARRAY};
+
+}  // namespace
+
+void ForwardBackend::loadMatrices(const glm::mat4& modelview, const glm::mat4& projection) {
+    Driver& d = driver();
+    auto* mode = d.matrixMode.get();
+    auto* load = d.loadMatrixf.get();
+    if (!mode || !load) return;
+    if (!synced_ || std::memcmp(&projection, &last_.projection, sizeof(glm::mat4)) != 0) {
+        mode(GL_PROJECTION);
+        load(&projection[0][0]);
+        last_.projection = projection;
+    }
+    if (!synced_ || std::memcmp(&modelview, &last_.modelview, sizeof(glm::mat4)) != 0) {
+        mode(GL_MODELVIEW);
+        load(&modelview[0][0]);
+        last_.modelview = modelview;
+    }
+    mode(GL_MODELVIEW);
+}
+
+void ForwardBackend::sync(const DriverSync& s) {
+    Driver& d = driver();
+    loadMatrices(s.modelview, s.projection);
+    if (!synced_ || std::memcmp(&s.texture, &last_.texture, sizeof(glm::mat4)) != 0) {
+        if (auto* mode = d.matrixMode.get()) {
+            mode(GL_TEXTURE);
+            d.loadMatrixf.get()(&s.texture[0][0]);
+            mode(GL_MODELVIEW);
+        }
+        last_.texture = s.texture;
+    }
+    if (!synced_ || s.viewport != last_.viewport) {
+        if (auto* f = d.viewport.get()) f(s.viewport[0], s.viewport[1], s.viewport[2], s.viewport[3]);
+        last_.viewport = s.viewport;
+    }
+    if (!synced_ || s.depthRange != last_.depthRange) {
+        if (auto* f = d.depthRange.get()) f(s.depthRange[0], s.depthRange[1]);
+        last_.depthRange = s.depthRange;
+    }
+    if (!synced_ || s.frontFace != last_.frontFace) {
+        if (auto* f = d.frontFace.get()) f(s.frontFace);
+        last_.frontFace = s.frontFace;
+    }
+    if (!synced_ || s.color != last_.color) {
+        if (auto* f = d.color4fv.get()) f(&s.color[0]);
+        last_.color = s.color;
+    }
+    if (!synced_ || s.secondaryColor != last_.secondaryColor) {
+        if (auto* f = d.secondaryColor3fv.get()) f(&s.secondaryColor[0]);
+        last_.secondaryColor = s.secondaryColor;
+    }
+    synced_ = true;
+}
+
+void ForwardBackend::drawPrimitives(const PrimitiveBatch& batch) {
+    Driver& d = driver();
+    if (batch.vertices.empty() || !d.drawArrays.get() || !d.pushClientAttrib.get()) return;
+    loadMatrices(batch.modelview, batch.projection);
+
+    // NOTE: everything changed below is client-array state (saved by CLIENT_VERTEX_ARRAY_BIT,
+    // buffer bindings and the client active texture included) or restored explicitly.
+    d.pushClientAttrib.get()(GL_CLIENT_VERTEX_ARRAY_BIT);
+    if (auto* bind = d.bindBuffer.get()) bind(GL_ARRAY_BUFFER, 0);
+    for (GLenum a : kClientArrays) d.disableClientState.get()(a);
+    const GLsizei stride = sizeof(OutVertex);
+    const OutVertex* v = batch.vertices.data();
+    d.enableClientState.get()(GL_VERTEX_ARRAY);
+    d.vertexPointer.get()(4, GL_FLOAT, stride, &v->position);
+    d.enableClientState.get()(GL_COLOR_ARRAY);
+    d.colorPointer.get()(4, GL_FLOAT, stride, &v->color);
+    const bool colorSum = batch.separateSpecular;
+    GLboolean colorSumWas = GL_FALSE;
+    if (colorSum && d.secondaryColorPointer.get()) {
+        d.enableClientState.get()(GL_SECONDARY_COLOR_ARRAY);
+        d.secondaryColorPointer.get()(3, GL_FLOAT, stride, &v->secondaryColor);
+        colorSumWas = d.isEnabled.get()(GL_COLOR_SUM);
+        if (!colorSumWas) d.enable.get()(GL_COLOR_SUM);
+    }
+    if (auto* cat = d.clientActiveTexture.get()) cat(GL_TEXTURE0);
+    d.enableClientState.get()(GL_TEXTURE_COORD_ARRAY);
+    d.texCoordPointer.get()(4, GL_FLOAT, stride, &v->texCoord);
+    if (batch.primitive == GL_TRIANGLES) {
+        d.enableClientState.get()(GL_EDGE_FLAG_ARRAY);
+        static_assert(sizeof(bool) == sizeof(GLboolean));
+        d.edgeFlagPointer.get()(stride, &v->edgeFlag);
+    }
+    d.drawArrays.get()(batch.primitive, 0, static_cast<GLsizei>(batch.vertices.size()));
+    if (colorSum && !colorSumWas) d.disable.get()(GL_COLOR_SUM);
+    d.popClientAttrib.get()();
+    // The driver's current color is undefined after a color array draw (§2.8): put back ours.
+    if (auto* f = d.color4fv.get()) f(&last_.color[0]);
+    if (colorSum)
+        if (auto* f = d.secondaryColor3fv.get()) f(&last_.secondaryColor[0]);
+}
+
+void ForwardBackend::enableCap(GLenum cap, bool on) {
+    if (auto* f = on ? driver().enable.get() : driver().disable.get()) f(cap);
+}
+
+bool ForwardBackend::isEnabledCap(GLenum cap, GLboolean* out) {
+    auto* f = driver().isEnabled.get();
+    if (!f) return false;
+    *out = f(cap);
+    return true;
+}
+
+bool ForwardBackend::getBooleanv(GLenum pname, GLboolean* out) {
+    auto* f = driver().getBooleanv.get();
+    if (f) f(pname, out);
+    return f != nullptr;
+}
+bool ForwardBackend::getIntegerv(GLenum pname, GLint* out) {
+    auto* f = driver().getIntegerv.get();
+    if (f) f(pname, out);
+    return f != nullptr;
+}
+bool ForwardBackend::getFloatv(GLenum pname, GLfloat* out) {
+    auto* f = driver().getFloatv.get();
+    if (f) f(pname, out);
+    return f != nullptr;
+}
+bool ForwardBackend::getDoublev(GLenum pname, GLdouble* out) {
+    auto* f = driver().getDoublev.get();
+    if (f) f(pname, out);
+    return f != nullptr;
+}
+
+GLenum ForwardBackend::takeError() {
+    auto* f = driver().getError.get();
+    return f ? f() : GL_NO_ERROR;
+}
+
+}  // namespace glshim::backends

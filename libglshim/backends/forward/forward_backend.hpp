@@ -1,0 +1,27 @@
+// The forward backend: lit primitives drawn by the driver below glshim with its lighting off (issue: drop-in).
+#pragma once
+
+#include "backends/backend.hpp"
+
+namespace glshim::backends {
+
+class ForwardBackend final : public Backend {
+public:
+    void drawPrimitives(const PrimitiveBatch& batch) override;
+    bool forwards() const override { return true; }
+    void sync(const DriverSync& s) override;
+    void enableCap(GLenum cap, bool on) override;
+    bool isEnabledCap(GLenum cap, GLboolean* out) override;
+    bool getBooleanv(GLenum pname, GLboolean* out) override;
+    bool getIntegerv(GLenum pname, GLint* out) override;
+    bool getFloatv(GLenum pname, GLfloat* out) override;
+    bool getDoublev(GLenum pname, GLdouble* out) override;
+    GLenum takeError() override;
+
+private:
+    void loadMatrices(const glm::mat4& modelview, const glm::mat4& projection);
+    bool synced_ = false;
+    DriverSync last_;
+};
+
+}  // namespace glshim::backends

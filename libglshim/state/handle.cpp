@@ -1,0 +1,134 @@
+// Context handles: thread-local current context, per-driver-context state, GLSHIM_STATS at exit.
+#include "state/handle.hpp"
+
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <map>
+#include <mutex>
+#include <set>
+
+#include "backends/capture.hpp"
+#include "backends/forward/forward_backend.hpp"
+
+namespace glshim::state {
+
+namespace {
+
+thread_local GlshimContext* tCurrentHandle = nullptr;
+
+struct Registry {
+    std::mutex mutex;
+    std::set<GlshimContext*> live;
+    std::map<const void*, GlshimContext*> byDriver;
+};
+
+Registry& registry() {
+    static Registry* r = new Registry;  // never destroyed: used from atexit and late destructors
+    return *r;
+}
+
+bool statsEnabled() {
+    const char* v = std::getenv("GLSHIM_STATS");
+    return v && *v && std::strcmp(v, "0") != 0;
+}
+
+const char* backendName(GlshimBackend b) {
+    switch (b) {
+        case GLSHIM_BACKEND_FORWARD: return "forward";
+        case GLSHIM_BACKEND_CORE: return "core";
+        case GLSHIM_BACKEND_CAPTURE: return "capture";
+        default: return "null";
+    }
+}
+
+void printStats(const GlshimContext* h) {
+    const geometry::Stats& s = h->impl.pipeline.stats;
+    std::fprintf(stderr,
+                 "glshim stats: context %p backend %s vertices_lit %llu batches %llu vertices_submitted %llu "
+                 "primitives %llu draws %llu kernel_keys %zu lighting_ms %.3f\n",
+                 static_cast<const void*>(h), backendName(h->impl.backend),
+                 static_cast<unsigned long long>(s.verticesLit), static_cast<unsigned long long>(s.lightingBatches),
+                 static_cast<unsigned long long>(s.verticesSubmitted), static_cast<unsigned long long>(s.primitives),
+                 static_cast<unsigned long long>(s.draws), s.kernelKeys.size(), s.lightingSeconds * 1e3);
+}
+
+void printAllStats() {
+    Registry& r = registry();
+    std::lock_guard<std::mutex> lock(r.mutex);
+    for (const GlshimContext* h : r.live) printStats(h);
+}
+
+}  // namespace
+
+void makeCurrentHandle(GlshimContext* handle) {
+    tCurrentHandle = handle;
+    setCurrent(handle ? &handle->impl : nullptr);
+    if (handle && handle->onMakeCurrent) handle->onMakeCurrent();
+}
+
+GlshimContext* currentHandle() { return tCurrentHandle; }
+
+void registerContext(GlshimContext* handle) {
+    static const bool stats = [] {
+        if (statsEnabled()) std::atexit(printAllStats);
+        return true;
+    }();
+    (void)stats;
+    Registry& r = registry();
+    std::lock_guard<std::mutex> lock(r.mutex);
+    r.live.insert(handle);
+}
+
+void unregisterContext(GlshimContext* handle) {
+    if (statsEnabled()) printStats(handle);  // one line per context, when it goes away
+    Registry& r = registry();
+    std::lock_guard<std::mutex> lock(r.mutex);
+    r.live.erase(handle);
+    for (auto it = r.byDriver.begin(); it != r.byDriver.end();) it = it->second == handle ? r.byDriver.erase(it) : ++it;
+}
+
+GlshimContext* newContext(GlshimBackend backend) {
+    auto* h = new GlshimContext(backend);
+    switch (backend) {
+        case GLSHIM_BACKEND_CAPTURE: h->impl.backendImpl = std::make_unique<backends::CaptureBackend>(); break;
+        case GLSHIM_BACKEND_FORWARD: h->impl.backendImpl = std::make_unique<backends::ForwardBackend>(); break;
+        case GLSHIM_BACKEND_NULL: break;
+        default: delete h; return nullptr;
+    }
+    registerContext(h);
+    return h;
+}
+
+GlshimContext* contextForDriver(const void* driverContext) {
+    if (!driverContext) return nullptr;
+    Registry& r = registry();
+    {
+        std::lock_guard<std::mutex> lock(r.mutex);
+        const auto it = r.byDriver.find(driverContext);
+        if (it != r.byDriver.end()) return it->second;
+    }
+    GlshimContext* h = newContext(GLSHIM_BACKEND_FORWARD);
+    std::lock_guard<std::mutex> lock(r.mutex);
+    r.byDriver[driverContext] = h;
+    return h;
+}
+
+void destroyContextForDriver(const void* driverContext) {
+    GlshimContext* h = nullptr;
+    {
+        Registry& r = registry();
+        std::lock_guard<std::mutex> lock(r.mutex);
+        const auto it = r.byDriver.find(driverContext);
+        if (it == r.byDriver.end()) return;
+        h = it->second;
+    }
+    if (tCurrentHandle == h) {
+        tCurrentHandle = nullptr;
+        setCurrent(nullptr);
+    }
+    unregisterContext(h);
+    delete h;
+}
+
+}  // namespace glshim::state

@@ -1,0 +1,39 @@
+// The opaque GlshimContext of the public API and the registry of contexts made for driver contexts.
+#pragma once
+
+#include <functional>
+#include <memory>
+
+#include "glshim/glshim.h"
+#include "state/context.hpp"
+
+struct GlshimContext {
+    explicit GlshimContext(GlshimBackend b) : impl(b) {}
+    ~GlshimContext() {
+        if (onDestroy) onDestroy();
+    }
+    glshim::state::Context impl;
+    std::function<void()> onDestroy;      // releases what the context owns outside glshim (a driver context)
+    std::function<void()> onMakeCurrent;  // makes that driver context current too
+    const char* label = "null";      // for GLSHIM_STATS
+};
+
+namespace glshim::state {
+
+// Makes handle current on this thread (nullptr: none).
+void makeCurrentHandle(GlshimContext* handle);
+GlshimContext* currentHandle();
+
+// glshim's state for a driver context (GLX, EGL, OSMesa), created with a forward backend on
+// first use; nullptr key gives nullptr.
+GlshimContext* contextForDriver(const void* driverContext);
+void destroyContextForDriver(const void* driverContext);
+
+// A new context with the given backend (null, capture, forward); nullptr if unavailable.
+GlshimContext* newContext(GlshimBackend backend);
+
+// Every live context, for GLSHIM_STATS at exit.
+void registerContext(GlshimContext* handle);
+void unregisterContext(GlshimContext* handle);
+
+}  // namespace glshim::state
