@@ -23,3 +23,28 @@ set(GLSHIM_EXPORTS_MAP ${CMAKE_CURRENT_SOURCE_DIR}/api/exports.map)
 target_link_options(glshim PRIVATE
   -Wl,--version-script=${GLSHIM_EXPORTS_MAP} -Wl,--no-undefined)
 set_property(TARGET glshim APPEND PROPERTY LINK_DEPENDS ${GLSHIM_EXPORTS_MAP})
+
+# glshim-run: preloads the library for an unchanged program (build tree and installed copies).
+set(GLSHIM_RUN_LIBRARY ${CMAKE_LIBRARY_OUTPUT_DIRECTORY}/libglshim.so.${PROJECT_VERSION_MAJOR})
+configure_file(glshim-run.in ${CMAKE_RUNTIME_OUTPUT_DIRECTORY}/glshim-run @ONLY
+  FILE_PERMISSIONS OWNER_READ OWNER_WRITE OWNER_EXECUTE GROUP_READ GROUP_EXECUTE WORLD_READ WORLD_EXECUTE)
+
+# Installation: library, header, pkg-config file, CMake package, glshim-run.
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+add_library(glshim::glshim ALIAS glshim)
+target_include_directories(glshim INTERFACE $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+install(TARGETS glshim EXPORT glshimTargets LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(FILES ${PROJECT_SOURCE_DIR}/include/glshim/glshim.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/glshim)
+install(EXPORT glshimTargets NAMESPACE glshim:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/glshim)
+configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/glshimConfig.cmake.in
+  ${CMAKE_CURRENT_BINARY_DIR}/glshimConfig.cmake INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/glshim)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/glshimConfigVersion.cmake
+  COMPATIBILITY SameMajorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/glshimConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/glshimConfigVersion.cmake
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/glshim)
+configure_file(${PROJECT_SOURCE_DIR}/cmake/glshim.pc.in ${CMAKE_CURRENT_BINARY_DIR}/glshim.pc @ONLY)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/glshim.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
+set(GLSHIM_RUN_LIBRARY ${CMAKE_INSTALL_FULL_LIBDIR}/libglshim.so.${PROJECT_VERSION_MAJOR})
+configure_file(glshim-run.in ${CMAKE_CURRENT_BINARY_DIR}/glshim-run.installed @ONLY)
+install(PROGRAMS ${CMAKE_CURRENT_BINARY_DIR}/glshim-run.installed DESTINATION ${CMAKE_INSTALL_BINDIR} RENAME glshim-run)

@@ -76,3 +76,25 @@ GLSHIM_VERTEX_ENTRY_POINTS(s, GLshort)
 GLSHIM_VERTEX_ENTRY_POINTS(i, GLint)
 GLSHIM_VERTEX_ENTRY_POINTS(f, GLfloat)
 GLSHIM_VERTEX_ENTRY_POINTS(d, GLdouble)
+
+// glRect is exactly Begin(POLYGON), four vertices, End (§2.10), so it is lit like them.
+#define GLSHIM_RECT_ENTRY_POINTS(suffix, T)                                                         \
+    GLSHIM_EXPORT void glRect##suffix(T x1, T y1, T x2, T y2) {                                     \
+        glBegin(GL_POLYGON);                                                                        \
+        glVertex2##suffix(x1, y1);                                                                  \
+        glVertex2##suffix(x2, y1);                                                                  \
+        glVertex2##suffix(x2, y2);                                                                  \
+        glVertex2##suffix(x1, y2);                                                                  \
+        glEnd();                                                                                    \
+    }                                                                                               \
+    GLSHIM_EXPORT void glRect##suffix##v(const T* v1, const T* v2) {                                \
+        Context* c = ctx();                                                                         \
+        if (!c) return;                                                                             \
+        if (!v1 || !v2) return nullArgument(*c);                                                    \
+        glRect##suffix(v1[0], v1[1], v2[0], v2[1]);                                                 \
+    }
+
+GLSHIM_RECT_ENTRY_POINTS(s, GLshort)
+GLSHIM_RECT_ENTRY_POINTS(i, GLint)
+GLSHIM_RECT_ENTRY_POINTS(f, GLfloat)
+GLSHIM_RECT_ENTRY_POINTS(d, GLdouble)
