@@ -1,0 +1,26 @@
+# Backends and drop-in use: GLX under Xvfb and EGL surfaceless programs preloaded with glshim,
+# headless forward contexts, driver state left as found, contexts per thread.
+find_package(X11 REQUIRED)
+pkg_check_modules(EGL REQUIRED IMPORTED_TARGET egl)
+pkg_check_modules(OPENGL REQUIRED IMPORTED_TARGET opengl)
+pkg_check_modules(LIBGL REQUIRED IMPORTED_TARGET gl)
+
+# The programs are plain GL: they do not link glshim.
+add_executable(glshim_glx_lit glx_lit.c)
+target_compile_options(glshim_glx_lit PRIVATE -Wall -Wextra -Werror)
+target_link_libraries(glshim_glx_lit PRIVATE PkgConfig::LIBGL X11::X11 ${CMAKE_DL_LIBS})
+add_executable(glshim_egl_lit egl_lit.c)
+target_compile_options(glshim_egl_lit PRIVATE -Wall -Wextra -Werror)
+target_link_libraries(glshim_egl_lit PRIVATE PkgConfig::EGL PkgConfig::OPENGL ${CMAKE_DL_LIBS})
+
+add_test(NAME dropin_glx_xvfb
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_dropin.sh $<TARGET_FILE:glshim> $<TARGET_FILE:glshim_glx_lit>
+          xvfb-run -a -s "-screen 0 640x480x24")
+add_test(NAME dropin_egl_surfaceless
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_dropin.sh $<TARGET_FILE:glshim> $<TARGET_FILE:glshim_egl_lit>
+          env EGL_PLATFORM=surfaceless)
+# xvfb-run serialises on its display lock only with -a; keep the Xvfb test alone.
+set_tests_properties(dropin_glx_xvfb PROPERTIES RUN_SERIAL TRUE)
+
+glshim_add_gtest(glshim_backend_tests contexts_test.cpp driver_state_test.cpp)
+target_link_libraries(glshim_backend_tests PRIVATE ${CMAKE_DL_LIBS})

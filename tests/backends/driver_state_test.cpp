@@ -1,0 +1,113 @@
+// The forward backend leaves the driver's state as it found it after lit draws (issue 4: restore
+// what you touch), checked by asking the driver itself (OSMesa's own entry points).
+#include <GL/gl.h>
+#include <GL/glext.h>
+#include <dlfcn.h>
+#include <gtest/gtest.h>
+
+#include <array>
+#include <vector>
+
+#include "glshim/glshim.h"
+
+namespace {
+
+struct Driver {
+    GLboolean (*isEnabled)(GLenum) = nullptr;
+    void (*getIntegerv)(GLenum, GLint*) = nullptr;
+    void (*getFloatv)(GLenum, GLfloat*) = nullptr;
+    void (*getPointerv)(GLenum, void**) = nullptr;
+    void (*enableClientState)(GLenum) = nullptr;
+    void (*normalPointer)(GLenum, GLsizei, const void*) = nullptr;
+    void (*enable)(GLenum) = nullptr;
+};
+
+Driver driver() {
+    Driver d;
+    void* h = dlopen("libOSMesa.so.8", RTLD_LAZY | RTLD_NOLOAD);
+    if (!h) return d;
+    d.isEnabled = reinterpret_cast<GLboolean (*)(GLenum)>(dlsym(h, "glIsEnabled"));
+    d.getIntegerv = reinterpret_cast<void (*)(GLenum, GLint*)>(dlsym(h, "glGetIntegerv"));
+    d.getFloatv = reinterpret_cast<void (*)(GLenum, GLfloat*)>(dlsym(h, "glGetFloatv"));
+    d.getPointerv = reinterpret_cast<void (*)(GLenum, void**)>(dlsym(h, "glGetPointerv"));
+    d.enableClientState = reinterpret_cast<void (*)(GLenum)>(dlsym(h, "glEnableClientState"));
+    d.normalPointer = reinterpret_cast<void (*)(GLenum, GLsizei, const void*)>(dlsym(h, "glNormalPointer"));
+    d.enable = reinterpret_cast<void (*)(GLenum)>(dlsym(h, "glEnable"));
+    return d;
+}
+
+// Everything the backend changes while drawing, as the driver reports it.
+struct DriverState {
+    std::vector<GLboolean> enables;
+    std::vector<GLint> ints;
+    std::array<GLfloat, 4> color{}, secondary{};
+    std::vector<void*> pointers;
+    bool operator==(const DriverState&) const = default;
+};
+
+DriverState read(const Driver& d) {
+    DriverState s;
+    for (GLenum cap : {GL_VERTEX_ARRAY, GL_NORMAL_ARRAY, GL_COLOR_ARRAY, GL_SECONDARY_COLOR_ARRAY,
+                       GL_TEXTURE_COORD_ARRAY, GL_EDGE_FLAG_ARRAY, GL_INDEX_ARRAY, GL_FOG_COORD_ARRAY, GL_COLOR_SUM,
+                       GL_LIGHTING, GL_LIGHT0, GL_COLOR_MATERIAL, GL_NORMALIZE})
+        s.enables.push_back(d.isEnabled(cap));
+    for (GLenum p : {GL_ARRAY_BUFFER_BINDING, GL_CLIENT_ACTIVE_TEXTURE, GL_SHADE_MODEL, GL_VERTEX_ARRAY_SIZE,
+                     GL_VERTEX_ARRAY_STRIDE, GL_COLOR_ARRAY_SIZE, GL_NORMAL_ARRAY_TYPE, GL_NORMAL_ARRAY_STRIDE}) {
+        GLint v = -1;
+        d.getIntegerv(p, &v);
+        s.ints.push_back(v);
+    }
+    d.getFloatv(GL_CURRENT_COLOR, s.color.data());
+    d.getFloatv(GL_CURRENT_SECONDARY_COLOR, s.secondary.data());
+    for (GLenum p : {GL_VERTEX_ARRAY_POINTER, GL_NORMAL_ARRAY_POINTER, GL_COLOR_ARRAY_POINTER,
+                     GL_TEXTURE_COORD_ARRAY_POINTER}) {
+        void* v = nullptr;
+        d.getPointerv(p, &v);
+        s.pointers.push_back(v);
+    }
+    return s;
+}
+
+TEST(ForwardBackend, DriverStateIsUnchangedByLitDraws) {
+    GlshimContextDesc desc{GLSHIM_BACKEND_FORWARD, 32, 32};
+    GlshimContext* c = glshimCreateContext(&desc);
+    ASSERT_NE(c, nullptr);
+    glshimMakeCurrent(c);
+    const Driver d = driver();
+    ASSERT_NE(d.isEnabled, nullptr) << "OSMesa's own entry points";
+    // State the driver holds that is not glshim's to change: a normal array of its own.
+    static const GLfloat normals[12] = {};
+    d.enableClientState(GL_NORMAL_ARRAY);
+    d.normalPointer(GL_FLOAT, 12, normals);
+    glColor4f(0.25f, 0.5f, 0.75f, 1.0f);
+    glSecondaryColor3f(0.1f, 0.2f, 0.3f);
+    glBegin(GL_POINTS);  // syncs the driver's current color
+    glEnd();
+    const DriverState before = read(d);
+
+    glEnable(GL_LIGHTING);
+    glEnable(GL_LIGHT0);
+    glLightModeli(GL_LIGHT_MODEL_COLOR_CONTROL, GL_SEPARATE_SPECULAR_COLOR);  // uses color sum and secondary arrays
+    glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, GL_TRUE);
+    const GLfloat spec[4] = {1, 1, 1, 1};
+    glMaterialfv(GL_FRONT_AND_BACK, GL_SPECULAR, spec);
+    glShadeModel(GL_FLAT);
+    for (GLenum mode : {GL_TRIANGLES, GL_QUADS, GL_LINES, GL_POINTS, GL_POLYGON}) {
+        glBegin(mode);
+        glNormal3f(0, 0, 1);
+        glVertex2f(-1, -1);
+        glVertex2f(1, -1);
+        glVertex2f(1, 1);
+        glVertex2f(-1, 1);
+        glEnd();
+    }
+    const DriverState after = read(d);
+    EXPECT_TRUE(before == after);
+    EXPECT_EQ(after.enables[9], GL_FALSE) << "the driver's GL_LIGHTING stays off";
+    EXPECT_EQ(glIsEnabled(GL_LIGHTING), GL_TRUE) << "the program sees its own GL_LIGHTING";
+    EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_NO_ERROR));
+    glshimMakeCurrent(nullptr);
+    glshimDestroyContext(c);
+}
+
+}  // namespace

@@ -1,0 +1,49 @@
+/* A plain GLX + GL 1.x program (no glshim calls): lights one triangle and prints what it sees.
+ * Run plainly (Mesa lights it) and under LD_PRELOAD=libglshim.so (glshim lights it). */
+#include <GL/gl.h>
+#include <GL/glx.h>
+#include <X11/Xlib.h>
+#include <dlfcn.h>
+#include <stdio.h>
+
+int main(void) {
+    Display* dpy = XOpenDisplay(NULL);
+    if (!dpy) { fprintf(stderr, "no display\n"); return 2; }
+    int attribs[] = {GLX_RGBA, GLX_RED_SIZE, 8, GLX_GREEN_SIZE, 8, GLX_BLUE_SIZE, 8, GLX_DEPTH_SIZE, 16, None};
+    XVisualInfo* vi = glXChooseVisual(dpy, DefaultScreen(dpy), attribs);
+    if (!vi) { fprintf(stderr, "no visual\n"); return 2; }
+    XSetWindowAttributes swa = {0};
+    swa.colormap = XCreateColormap(dpy, RootWindow(dpy, vi->screen), vi->visual, AllocNone);
+    Window win = XCreateWindow(dpy, RootWindow(dpy, vi->screen), 0, 0, 64, 64, 0, vi->depth, InputOutput,
+                               vi->visual, CWColormap, &swa);
+    GLXContext ctx = glXCreateContext(dpy, vi, NULL, True);
+    if (!ctx || !glXMakeCurrent(dpy, win, ctx)) { fprintf(stderr, "no context\n"); return 2; }
+
+    glClearColor(0.0f, 0.0f, 0.5f, 1.0f);
+    glClear(GL_COLOR_BUFFER_BIT);
+    glEnable(GL_LIGHTING);
+    glEnable(GL_LIGHT0);
+    glBegin(GL_TRIANGLES);
+    glNormal3f(0.0f, 0.0f, 1.0f);
+    glVertex2f(-1.0f, -1.0f);
+    glVertex2f(1.0f, -1.0f);
+    glVertex2f(-1.0f, 1.0f);
+    glEnd();
+    glFinish();
+    unsigned char px[4] = {0, 0, 0, 0};
+    glReadPixels(16, 16, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, px);
+    printf("pixel %d %d %d\n", px[0], px[1], px[2]);
+
+    /* What the driver itself has enabled: its own glIsEnabled, not the program's view. */
+    void* gl = dlopen("libGL.so.1", RTLD_LAZY | RTLD_NOLOAD);
+    GLboolean (*driverIsEnabled)(GLenum) = gl ? (GLboolean (*)(GLenum))dlsym(gl, "glIsEnabled") : NULL;
+    printf("driver_lighting %d\n", driverIsEnabled ? driverIsEnabled(GL_LIGHTING) : -1);
+    printf("program_lighting %d\n", glIsEnabled(GL_LIGHTING));
+    void (*p)(void) = glXGetProcAddressARB((const GLubyte*)"glLightfv");
+    printf("procaddress_is_linked_symbol %d\n", p == (void (*)(void))dlsym(RTLD_DEFAULT, "glLightfv"));
+    glXMakeCurrent(dpy, None, NULL);
+    glXDestroyContext(dpy, ctx);
+    XDestroyWindow(dpy, win);
+    XCloseDisplay(dpy);
+    return 0;
+}
