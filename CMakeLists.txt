@@ -22,6 +22,8 @@ include(cmake/Sanitizers.cmake)
 include(cmake/Dependencies.cmake)
 
 add_subdirectory(libglshim)
+add_subdirectory(libglshim/glut)
+add_subdirectory(legacy_demos)
 
 if(GLSHIM_BUILD_TESTS)
   enable_testing()
