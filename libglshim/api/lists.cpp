@@ -32,7 +32,7 @@ void replayBlock(Context& c, const GeometryBlock& b) {
     } else {
         c.insideBeginEnd = true;
         c.beginMode = b.mode;
-        c.pipeline.begin(c, b.mode);
+        c.pipeline.begin(c, b.mode, true);
     }
     std::size_t m = 0;
     const std::size_t n = b.vertices.size();

@@ -168,24 +168,32 @@ void Assembler::push(const LitVertex& v) {
         case GL_QUADS:
             pend_.push_back(v);
             if (pend_.size() == 4) {
-                // Quad v0 v1 v2 v3 → (v0 v1 v3), (v1 v2 v3): the provoking v3 stays last in both.
+                // One face for the whole quad; flat colors come from v3 (4i). The split only
+                // decides how smooth colors interpolate (see AssemblyState::quadsAsInLists).
                 const LitVertex* vs[4] = {&pend_[0], &pend_[1], &pend_[2], &pend_[3]};
                 const bool front = isFront(vs, 4);
                 const LitVertex& p = pend_[3];
-                emitTriangle(pend_[0], pend_[1], pend_[3], p, front, pend_[0].edgeFlag, false, pend_[3].edgeFlag);
-                emitTriangle(pend_[1], pend_[2], pend_[3], p, front, pend_[1].edgeFlag, pend_[2].edgeFlag, false);
+                const bool e0 = pend_[0].edgeFlag, e1 = pend_[1].edgeFlag, e2 = pend_[2].edgeFlag, e3 = pend_[3].edgeFlag;
+                if (s_.quadsAsInLists) {
+                    emitTriangle(pend_[0], pend_[1], pend_[3], p, front, e0, false, e3);
+                    emitTriangle(pend_[1], pend_[2], pend_[3], p, front, e1, e2, false);
+                } else {
+                    emitTriangle(pend_[0], pend_[1], pend_[2], p, front, e0, e1, false);
+                    emitTriangle(pend_[0], pend_[2], pend_[3], p, front, false, e2, e3);
+                }
                 pend_.clear();
             }
             return;
         case GL_QUAD_STRIP:
             pend_.push_back(v);
             if (pend_.size() == 4) {
-                // Quad of pairs (v0 v1)(v2 v3) is the polygon v0 v1 v3 v2; provoking v3 (2i + 2).
+                // Quad of pairs (v0 v1)(v2 v3) is the polygon v0 v1 v3 v2, split as its fan
+                // (v0 v1 v3), (v0 v3 v2) like Mesa's rasterizer; provoking v3 (2i + 2).
                 const LitVertex &v0 = pend_[0], &v1 = pend_[1], &v2 = pend_[2], &v3 = pend_[3];
                 const LitVertex* vs[4] = {&v0, &v1, &v3, &v2};
                 const bool front = isFront(vs, 4);
                 emitTriangle(v0, v1, v3, v3, front, true, true, false);
-                emitTriangle(v2, v0, v3, v3, front, true, false, true);
+                emitTriangle(v0, v3, v2, v3, front, false, true, true);
                 pend_.erase(pend_.begin(), pend_.begin() + 2);
             }
             return;

@@ -21,6 +21,10 @@ struct AssemblyState {
     bool twoSided = false;          // lighting on and LIGHT_MODEL_TWO_SIDE: faces matter
     bool separateSpecular = false;  // secondary colors carry meaning
     GLenum frontFace = GL_CCW;
+    // How a quad is split when its vertex colors differ (the spec leaves a quad's interior to the
+    // implementation): Mesa splits quads in display lists as (v0 v1 v3)(v1 v2 v3) and elsewhere
+    // as the fan (v0 v1 v2)(v0 v2 v3); glshim follows it so smooth quads look the same.
+    bool quadsAsInLists = false;
     glm::mat4 modelview{1.0f};
     glm::mat4 projection{1.0f};
     std::array<int, 4> viewport{0, 0, 0, 0};

@@ -16,9 +16,10 @@ glm::vec4 clamp01(const glm::vec4& v) { return {clamp01(v.x), clamp01(v.y), clam
 
 }  // namespace
 
-AssemblyState Pipeline::assemblyState(const state::Context& c, GLenum mode) const {
+AssemblyState Pipeline::assemblyState(const state::Context& c, GLenum mode, bool fromList) const {
     AssemblyState s;
     s.mode = mode;
+    s.quadsAsInLists = fromList;
     s.flat = c.lighting.shadeModel == GL_FLAT;
     s.twoSided = c.lighting.lightingEnabled && c.lighting.twoSide;
     s.separateSpecular = c.lighting.lightingEnabled ? c.lighting.colorControl == GL_SEPARATE_SPECULAR_COLOR
@@ -89,11 +90,11 @@ void Pipeline::light(state::Context& c, const SoaBatch& in) {
     }
 }
 
-void Pipeline::begin(state::Context& c, GLenum mode) {
+void Pipeline::begin(state::Context& c, GLenum mode, bool fromList) {
     active_ = true;
     if (c.backendImpl && c.backendImpl->forwards()) c.backendImpl->sync(state::driverSync(c, false));
     pending_.clear();
-    assembler_.begin(assemblyState(c, mode), c.backendImpl.get());
+    assembler_.begin(assemblyState(c, mode, fromList), c.backendImpl.get());
     primitivesAtBegin_ = assembler_.primitivesEmitted();
     stats.draws += 1;
 }

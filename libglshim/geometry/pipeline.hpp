@@ -32,7 +32,7 @@ public:
     static constexpr std::size_t kBatchVertices = 1024;
 
     // A sequence of vertices forming primitives of `mode` (glBegin … glEnd, or a draw call).
-    void begin(state::Context& c, GLenum mode);
+    void begin(state::Context& c, GLenum mode, bool fromList = false);
     void vertex(state::Context& c, const VertexIn& v);
     // Lights what is pending now, before a state change that must not reach those vertices
     // (glMaterial between Begin and End).
@@ -51,7 +51,7 @@ public:
 private:
     // Lights vertices [0, n) of `in` into lit_ (resized to n).
     void light(state::Context& c, const SoaBatch& in);
-    AssemblyState assemblyState(const state::Context& c, GLenum mode) const;
+    AssemblyState assemblyState(const state::Context& c, GLenum mode, bool fromList) const;
 
     bool active_ = false;
     SoaBatch pending_;
