@@ -44,9 +44,17 @@ GLSHIM_EXPORT void glPushAttrib(GLbitfield mask) {
     if (mask & GL_TRANSFORM_BIT) e.transform = c->transform;
     if (mask & GL_CURRENT_BIT) e.current = c->current;
     if (mask & GL_VIEWPORT_BIT) e.viewport = c->viewport;
-    if (mask & GL_POLYGON_BIT) e.polygon = c->polygon;
+    if (mask & GL_POLYGON_BIT) {
+        e.polygon = c->polygon;
+        for (GLenum cap : glshim::state::kPolygonGroupEnables) {
+            const auto it = c->other.caps.find(cap);
+            if (it != c->other.caps.end()) e.polygonEnables[cap] = it->second;
+        }
+    }
     if (mask & GL_LIST_BIT) e.listBase = c->lists.listBase;
     c->attribStack.push_back(std::move(e));
+    // The driver saves its own groups (texture, blend, fog, …) beside glshim's.
+    if (c->backendImpl) c->backendImpl->pushAttrib(mask);
 }
 
 GLSHIM_EXPORT void glPopAttrib(void) {
@@ -56,6 +64,7 @@ GLSHIM_EXPORT void glPopAttrib(void) {
     if (c->attribStack.empty()) return c->setError(GL_STACK_UNDERFLOW);
     const glshim::state::AttribEntry e = std::move(c->attribStack.back());
     c->attribStack.pop_back();
+    if (c->backendImpl) c->backendImpl->popAttrib();
     if (e.mask & GL_ENABLE_BIT) restoreEnables(*c, e.enables);
     // NOTE: the saved lighting group (materials included) is copied back last, so with tracking
     // enabled the popped material wins until the next glColor (spec notes §10). Eye-space
@@ -67,6 +76,13 @@ GLSHIM_EXPORT void glPopAttrib(void) {
     }
     if (e.mask & GL_CURRENT_BIT) c->current = e.current;
     if (e.mask & GL_VIEWPORT_BIT) c->viewport = e.viewport;
-    if (e.mask & GL_POLYGON_BIT) c->polygon = e.polygon;
+    if (e.mask & GL_POLYGON_BIT) {
+        c->polygon = e.polygon;
+        for (GLenum cap : glshim::state::kPolygonGroupEnables) {
+            const auto it = e.polygonEnables.find(cap);
+            if (it != e.polygonEnables.end()) c->other.caps[cap] = it->second;
+            else c->other.caps.erase(cap);  // back to its initial value
+        }
+    }
     if (e.mask & GL_LIST_BIT) c->lists.listBase = e.listBase;
 }

@@ -1,6 +1,7 @@
 // glEnable, glDisable, glIsEnabled, glFrontFace: GL 2.1 §2.14.1, §2.14.3, §2.11.3, §3.5.1, Table 6.x.
 #include "api/common.hpp"
 #include "api/lists.hpp"
+#include "api/arrays.hpp"
 #include "api/enables.hpp"
 
 namespace glshim::api {
@@ -102,7 +103,7 @@ GLSHIM_EXPORT GLboolean glIsEnabled(GLenum cap) {
     Context* c = ctxOutsideBeginEnd();
     if (!c) return GL_FALSE;
     bool v = false;
-    if (!queryEnable(*c, cap, &v)) {
+    if (!queryEnable(*c, cap, &v) && !queryClientEnable(*c, cap, &v)) {
         GLboolean driver = GL_FALSE;
         if (c->backendImpl && c->backendImpl->isEnabledCap(cap, &driver)) return driver;
         c->setError(GL_INVALID_ENUM);

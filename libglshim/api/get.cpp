@@ -2,6 +2,7 @@
 #include <type_traits>
 
 #include "api/common.hpp"
+#include "api/arrays.hpp"
 #include "api/enables.hpp"
 
 namespace glshim::api {
@@ -40,6 +41,12 @@ bool query(Context& c, GLenum pname, Query& q) {
     bool enabled = false;
     if (queryEnable(c, pname, &enabled)) {
         put1(q, Kind::Bool, enabled ? 1.0 : 0.0);
+        return true;
+    }
+    // Client arrays and buffer bindings are glshim's, never the driver's (the forward backend
+    // changes the driver's own arrays while drawing).
+    if (queryClientArrays(c, pname, q.v, &q.count)) {
+        q.kind = Kind::Int;
         return true;
     }
     const state::LightingGroup& g = c.lighting;

@@ -44,6 +44,7 @@ void replayBlock(Context& c, const GeometryBlock& b) {
     }
     for (; m < b.markers.size(); ++m) b.markers[m].second(c);
     applyAttribs(c, b.tail, b.tailAttribs);
+    if (!b.ended) return;  // the primitive stays open for what follows the list
     if (c.insideBeginEnd) {
         c.pipeline.end(c);
         c.insideBeginEnd = false;
@@ -119,9 +120,18 @@ bool compiling(const Context& c) { return c.lists.compiling != nullptr && c.list
 bool recordCommand(Context& c, std::function<void(Context&)> replay) {
     auto& lists = L(c);
     if (!compiling(c)) return false;
-    if (lists.block)
-        lists.block->markers.emplace_back(lists.block->vertices.size(), std::move(replay));
-    else
+    if (lists.block) {
+        // Attributes set before this command take effect before it, in order.
+        GeometryBlock& b = *lists.block;
+        if (lists.blockAttribs) {
+            const geometry::VertexIn values = lists.blockCurrent;
+            const unsigned mask = lists.blockAttribs;
+            b.markers.emplace_back(b.vertices.size(), [values, mask](Context& cc) { applyAttribs(cc, values, mask); });
+            lists.blockAttribs = 0;
+            b.tailAttribs = 0;
+        }
+        b.markers.emplace_back(b.vertices.size(), std::move(replay));
+    } else
         lists.compiling->commands.push_back(std::move(replay));
     return lists.compilingMode == GL_COMPILE;
 }
@@ -191,7 +201,8 @@ bool recordVertex(Context& c, const glm::vec4& position, std::function<void(Cont
     v.position = position;
     lists.block->vertices.push(v);
     lists.block->explicitAttribs.push_back(lists.blockAttribs);
-    lists.block->tailAttribs = 0;  // attributes after this vertex start afresh
+    lists.blockAttribs = 0;  // attributes after this vertex start afresh
+    lists.block->tailAttribs = 0;
     return lists.compilingMode == GL_COMPILE;
 }
 
@@ -240,7 +251,9 @@ GLSHIM_EXPORT void glEndList(void) {
     if (c->insideBeginEnd || !c->lists.compiling) return c->setError(GL_INVALID_OPERATION);
     auto& lists = c->lists;
     if (lists.block) {
-        // An unterminated glBegin: keep what was recorded, as a block missing its glEnd.
+        // An unterminated glBegin: its primitive stays open when the list runs, for the
+        // vertices and glEnd that follow it (another list, or immediate mode).
+        lists.block->ended = false;
         std::shared_ptr<const glshim::state::GeometryBlock> block(lists.block.release());
         lists.compiling->commands.push_back([block](Context& cc) { replayBlock(cc, *block); });
     }

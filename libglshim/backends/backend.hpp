@@ -59,6 +59,9 @@ public:
     virtual bool getFloatv(GLenum, GLfloat*) { return false; }
     virtual bool getDoublev(GLenum, GLdouble*) { return false; }
     virtual GLenum takeError() { return GL_NO_ERROR; }
+    // glPushAttrib / glPopAttrib for the driver's own groups (texture, blend, fog, …).
+    virtual void pushAttrib(GLbitfield) {}
+    virtual void popAttrib() {}
 };
 
 }  // namespace glshim::backends

@@ -60,11 +60,15 @@ struct ViewportGroup {
     bool operator==(const ViewportGroup&) const = default;
 };
 
-// GL_POLYGON_BIT (the parts glshim owns).
+// GL_POLYGON_BIT (the parts glshim owns); the polygon enables (CULL_FACE, POLYGON_SMOOTH,
+// POLYGON_STIPPLE, POLYGON_OFFSET_*) are saved from the recorded enables beside it.
 struct PolygonGroup {
     GLenum frontFace = GL_CCW;
     bool operator==(const PolygonGroup&) const = default;
 };
+inline constexpr GLenum kPolygonGroupEnables[] = {GL_CULL_FACE, GL_POLYGON_SMOOTH, GL_POLYGON_STIPPLE,
+                                                  GL_POLYGON_OFFSET_FILL, GL_POLYGON_OFFSET_LINE,
+                                                  GL_POLYGON_OFFSET_POINT};
 
 // Enables glshim does not interpret but records (GL_ENABLE_BIT saves them too).
 struct OtherEnables {
@@ -89,6 +93,7 @@ struct AttribEntry {
     CurrentGroup current;      // GL_CURRENT_BIT
     ViewportGroup viewport;    // GL_VIEWPORT_BIT
     PolygonGroup polygon;      // GL_POLYGON_BIT
+    std::map<GLenum, bool> polygonEnables;  // GL_POLYGON_BIT: recorded polygon enables
     GLuint listBase = 0;       // GL_LIST_BIT
 };
 

@@ -21,13 +21,16 @@ inline constexpr int kMaxListNesting = 64;
 struct GeometryBlock {
     GLenum mode = GL_POINTS;
     geometry::SoaBatch vertices;
-    std::vector<std::uint8_t> explicitAttribs;  // per vertex: which attributes the list set (api::kAttr*)
+    // Per vertex: the attributes the list set since the previous vertex or command (api::kAttr*);
+    // the others keep whatever the current values are when the vertex is replayed.
+    std::vector<std::uint8_t> explicitAttribs;
     // Attribute values set after the last vertex, and which (they still change the current values).
     geometry::VertexIn tail;
     std::uint8_t tailAttribs = 0;
     // Commands between Begin and End other than attributes and vertices (glMaterial, …), run
     // before the vertex with the given index.
     std::vector<std::pair<std::size_t, std::function<void(Context&)>>> markers;
+    bool ended = true;  // false: the list ends inside its glBegin, leaving the primitive open
 };
 
 struct DisplayList {
@@ -45,7 +48,7 @@ struct DisplayLists {
     std::shared_ptr<DisplayList> compiling;
     std::unique_ptr<GeometryBlock> block;  // an open glBegin in the list being compiled
     geometry::VertexIn blockCurrent;       // attribute values the open block has set
-    std::uint8_t blockAttribs = 0;
+    std::uint8_t blockAttribs = 0;         // attributes set since the last vertex or command
 
     int callDepth = 0;  // glCallList nesting during execution
 };

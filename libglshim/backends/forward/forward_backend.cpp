@@ -27,7 +27,8 @@ struct Driver {
         secondaryColor3fv{"glSecondaryColor3fv"};
     Proc<void (*)(GLint, GLint, GLsizei, GLsizei)> viewport{"glViewport"};
     Proc<void (*)(GLclampd, GLclampd)> depthRange{"glDepthRange"};
-    Proc<void (*)(GLbitfield)> pushClientAttrib{"glPushClientAttrib"};
+    Proc<void (*)(GLbitfield)> pushClientAttrib{"glPushClientAttrib"}, pushAttrib{"glPushAttrib"};
+    Proc<void (*)()> popAttrib{"glPopAttrib"};
     Proc<void (*)()> popClientAttrib{"glPopClientAttrib"};
     Proc<void (*)(GLenum, GLuint)> bindBuffer{"glBindBuffer"};
     Proc<void (*)(GLint, GLenum, GLsizei, const void*)> vertexPointer{"glVertexPointer"},
@@ -170,6 +171,17 @@ bool ForwardBackend::getDoublev(GLenum pname, GLdouble* out) {
     auto* f = driver().getDoublev.get();
     if (f) f(pname, out);
     return f != nullptr;
+}
+
+void ForwardBackend::pushAttrib(GLbitfield mask) {
+    if (auto* f = driver().pushAttrib.get()) f(mask);
+}
+
+void ForwardBackend::popAttrib() {
+    if (auto* f = driver().popAttrib.get()) f();
+    // The driver restored its copies of state glshim syncs (viewport, front face, colors):
+    // sync them again before the next use.
+    synced_ = false;
 }
 
 GLenum ForwardBackend::takeError() {

@@ -17,6 +17,8 @@ public:
     bool getFloatv(GLenum pname, GLfloat* out) override;
     bool getDoublev(GLenum pname, GLdouble* out) override;
     GLenum takeError() override;
+    void pushAttrib(GLbitfield mask) override;
+    void popAttrib() override;
 
 private:
     void loadMatrices(const glm::mat4& modelview, const glm::mat4& projection);

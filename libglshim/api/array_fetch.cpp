@@ -1,0 +1,248 @@
+// Reading vertex arrays for a draw: resolution to memory, bounds, and the conversions of GL 2.1 §2.8 / Table 2.9.
+#include "api/array_fetch.hpp"
+
+#include <algorithm>
+#include <cstring>
+
+#include "api/convert.hpp"
+#include "api/lists.hpp"
+
+namespace glshim::api {
+namespace {
+
+using state::ArrayState;
+
+GLenum resolveArray(const Context& c, const ArrayState& a, ResolvedArray& r) {
+    r.size = a.size;
+    r.type = a.type;
+    const std::size_t element = static_cast<std::size_t>(a.size) * typeSize(a.type);
+    r.stride = a.stride != 0 ? static_cast<std::size_t>(a.stride) : element;
+    if (a.orphaned) return GL_INVALID_OPERATION;
+    if (a.buffer == 0) {
+        if (!a.pointer) return GL_INVALID_OPERATION;
+        r.base = static_cast<const std::uint8_t*>(a.pointer);
+        r.count = kUnlimitedElements;
+        return GL_NO_ERROR;
+    }
+    const auto it = c.client.buffers.find(a.buffer);
+    if (it == c.client.buffers.end()) return GL_INVALID_OPERATION;
+    const state::BufferObject& b = it->second;
+    // NOTE: the GL may not source data from a mapped buffer object (§2.9).
+    if (b.mapped) return GL_INVALID_OPERATION;
+    // The pointer is an offset into the buffer (§2.9.1).
+    const std::uintptr_t offset = reinterpret_cast<std::uintptr_t>(a.pointer);
+    const std::size_t size = b.data.size();
+    r.base = b.data.data();
+    if (offset > size || size - offset < element) {
+        r.count = 0;
+    } else {
+        r.base += offset;
+        r.count = (size - offset - element) / r.stride + 1;
+    }
+    return GL_NO_ERROR;
+}
+
+template <typename T, bool Normalized>
+void gatherTyped(const ResolvedArray& a, const std::uint32_t* idx, std::uint64_t first, std::size_t n,
+                 float* const* dst) {
+    const std::size_t size = static_cast<std::size_t>(a.size);
+    for (std::size_t i = 0; i < n; ++i) {
+        const std::uint64_t e = idx ? idx[i] : first + i;
+        const std::uint8_t* p = a.base + e * a.stride;
+        for (std::size_t k = 0; k < size; ++k) {
+            T v;
+            std::memcpy(&v, p + k * sizeof(T), sizeof(T));  // arrays need not be aligned
+            if constexpr (Normalized)
+                dst[k][i] = conv(v);
+            else
+                dst[k][i] = static_cast<float>(v);
+        }
+    }
+}
+
+// Components [0, a.size) of n elements into dst[k]; Normalized: Table 2.9, else direct.
+template <bool Normalized>
+void gather(const ResolvedArray& a, const std::uint32_t* idx, std::uint64_t first, std::size_t n, float* const* dst) {
+    switch (a.type) {
+        case GL_BYTE: return gatherTyped<GLbyte, Normalized>(a, idx, first, n, dst);
+        case GL_UNSIGNED_BYTE: return gatherTyped<GLubyte, Normalized>(a, idx, first, n, dst);
+        case GL_SHORT: return gatherTyped<GLshort, Normalized>(a, idx, first, n, dst);
+        case GL_UNSIGNED_SHORT: return gatherTyped<GLushort, Normalized>(a, idx, first, n, dst);
+        case GL_INT: return gatherTyped<GLint, Normalized>(a, idx, first, n, dst);
+        case GL_UNSIGNED_INT: return gatherTyped<GLuint, Normalized>(a, idx, first, n, dst);
+        case GL_FLOAT: return gatherTyped<GLfloat, Normalized>(a, idx, first, n, dst);
+        case GL_DOUBLE: return gatherTyped<GLdouble, Normalized>(a, idx, first, n, dst);
+        default: return;  // pointer commands accept no other type
+    }
+}
+
+// An attribute of `comps` components: from the array when enabled (missing components take
+// `defaults`), else every vertex takes `current`.
+template <std::size_t N, bool Normalized>
+void attribute(bool enabled, const ResolvedArray& a, const std::uint32_t* idx, std::uint64_t first, std::size_t n,
+               std::vector<float>* const (&cols)[N], const float (&current)[N], const float (&defaults)[N]) {
+    float* dst[N];
+    for (std::size_t k = 0; k < N; ++k) {
+        cols[k]->resize(n);
+        dst[k] = cols[k]->data();
+    }
+    if (!enabled) {
+        for (std::size_t k = 0; k < N; ++k) std::fill(cols[k]->begin(), cols[k]->end(), current[k]);
+        return;
+    }
+    for (std::size_t k = static_cast<std::size_t>(a.size); k < N; ++k)
+        std::fill(cols[k]->begin(), cols[k]->end(), defaults[k]);
+    gather<Normalized>(a, idx, first, n, dst);
+}
+
+}  // namespace
+
+std::size_t typeSize(GLenum type) {
+    switch (type) {
+        case GL_BYTE:
+        case GL_UNSIGNED_BYTE: return 1;
+        case GL_SHORT:
+        case GL_UNSIGNED_SHORT: return 2;
+        case GL_INT:
+        case GL_UNSIGNED_INT:
+        case GL_FLOAT: return 4;
+        case GL_DOUBLE: return 8;
+        default: return 0;
+    }
+}
+
+GLenum resolveSources(const Context& c, DrawSources& out) {
+    const auto& arrays = c.client.vertexArray.arrays;
+    out = DrawSources{};
+    struct Slot {
+        int kind;
+        unsigned bit;
+        ResolvedArray* dst;
+    };
+    const Slot slots[] = {
+        {state::kVertexArray, 0, &out.position},
+        {state::kNormalArray, kAttrNormal, &out.normal},
+        {state::kColorArray, kAttrColor, &out.color},
+        {state::kSecondaryColorArray, kAttrSecondaryColor, &out.secondaryColor},
+        {state::kTexCoordArray, kAttrTexCoord, &out.texCoord},
+        {state::kEdgeFlagArray, kAttrEdgeFlag, &out.edgeFlag},
+    };
+    // NOTE: the index and fog coordinate arrays are not read: nothing downstream uses them.
+    for (const Slot& s : slots) {
+        const ArrayState& a = arrays[static_cast<std::size_t>(s.kind)];
+        if (!a.enabled) continue;
+        if (const GLenum err = resolveArray(c, a, *s.dst)) return err;
+        out.limit = std::min(out.limit, s.dst->count);
+        if (s.kind == state::kVertexArray)
+            out.vertex = true;
+        else
+            out.attribs |= s.bit;
+    }
+    return GL_NO_ERROR;
+}
+
+void gatherVertices(const Context& c, const DrawSources& s, const std::uint32_t* idx, std::uint64_t first,
+                    std::size_t n, geometry::SoaBatch& out) {
+    const state::CurrentGroup& cur = c.current;
+    {
+        std::vector<float>* const cols[4] = {&out.px, &out.py, &out.pz, &out.pw};
+        const float none[4] = {0.0f, 0.0f, 0.0f, 1.0f};
+        attribute<4, false>(s.vertex, s.position, idx, first, n, cols, none, none);
+    }
+    {
+        std::vector<float>* const cols[3] = {&out.nx, &out.ny, &out.nz};
+        const float current[3] = {cur.normal.x, cur.normal.y, cur.normal.z};
+        attribute<3, true>((s.attribs & kAttrNormal) != 0, s.normal, idx, first, n, cols, current, current);
+    }
+    {
+        std::vector<float>* const cols[4] = {&out.cr, &out.cg, &out.cb, &out.ca};
+        const float current[4] = {cur.color.r, cur.color.g, cur.color.b, cur.color.a};
+        const float defaults[4] = {0.0f, 0.0f, 0.0f, 1.0f};
+        attribute<4, true>((s.attribs & kAttrColor) != 0, s.color, idx, first, n, cols, current, defaults);
+    }
+    {
+        std::vector<float>* const cols[4] = {&out.sr, &out.sg, &out.sb, &out.sa};
+        const glm::vec4& sc = cur.secondaryColor;
+        const float current[4] = {sc.r, sc.g, sc.b, sc.a};
+        const float defaults[4] = {0.0f, 0.0f, 0.0f, 1.0f};
+        attribute<4, true>((s.attribs & kAttrSecondaryColor) != 0, s.secondaryColor, idx, first, n, cols, current, defaults);
+    }
+    {
+        std::vector<float>* const cols[4] = {&out.ts, &out.tt, &out.tr, &out.tq};
+        const glm::vec4& tc = cur.texCoord;
+        const float current[4] = {tc.s, tc.t, tc.p, tc.q};
+        const float defaults[4] = {0.0f, 0.0f, 0.0f, 1.0f};
+        attribute<4, false>((s.attribs & kAttrTexCoord) != 0, s.texCoord, idx, first, n, cols, current, defaults);
+    }
+    out.edge.resize(n);
+    if (s.attribs & kAttrEdgeFlag) {
+        const ResolvedArray& a = s.edgeFlag;
+        for (std::size_t i = 0; i < n; ++i) {
+            const std::uint64_t e = idx ? idx[i] : first + i;
+            out.edge[i] = a.base[e * a.stride] != GL_FALSE ? 1 : 0;
+        }
+    } else {
+        std::fill(out.edge.begin(), out.edge.end(), cur.edgeFlag ? 1 : 0);
+    }
+}
+
+std::size_t indexSize(GLenum type) {
+    switch (type) {
+        case GL_UNSIGNED_BYTE: return 1;
+        case GL_UNSIGNED_SHORT: return 2;
+        case GL_UNSIGNED_INT: return 4;
+        default: return 0;
+    }
+}
+
+namespace {
+template <typename T>
+std::uint32_t readTyped(const void* src, std::size_t count, std::uint32_t* out) {
+    const auto* p = static_cast<const std::uint8_t*>(src);
+    std::uint32_t maxValue = 0;
+    for (std::size_t i = 0; i < count; ++i) {
+        T v;
+        std::memcpy(&v, p + i * sizeof(T), sizeof(T));
+        out[i] = v;
+        maxValue = std::max<std::uint32_t>(maxValue, v);
+    }
+    return maxValue;
+}
+}  // namespace
+
+std::uint32_t readIndices(GLenum type, const void* src, std::size_t count, std::uint32_t* out) {
+    switch (type) {
+        case GL_UNSIGNED_BYTE: return readTyped<GLubyte>(src, count, out);
+        case GL_UNSIGNED_SHORT: return readTyped<GLushort>(src, count, out);
+        default: return readTyped<GLuint>(src, count, out);
+    }
+}
+
+void compactIndices(std::vector<std::uint32_t>& indices, std::vector<std::uint32_t>& unique) {
+    unique.clear();
+    if (indices.empty()) return;
+    const auto [lo, hi] = std::minmax_element(indices.begin(), indices.end());
+    const std::uint32_t minValue = *lo;
+    const std::uint64_t range = static_cast<std::uint64_t>(*hi) - minValue + 1;
+    constexpr std::uint32_t kUnused = 0xFFFFFFFFu;
+    if (range <= 2 * static_cast<std::uint64_t>(indices.size()) + 4096) {
+        // Dense: a lookup table over [min, max].
+        std::vector<std::uint32_t> table(static_cast<std::size_t>(range), kUnused);
+        for (const std::uint32_t v : indices) table[v - minValue] = 0;
+        for (std::size_t j = 0; j < table.size(); ++j) {
+            if (table[j] == kUnused) continue;
+            table[j] = static_cast<std::uint32_t>(unique.size());
+            unique.push_back(minValue + static_cast<std::uint32_t>(j));
+        }
+        for (std::uint32_t& v : indices) v = table[v - minValue];
+        return;
+    }
+    // Sparse: sort the distinct values and search.
+    unique = indices;
+    std::sort(unique.begin(), unique.end());
+    unique.erase(std::unique(unique.begin(), unique.end()), unique.end());
+    for (std::uint32_t& v : indices)
+        v = static_cast<std::uint32_t>(std::lower_bound(unique.begin(), unique.end(), v) - unique.begin());
+}
+
+}  // namespace glshim::api

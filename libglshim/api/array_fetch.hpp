@@ -1,0 +1,58 @@
+// Reading vertex arrays for a draw: resolution to memory, bounds, and the conversions of GL 2.1 §2.8 / Table 2.9.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <limits>
+#include <vector>
+
+#include "api/common.hpp"
+#include "geometry/vertex.hpp"
+
+namespace glshim::api {
+
+inline constexpr std::uint64_t kUnlimitedElements = std::numeric_limits<std::uint64_t>::max();
+
+// Bytes of one component of `type` (0 for a type no array accepts).
+std::size_t typeSize(GLenum type);
+
+// An enabled array resolved for one draw.
+struct ResolvedArray {
+    const std::uint8_t* base = nullptr;  // element 0
+    std::size_t stride = 0;              // effective stride in bytes
+    int size = 0;
+    GLenum type = GL_FLOAT;
+    // Elements that may be read: what fits in the buffer object for a buffer-backed array;
+    // unlimited for client memory (glshim cannot know its extent).
+    std::uint64_t count = kUnlimitedElements;
+};
+
+// The enabled arrays a draw reads: those whose attributes the geometry pipeline carries.
+struct DrawSources {
+    bool vertex = false;  // VERTEX_ARRAY enabled: vertices are generated
+    unsigned attribs = 0;  // kAttr* bits (api/lists.hpp) of the enabled attribute arrays
+    ResolvedArray position, normal, color, secondaryColor, texCoord, edgeFlag;
+    std::uint64_t limit = kUnlimitedElements;  // indices below this are readable in every array
+};
+
+// Resolves the enabled arrays. Returns GL_NO_ERROR, or GL_INVALID_OPERATION when an array
+// sources a mapped buffer object (§2.9), a deleted one, or a NULL client pointer (a glshim guard).
+GLenum resolveSources(const Context& c, DrawSources& out);
+
+// Fills `out` with n vertices, element indices[i] (or first + i when indices is null) of the
+// enabled arrays, converted as §2.8 says; disabled arrays give the current values.
+// Every element read must be below s.limit.
+void gatherVertices(const Context& c, const DrawSources& s, const std::uint32_t* indices, std::uint64_t first,
+                    std::size_t n, geometry::SoaBatch& out);
+
+// Bytes per index of an UNSIGNED_BYTE/SHORT/INT index type, or 0 for another type.
+std::size_t indexSize(GLenum type);
+
+// Reads `count` indices of `type` from `src` (any alignment); returns the largest (0 if none).
+std::uint32_t readIndices(GLenum type, const void* src, std::size_t count, std::uint32_t* out);
+
+// Replaces `indices` by positions into `unique`, the distinct values in ascending order, so a
+// draw can fetch and light each referenced vertex once.
+void compactIndices(std::vector<std::uint32_t>& indices, std::vector<std::uint32_t>& unique);
+
+}  // namespace glshim::api

@@ -1,0 +1,569 @@
+// Vertex arrays: pointers, client enables, glInterleavedArrays, glArrayElement, the draw calls and the client attribute stack (GL 2.1 §2.8, §6.1.15, §5.4).
+#include "api/arrays.hpp"
+
+#include <algorithm>
+#include <new>
+#include <stdexcept>
+#include <vector>
+
+#include "api/array_fetch.hpp"
+#include "api/lists.hpp"
+
+namespace glshim::api {
+namespace {
+
+using state::ArrayState;
+
+// Recommendations only (glGet MAX_ELEMENTS_VERTICES / _INDICES): glshim draws any count.
+constexpr int kMaxElementsVertices = 65536;
+constexpr int kMaxElementsIndices = 65536;
+
+// DrawArrays longer than this stream through a chunk of this many vertices (bounded memory).
+constexpr std::size_t kStreamVertices = 16 * geometry::Pipeline::kBatchVertices;
+
+// Table 2.4: the types each array accepts.
+bool legalType(int kind, GLenum type) {
+    switch (kind) {
+        case state::kVertexArray:
+        case state::kTexCoordArray:
+            return type == GL_SHORT || type == GL_INT || type == GL_FLOAT || type == GL_DOUBLE;
+        case state::kNormalArray:
+            return type == GL_BYTE || type == GL_SHORT || type == GL_INT || type == GL_FLOAT || type == GL_DOUBLE;
+        case state::kColorArray:
+        case state::kSecondaryColorArray:
+            return type == GL_BYTE || type == GL_UNSIGNED_BYTE || type == GL_SHORT || type == GL_UNSIGNED_SHORT ||
+                   type == GL_INT || type == GL_UNSIGNED_INT || type == GL_FLOAT || type == GL_DOUBLE;
+        case state::kIndexArray:
+            return type == GL_UNSIGNED_BYTE || type == GL_SHORT || type == GL_INT || type == GL_FLOAT ||
+                   type == GL_DOUBLE;
+        case state::kFogCoordArray: return type == GL_FLOAT || type == GL_DOUBLE;
+        case state::kEdgeFlagArray: return type == GL_UNSIGNED_BYTE;  // GLboolean, implied by the command
+        default: return false;
+    }
+}
+
+// Table 2.4: the sizes each array accepts.
+bool legalSize(int kind, GLint size) {
+    switch (kind) {
+        case state::kVertexArray: return size >= 2 && size <= 4;
+        case state::kTexCoordArray: return size >= 1 && size <= 4;
+        case state::kColorArray: return size == 3 || size == 4;
+        case state::kSecondaryColorArray: return size == 3;
+        case state::kNormalArray: return size == 3;
+        default: return size == 1;  // index, fog coordinate, edge flag
+    }
+}
+
+// Records a pointer with the ARRAY_BUFFER binding of this moment (§2.9.1).
+void setPointer(Context& c, int kind, GLint size, GLenum type, GLsizei stride, const void* ptr) {
+    ArrayState& a = c.client.vertexArray.arrays[static_cast<std::size_t>(kind)];
+    a.size = size;
+    a.type = type;
+    a.stride = stride;
+    a.pointer = ptr;
+    a.buffer = c.client.vertexArray.arrayBuffer;
+    a.orphaned = false;
+}
+
+// NOTE: client-state commands execute immediately, even while a list is being compiled (§5.4).
+void arrayPointer(int kind, GLint size, GLenum type, GLsizei stride, const void* ptr) {
+    Context* c = ctxOutsideBeginEnd();
+    if (!c) return;
+    // The order of the checks is Mesa's: stride, type, size.
+    if (stride < 0) return c->setError(GL_INVALID_VALUE);
+    if (!legalType(kind, type)) return c->setError(GL_INVALID_ENUM);
+    if (!legalSize(kind, size)) return c->setError(GL_INVALID_VALUE);
+    setPointer(*c, kind, size, type, stride, ptr);
+}
+
+// The array of a client capability, or -1.
+int clientCap(GLenum cap) {
+    switch (cap) {
+        case GL_VERTEX_ARRAY: return state::kVertexArray;
+        case GL_NORMAL_ARRAY: return state::kNormalArray;
+        case GL_COLOR_ARRAY: return state::kColorArray;
+        case GL_SECONDARY_COLOR_ARRAY: return state::kSecondaryColorArray;
+        case GL_INDEX_ARRAY: return state::kIndexArray;
+        case GL_TEXTURE_COORD_ARRAY: return state::kTexCoordArray;
+        case GL_FOG_COORD_ARRAY: return state::kFogCoordArray;
+        case GL_EDGE_FLAG_ARRAY: return state::kEdgeFlagArray;
+        default: return -1;
+    }
+}
+
+// The array of a glGetPointerv pname, or -1.
+int pointerPname(GLenum pname) {
+    switch (pname) {
+        case GL_VERTEX_ARRAY_POINTER: return state::kVertexArray;
+        case GL_NORMAL_ARRAY_POINTER: return state::kNormalArray;
+        case GL_COLOR_ARRAY_POINTER: return state::kColorArray;
+        case GL_SECONDARY_COLOR_ARRAY_POINTER: return state::kSecondaryColorArray;
+        case GL_INDEX_ARRAY_POINTER: return state::kIndexArray;
+        case GL_TEXTURE_COORD_ARRAY_POINTER: return state::kTexCoordArray;
+        case GL_FOG_COORD_ARRAY_POINTER: return state::kFogCoordArray;
+        case GL_EDGE_FLAG_ARRAY_POINTER: return state::kEdgeFlagArray;
+        default: return -1;
+    }
+}
+
+void setClientState(GLenum cap, bool value) {
+    Context* c = ctxOutsideBeginEnd();
+    if (!c) return;
+    const int kind = clientCap(cap);
+    if (kind < 0) return c->setError(GL_INVALID_ENUM);
+    c->client.vertexArray.arrays[static_cast<std::size_t>(kind)].enabled = value;
+}
+
+void getPointer(GLenum pname, void** params) {
+    Context* c = ctxOutsideBeginEnd();
+    if (!c) return;
+    const int kind = pointerPname(pname);
+    if (kind < 0) return c->setError(GL_INVALID_ENUM);
+    if (!params) return c->setError(GL_INVALID_VALUE);
+    *params = const_cast<void*>(c->client.vertexArray.arrays[static_cast<std::size_t>(kind)].pointer);
+}
+
+// Table 2.5: one interleaved format.
+struct InterleavedFormat {
+    GLenum format;
+    bool et, ec, en;  // texture coordinates, color, normal present
+    GLint st, sc, sv;
+    GLenum tc;  // color type
+    int pc, pn, pv, s;  // byte offsets of color, normal, vertex; element size
+};
+
+constexpr int kF = static_cast<int>(sizeof(GLfloat));
+constexpr int kC = kF * ((4 + kF - 1) / kF);  // 4 unsigned bytes, rounded up to a multiple of f
+constexpr InterleavedFormat kInterleaved[] = {
+    {GL_V2F, false, false, false, 0, 0, 2, 0, 0, 0, 0, 2 * kF},
+    {GL_V3F, false, false, false, 0, 0, 3, 0, 0, 0, 0, 3 * kF},
+    {GL_C4UB_V2F, false, true, false, 0, 4, 2, GL_UNSIGNED_BYTE, 0, 0, kC, kC + 2 * kF},
+    {GL_C4UB_V3F, false, true, false, 0, 4, 3, GL_UNSIGNED_BYTE, 0, 0, kC, kC + 3 * kF},
+    {GL_C3F_V3F, false, true, false, 0, 3, 3, GL_FLOAT, 0, 0, 3 * kF, 6 * kF},
+    {GL_N3F_V3F, false, false, true, 0, 0, 3, 0, 0, 0, 3 * kF, 6 * kF},
+    {GL_C4F_N3F_V3F, false, true, true, 0, 4, 3, GL_FLOAT, 0, 4 * kF, 7 * kF, 10 * kF},
+    {GL_T2F_V3F, true, false, false, 2, 0, 3, 0, 0, 0, 2 * kF, 5 * kF},
+    {GL_T4F_V4F, true, false, false, 4, 0, 4, 0, 0, 0, 4 * kF, 8 * kF},
+    {GL_T2F_C4UB_V3F, true, true, false, 2, 4, 3, GL_UNSIGNED_BYTE, 2 * kF, 0, kC + 2 * kF, kC + 5 * kF},
+    {GL_T2F_C3F_V3F, true, true, false, 2, 3, 3, GL_FLOAT, 2 * kF, 0, 5 * kF, 8 * kF},
+    {GL_T2F_N3F_V3F, true, false, true, 2, 0, 3, 0, 0, 2 * kF, 5 * kF, 8 * kF},
+    {GL_T2F_C4F_N3F_V3F, true, true, true, 2, 4, 3, GL_FLOAT, 2 * kF, 6 * kF, 9 * kF, 12 * kF},
+    {GL_T4F_C4F_N3F_V4F, true, true, true, 4, 4, 4, GL_FLOAT, 4 * kF, 8 * kF, 11 * kF, 15 * kF},
+};
+
+// pointer + offset without pointer arithmetic (the pointer may be a buffer offset, even 0).
+const void* offsetPointer(const void* p, int offset) {
+    return reinterpret_cast<const void*>(reinterpret_cast<std::uintptr_t>(p) + static_cast<std::uintptr_t>(offset));
+}
+
+// ---- Draws ---------------------------------------------------------------------------------
+
+// An error of a draw command: raised when the command executes, so a list being compiled
+// records it (§5.4: "errors are generated when the list is executed").
+void drawError(Context& c, GLenum err) {
+    if (recordCommand(c, [err](Context& cc) { cc.setError(err); })) return;
+    c.setError(err);
+}
+
+bool validMode(GLenum mode) { return mode <= GL_POLYGON; }
+
+bool vertexArrayEnabled(const Context& c) { return c.client.vertexArray.arrays[state::kVertexArray].enabled; }
+
+// Runs a draw body; running out of memory is GL_OUT_OF_MEMORY, never an exception through the C ABI.
+template <typename F>
+void guarded(Context& c, F&& body) {
+    try {
+        body();
+    } catch (const std::bad_alloc&) {
+        c.setError(GL_OUT_OF_MEMORY);
+    } catch (const std::length_error&) {
+        c.setError(GL_OUT_OF_MEMORY);
+    }
+}
+
+// DrawArrays once its arguments are valid (count ≥ 0, first ≥ 0, mode valid).
+void drawArrays(Context& c, GLenum mode, GLint first, GLsizei count) {
+    // NOTE: without the vertex array no primitives are generated (§2.8), and nothing is read.
+    if (count == 0 || !vertexArrayEnabled(c)) return;
+    DrawSources s;
+    if (const GLenum err = resolveSources(c, s)) return drawError(c, err);
+    const std::uint64_t base = static_cast<std::uint64_t>(first);
+    const std::size_t n = static_cast<std::size_t>(count);
+    if (base + n - 1 >= s.limit) return drawError(c, GL_INVALID_OPERATION);  // past a buffer's end
+    geometry::SoaBatch batch;
+    if (compiling(c)) {
+        // Dereferenced now; the list keeps the vertices (§5.4).
+        gatherVertices(c, s, nullptr, base, n, batch);
+        if (recordGeometry(c, mode, batch, s.attribs)) return;
+        return c.pipeline.drawBatch(c, mode, batch);
+    }
+    if (n <= kStreamVertices) {
+        gatherVertices(c, s, nullptr, base, n, batch);
+        return c.pipeline.drawBatch(c, mode, batch);
+    }
+    // Long draws stream through one bounded chunk; the pipeline still sees one primitive sequence.
+    c.pipeline.begin(c, mode);
+    for (std::size_t done = 0; done < n;) {
+        const std::size_t m = std::min(kStreamVertices, n - done);
+        gatherVertices(c, s, nullptr, base + done, m, batch);
+        for (std::size_t i = 0; i < m; ++i) c.pipeline.vertex(c, batch.at(i));
+        done += m;
+    }
+    c.pipeline.end(c);
+}
+
+// DrawElements once its arguments are valid (count ≥ 0, mode and type valid).
+void drawElements(Context& c, GLenum mode, GLsizei count, GLenum type, const void* indices) {
+    if (count == 0 || !vertexArrayEnabled(c)) return;
+    const std::size_t n = static_cast<std::size_t>(count);
+    const std::size_t bytes = n * indexSize(type);
+    const void* src = indices;
+    if (const GLuint name = c.client.vertexArray.elementArrayBuffer) {
+        // The indices pointer is an offset into the element array buffer (§2.9.2).
+        const auto it = c.client.buffers.find(name);
+        if (it == c.client.buffers.end() || it->second.mapped) return drawError(c, GL_INVALID_OPERATION);
+        const std::vector<std::uint8_t>& data = it->second.data;
+        const std::uintptr_t offset = reinterpret_cast<std::uintptr_t>(indices);
+        if (offset > data.size() || data.size() - offset < bytes) return drawError(c, GL_INVALID_OPERATION);
+        src = data.data() + offset;
+    } else if (!indices) {
+        return drawError(c, GL_INVALID_VALUE);  // a glshim guard, as for NULL v-form pointers
+    }
+    DrawSources s;
+    if (const GLenum err = resolveSources(c, s)) return drawError(c, err);
+    std::vector<std::uint32_t> idx(n);
+    const std::uint32_t maxIndex = readIndices(type, src, n, idx.data());
+    if (maxIndex >= s.limit) return drawError(c, GL_INVALID_OPERATION);  // an index past a buffer's end
+    geometry::SoaBatch batch;
+    if (compiling(c)) {
+        // The list keeps the expanded sequence, in index order.
+        gatherVertices(c, s, idx.data(), 0, n, batch);
+        if (recordGeometry(c, mode, batch, s.attribs)) return;
+    }
+    // Each referenced vertex is fetched and lit once; primitives follow the remapped indices.
+    std::vector<std::uint32_t> unique;
+    compactIndices(idx, unique);
+    gatherVertices(c, s, unique.data(), 0, unique.size(), batch);
+    c.pipeline.drawIndexed(c, mode, batch, idx.data(), idx.size());
+}
+
+// The attributes of `mask` from v become current, as glNormal/glColor/… would set them.
+void applyAttribs(Context& c, const geometry::VertexIn& v, unsigned mask) {
+    if (mask & kAttrNormal) c.current.normal = v.normal;
+    if (mask & kAttrColor) setCurrentColor(c, v.color);  // color material follows (§2.14.3)
+    if (mask & kAttrSecondaryColor) c.current.secondaryColor = v.secondaryColor;
+    if (mask & kAttrTexCoord) c.current.texCoord = v.texCoord;
+    if (mask & kAttrEdgeFlag) c.current.edgeFlag = v.edgeFlag;
+}
+
+void arrayElement(Context& c, GLint i) {
+    // NOTE: glshim guard: a negative index would read before the array (the spec says nothing).
+    if (i < 0) return drawError(c, GL_INVALID_VALUE);
+    DrawSources s;
+    if (const GLenum err = resolveSources(c, s)) return drawError(c, err);
+    if (!s.vertex && s.attribs == 0) return;
+    if (static_cast<std::uint64_t>(i) >= s.limit) return drawError(c, GL_INVALID_OPERATION);
+    thread_local geometry::SoaBatch one;  // reused: glArrayElement is called once per vertex
+    gatherVertices(c, s, nullptr, static_cast<std::uint64_t>(i), 1, one);
+    const geometry::VertexIn v = one.at(0);
+    const unsigned attribs = s.attribs;
+    if (compiling(c)) {
+        // Compiled as the commands it issues, with the array data dereferenced now (§2.8, §5.4).
+        bool skip = false;
+        if (attribs) skip = recordAttrib(c, attribs, v, [v, attribs](Context& cc) { applyAttribs(cc, v, attribs); });
+        if (s.vertex) {
+            const glm::vec4 p = v.position;
+            skip = recordVertex(c, p, [p](Context& cc) {
+                if (cc.insideBeginEnd) submitVertex(cc, p);
+            });
+        }
+        if (skip) return;
+    }
+    applyAttribs(c, v, attribs);
+    // NOTE: outside Begin/End the vertex has no effect, as for glVertex.
+    if (s.vertex && c.insideBeginEnd) submitVertex(c, v.position);
+}
+
+// The checks every draw makes first: a context, outside Begin/End, a valid mode.
+Context* drawContext(GLenum mode) {
+    Context* c = ctx();
+    if (!c) return nullptr;
+    if (c->insideBeginEnd) {
+        drawError(*c, GL_INVALID_OPERATION);
+        return nullptr;
+    }
+    if (!validMode(mode)) {
+        drawError(*c, GL_INVALID_ENUM);
+        return nullptr;
+    }
+    return c;
+}
+
+void drawArraysEntry(GLenum mode, GLint first, GLsizei count) {
+    Context* c = drawContext(mode);
+    if (!c) return;
+    // NOTE: a negative first is a glshim guard (GL 2.1 leaves it undefined): it would read before the arrays.
+    if (count < 0 || first < 0) return drawError(*c, GL_INVALID_VALUE);
+    guarded(*c, [&] { drawArrays(*c, mode, first, count); });
+}
+
+void drawElementsEntry(GLenum mode, GLsizei count, GLenum type, const void* indices) {
+    Context* c = drawContext(mode);
+    if (!c) return;
+    if (count < 0) return drawError(*c, GL_INVALID_VALUE);
+    if (indexSize(type) == 0) return drawError(*c, GL_INVALID_ENUM);
+    guarded(*c, [&] { drawElements(*c, mode, count, type, indices); });
+}
+
+void drawRangeElementsEntry(GLenum mode, GLuint start, GLuint end, GLsizei count, GLenum type, const void* indices) {
+    Context* c = drawContext(mode);
+    if (!c) return;
+    if (count < 0 || end < start) return drawError(*c, GL_INVALID_VALUE);
+    if (indexSize(type) == 0) return drawError(*c, GL_INVALID_ENUM);
+    // NOTE: [start, end] is only a promise; indices outside it are still drawn correctly.
+    guarded(*c, [&] { drawElements(*c, mode, count, type, indices); });
+}
+
+void multiDrawArraysEntry(GLenum mode, const GLint* first, const GLsizei* count, GLsizei drawcount) {
+    Context* c = drawContext(mode);
+    if (!c) return;
+    if (drawcount < 0 || (drawcount > 0 && (!first || !count))) return drawError(*c, GL_INVALID_VALUE);
+    for (GLsizei i = 0; i < drawcount; ++i)
+        if (count[i] < 0 || first[i] < 0) return drawError(*c, GL_INVALID_VALUE);
+    // Each is a DrawArrays of its own: a separate primitive sequence.
+    for (GLsizei i = 0; i < drawcount; ++i) guarded(*c, [&] { drawArrays(*c, mode, first[i], count[i]); });
+}
+
+void multiDrawElementsEntry(GLenum mode, const GLsizei* count, GLenum type, const void* const* indices,
+                            GLsizei drawcount) {
+    Context* c = drawContext(mode);
+    if (!c) return;
+    if (drawcount < 0 || (drawcount > 0 && (!count || !indices))) return drawError(*c, GL_INVALID_VALUE);
+    for (GLsizei i = 0; i < drawcount; ++i)
+        if (count[i] < 0) return drawError(*c, GL_INVALID_VALUE);
+    if (indexSize(type) == 0) return drawError(*c, GL_INVALID_ENUM);
+    for (GLsizei i = 0; i < drawcount; ++i)
+        guarded(*c, [&] { drawElements(*c, mode, count[i], type, indices[i]); });
+}
+
+}  // namespace
+
+bool queryClientEnable(const Context& c, GLenum cap, bool* value) {
+    const int kind = clientCap(cap);
+    if (kind < 0) return false;
+    *value = c.client.vertexArray.arrays[static_cast<std::size_t>(kind)].enabled;
+    return true;
+}
+
+bool queryClientArrays(const Context& c, GLenum pname, double* out, int* count) {
+    bool enabled = false;
+    if (queryClientEnable(c, pname, &enabled)) {
+        out[0] = enabled ? 1.0 : 0.0;
+        *count = 1;
+        return true;
+    }
+    const state::VertexArrayGroup& g = c.client.vertexArray;
+    auto A = [&](int kind) -> const ArrayState& { return g.arrays[static_cast<std::size_t>(kind)]; };
+    double v = 0.0;
+    switch (pname) {
+        case GL_VERTEX_ARRAY_SIZE: v = A(state::kVertexArray).size; break;
+        case GL_VERTEX_ARRAY_TYPE: v = A(state::kVertexArray).type; break;
+        case GL_VERTEX_ARRAY_STRIDE: v = A(state::kVertexArray).stride; break;
+        case GL_VERTEX_ARRAY_BUFFER_BINDING: v = A(state::kVertexArray).buffer; break;
+        case GL_NORMAL_ARRAY_TYPE: v = A(state::kNormalArray).type; break;
+        case GL_NORMAL_ARRAY_STRIDE: v = A(state::kNormalArray).stride; break;
+        case GL_NORMAL_ARRAY_BUFFER_BINDING: v = A(state::kNormalArray).buffer; break;
+        case GL_COLOR_ARRAY_SIZE: v = A(state::kColorArray).size; break;
+        case GL_COLOR_ARRAY_TYPE: v = A(state::kColorArray).type; break;
+        case GL_COLOR_ARRAY_STRIDE: v = A(state::kColorArray).stride; break;
+        case GL_COLOR_ARRAY_BUFFER_BINDING: v = A(state::kColorArray).buffer; break;
+        case GL_SECONDARY_COLOR_ARRAY_SIZE: v = A(state::kSecondaryColorArray).size; break;
+        case GL_SECONDARY_COLOR_ARRAY_TYPE: v = A(state::kSecondaryColorArray).type; break;
+        case GL_SECONDARY_COLOR_ARRAY_STRIDE: v = A(state::kSecondaryColorArray).stride; break;
+        case GL_SECONDARY_COLOR_ARRAY_BUFFER_BINDING: v = A(state::kSecondaryColorArray).buffer; break;
+        case GL_INDEX_ARRAY_TYPE: v = A(state::kIndexArray).type; break;
+        case GL_INDEX_ARRAY_STRIDE: v = A(state::kIndexArray).stride; break;
+        case GL_INDEX_ARRAY_BUFFER_BINDING: v = A(state::kIndexArray).buffer; break;
+        case GL_TEXTURE_COORD_ARRAY_SIZE: v = A(state::kTexCoordArray).size; break;
+        case GL_TEXTURE_COORD_ARRAY_TYPE: v = A(state::kTexCoordArray).type; break;
+        case GL_TEXTURE_COORD_ARRAY_STRIDE: v = A(state::kTexCoordArray).stride; break;
+        case GL_TEXTURE_COORD_ARRAY_BUFFER_BINDING: v = A(state::kTexCoordArray).buffer; break;
+        case GL_FOG_COORD_ARRAY_TYPE: v = A(state::kFogCoordArray).type; break;
+        case GL_FOG_COORD_ARRAY_STRIDE: v = A(state::kFogCoordArray).stride; break;
+        case GL_FOG_COORD_ARRAY_BUFFER_BINDING: v = A(state::kFogCoordArray).buffer; break;
+        case GL_EDGE_FLAG_ARRAY_STRIDE: v = A(state::kEdgeFlagArray).stride; break;
+        case GL_EDGE_FLAG_ARRAY_BUFFER_BINDING: v = A(state::kEdgeFlagArray).buffer; break;
+        case GL_ARRAY_BUFFER_BINDING: v = g.arrayBuffer; break;
+        case GL_ELEMENT_ARRAY_BUFFER_BINDING: v = g.elementArrayBuffer; break;
+        case GL_PIXEL_PACK_BUFFER_BINDING: v = c.client.pixelStore.packBuffer; break;
+        case GL_PIXEL_UNPACK_BUFFER_BINDING: v = c.client.pixelStore.unpackBuffer; break;
+        case GL_CLIENT_ATTRIB_STACK_DEPTH: v = static_cast<double>(c.client.attribStack.size()); break;
+        case GL_MAX_CLIENT_ATTRIB_STACK_DEPTH: v = state::kMaxClientAttribStackDepth; break;
+        case GL_MAX_ELEMENTS_VERTICES: v = kMaxElementsVertices; break;
+        case GL_MAX_ELEMENTS_INDICES: v = kMaxElementsIndices; break;
+        default: return false;
+    }
+    out[0] = v;
+    *count = 1;
+    return true;
+}
+
+}  // namespace glshim::api
+
+using namespace glshim::api;
+namespace gs = glshim::state;
+
+// ---- Array pointers (Table 2.4) ------------------------------------------------------------
+
+GLSHIM_EXPORT void glVertexPointer(GLint size, GLenum type, GLsizei stride, const GLvoid* ptr) {
+    arrayPointer(gs::kVertexArray, size, type, stride, ptr);
+}
+GLSHIM_EXPORT void glNormalPointer(GLenum type, GLsizei stride, const GLvoid* ptr) {
+    arrayPointer(gs::kNormalArray, 3, type, stride, ptr);
+}
+GLSHIM_EXPORT void glColorPointer(GLint size, GLenum type, GLsizei stride, const GLvoid* ptr) {
+    arrayPointer(gs::kColorArray, size, type, stride, ptr);
+}
+GLSHIM_EXPORT void glSecondaryColorPointer(GLint size, GLenum type, GLsizei stride, const void* ptr) {
+    arrayPointer(gs::kSecondaryColorArray, size, type, stride, ptr);
+}
+GLSHIM_EXPORT void glIndexPointer(GLenum type, GLsizei stride, const GLvoid* ptr) {
+    arrayPointer(gs::kIndexArray, 1, type, stride, ptr);
+}
+GLSHIM_EXPORT void glTexCoordPointer(GLint size, GLenum type, GLsizei stride, const GLvoid* ptr) {
+    arrayPointer(gs::kTexCoordArray, size, type, stride, ptr);
+}
+GLSHIM_EXPORT void glFogCoordPointer(GLenum type, GLsizei stride, const void* ptr) {
+    arrayPointer(gs::kFogCoordArray, 1, type, stride, ptr);
+}
+GLSHIM_EXPORT void glEdgeFlagPointer(GLsizei stride, const GLvoid* ptr) {
+    arrayPointer(gs::kEdgeFlagArray, 1, GL_UNSIGNED_BYTE, stride, ptr);
+}
+
+// EXT_secondary_color, EXT_fog_coord and EXT_vertex_array names (the count is ignored, as Mesa does).
+GLSHIM_EXPORT void glSecondaryColorPointerEXT(GLint size, GLenum type, GLsizei stride, const void* ptr) {
+    arrayPointer(gs::kSecondaryColorArray, size, type, stride, ptr);
+}
+GLSHIM_EXPORT void glFogCoordPointerEXT(GLenum type, GLsizei stride, const void* ptr) {
+    arrayPointer(gs::kFogCoordArray, 1, type, stride, ptr);
+}
+GLSHIM_EXPORT void glVertexPointerEXT(GLint size, GLenum type, GLsizei stride, GLsizei, const void* ptr) {
+    arrayPointer(gs::kVertexArray, size, type, stride, ptr);
+}
+GLSHIM_EXPORT void glNormalPointerEXT(GLenum type, GLsizei stride, GLsizei, const void* ptr) {
+    arrayPointer(gs::kNormalArray, 3, type, stride, ptr);
+}
+GLSHIM_EXPORT void glColorPointerEXT(GLint size, GLenum type, GLsizei stride, GLsizei, const void* ptr) {
+    arrayPointer(gs::kColorArray, size, type, stride, ptr);
+}
+GLSHIM_EXPORT void glIndexPointerEXT(GLenum type, GLsizei stride, GLsizei, const void* ptr) {
+    arrayPointer(gs::kIndexArray, 1, type, stride, ptr);
+}
+GLSHIM_EXPORT void glTexCoordPointerEXT(GLint size, GLenum type, GLsizei stride, GLsizei, const void* ptr) {
+    arrayPointer(gs::kTexCoordArray, size, type, stride, ptr);
+}
+GLSHIM_EXPORT void glEdgeFlagPointerEXT(GLsizei stride, GLsizei, const GLboolean* ptr) {
+    arrayPointer(gs::kEdgeFlagArray, 1, GL_UNSIGNED_BYTE, stride, ptr);
+}
+
+// ---- Client state --------------------------------------------------------------------------
+
+GLSHIM_EXPORT void glEnableClientState(GLenum cap) { setClientState(cap, true); }
+GLSHIM_EXPORT void glDisableClientState(GLenum cap) { setClientState(cap, false); }
+
+GLSHIM_EXPORT void glGetPointerv(GLenum pname, GLvoid** params) { getPointer(pname, params); }
+GLSHIM_EXPORT void glGetPointervEXT(GLenum pname, void** params) { getPointer(pname, params); }
+
+// §2.8: the command sequence InterleavedArrays stands for, with Table 2.5.
+GLSHIM_EXPORT void glInterleavedArrays(GLenum format, GLsizei stride, const GLvoid* pointer) {
+    Context* c = ctxOutsideBeginEnd();
+    if (!c) return;
+    if (stride < 0) return c->setError(GL_INVALID_VALUE);
+    const InterleavedFormat* fmt = nullptr;
+    for (const InterleavedFormat& f : kInterleaved)
+        if (f.format == format) fmt = &f;
+    if (!fmt) return c->setError(GL_INVALID_ENUM);
+    const GLsizei str = stride != 0 ? stride : fmt->s;
+    auto& arrays = c->client.vertexArray.arrays;
+    // NOTE: GL 2.1 also disables the secondary color and fog coordinate arrays here; Mesa only
+    // disables the edge flag and index arrays.
+    arrays[gs::kEdgeFlagArray].enabled = false;
+    arrays[gs::kIndexArray].enabled = false;
+    arrays[gs::kSecondaryColorArray].enabled = false;
+    arrays[gs::kFogCoordArray].enabled = false;
+    arrays[gs::kTexCoordArray].enabled = fmt->et;
+    if (fmt->et) setPointer(*c, gs::kTexCoordArray, fmt->st, GL_FLOAT, str, pointer);
+    arrays[gs::kColorArray].enabled = fmt->ec;
+    if (fmt->ec) setPointer(*c, gs::kColorArray, fmt->sc, fmt->tc, str, offsetPointer(pointer, fmt->pc));
+    arrays[gs::kNormalArray].enabled = fmt->en;
+    if (fmt->en) setPointer(*c, gs::kNormalArray, 3, GL_FLOAT, str, offsetPointer(pointer, fmt->pn));
+    arrays[gs::kVertexArray].enabled = true;
+    setPointer(*c, gs::kVertexArray, fmt->sv, GL_FLOAT, str, offsetPointer(pointer, fmt->pv));
+}
+
+// ---- Client attribute stack (§6.1.15) ------------------------------------------------------
+
+GLSHIM_EXPORT void glPushClientAttrib(GLbitfield mask) {
+    Context* c = ctxOutsideBeginEnd();
+    if (!c) return;
+    auto& stack = c->client.attribStack;
+    if (static_cast<int>(stack.size()) >= gs::kMaxClientAttribStackDepth) return c->setError(GL_STACK_OVERFLOW);
+    gs::ClientAttribEntry e;
+    e.mask = mask;
+    if (mask & GL_CLIENT_VERTEX_ARRAY_BIT) e.vertexArray = c->client.vertexArray;
+    // NOTE: of the pixel-store group glshim owns only the pixel buffer bindings.
+    if (mask & GL_CLIENT_PIXEL_STORE_BIT) e.pixelStore = c->client.pixelStore;
+    stack.push_back(std::move(e));
+}
+
+GLSHIM_EXPORT void glPopClientAttrib(void) {
+    Context* c = ctxOutsideBeginEnd();
+    if (!c) return;
+    auto& stack = c->client.attribStack;
+    if (stack.empty()) return c->setError(GL_STACK_UNDERFLOW);
+    const gs::ClientAttribEntry e = std::move(stack.back());
+    stack.pop_back();
+    if (e.mask & GL_CLIENT_VERTEX_ARRAY_BIT) c->client.vertexArray = e.vertexArray;
+    if (e.mask & GL_CLIENT_PIXEL_STORE_BIT) c->client.pixelStore = e.pixelStore;
+}
+
+// ---- Transferring array elements and drawing -----------------------------------------------
+
+GLSHIM_EXPORT void glArrayElement(GLint i) {
+    if (Context* c = ctx()) guarded(*c, [&] { arrayElement(*c, i); });  // legal between Begin and End
+}
+GLSHIM_EXPORT void glArrayElementEXT(GLint i) {
+    if (Context* c = ctx()) guarded(*c, [&] { arrayElement(*c, i); });
+}
+
+GLSHIM_EXPORT void glDrawArrays(GLenum mode, GLint first, GLsizei count) { drawArraysEntry(mode, first, count); }
+GLSHIM_EXPORT void glDrawArraysEXT(GLenum mode, GLint first, GLsizei count) { drawArraysEntry(mode, first, count); }
+
+GLSHIM_EXPORT void glDrawElements(GLenum mode, GLsizei count, GLenum type, const GLvoid* indices) {
+    drawElementsEntry(mode, count, type, indices);
+}
+
+GLSHIM_EXPORT void glDrawRangeElements(GLenum mode, GLuint start, GLuint end, GLsizei count, GLenum type,
+                                       const GLvoid* indices) {
+    drawRangeElementsEntry(mode, start, end, count, type, indices);
+}
+GLSHIM_EXPORT void glDrawRangeElementsEXT(GLenum mode, GLuint start, GLuint end, GLsizei count, GLenum type,
+                                          const void* indices) {
+    drawRangeElementsEntry(mode, start, end, count, type, indices);
+}
+
+GLSHIM_EXPORT void glMultiDrawArrays(GLenum mode, const GLint* first, const GLsizei* count, GLsizei drawcount) {
+    multiDrawArraysEntry(mode, first, count, drawcount);
+}
+GLSHIM_EXPORT void glMultiDrawArraysEXT(GLenum mode, const GLint* first, const GLsizei* count, GLsizei primcount) {
+    multiDrawArraysEntry(mode, first, count, primcount);
+}
+
+GLSHIM_EXPORT void glMultiDrawElements(GLenum mode, const GLsizei* count, GLenum type, const void* const* indices,
+                                       GLsizei drawcount) {
+    multiDrawElementsEntry(mode, count, type, indices, drawcount);
+}
+GLSHIM_EXPORT void glMultiDrawElementsEXT(GLenum mode, const GLsizei* count, GLenum type, const void* const* indices,
+                                          GLsizei primcount) {
+    multiDrawElementsEntry(mode, count, type, indices, primcount);
+}
