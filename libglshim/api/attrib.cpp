@@ -1,5 +1,9 @@
 // glPushAttrib / glPopAttrib for the groups glshim owns: GL 2.1 §6.1.15, Table 6.x attribute columns.
+#include <map>
+#include <set>
+
 #include "api/common.hpp"
+#include "api/enables.hpp"
 #include "api/lists.hpp"
 
 namespace glshim::api {
@@ -65,6 +69,7 @@ GLSHIM_EXPORT void glPopAttrib(void) {
     const glshim::state::AttribEntry e = std::move(c->attribStack.back());
     c->attribStack.pop_back();
     if (c->backendImpl) c->backendImpl->popAttrib();
+    const std::map<GLenum, bool> capsBefore = c->other.caps;
     if (e.mask & GL_ENABLE_BIT) restoreEnables(*c, e.enables);
     // NOTE: the saved lighting group (materials included) is copied back last, so with tracking
     // enabled the popped material wins until the next glColor (spec notes §10). Eye-space
@@ -85,4 +90,20 @@ GLSHIM_EXPORT void glPopAttrib(void) {
         }
     }
     if (e.mask & GL_LIST_BIT) c->lists.listBase = e.listBase;
+    // A backend without the driver's own attribute stack gets the recorded enables the pop changed.
+    if (c->backendImpl && !c->backendImpl->restoresOwnAttribs()) {
+        auto value = [](const std::map<GLenum, bool>& caps, GLenum cap) {
+            bool initial = false;
+            glshim::api::otherCapInitial(cap, &initial);
+            const auto it = caps.find(cap);
+            return it == caps.end() ? initial : it->second;
+        };
+        std::set<GLenum> caps;
+        for (const auto& [cap, on] : capsBefore) caps.insert(cap);
+        for (const auto& [cap, on] : c->other.caps) caps.insert(cap);
+        for (GLenum cap : caps) {
+            const bool now = value(c->other.caps, cap);
+            if (now != value(capsBefore, cap)) c->backendImpl->enableCap(cap, now);
+        }
+    }
 }

@@ -4,10 +4,13 @@
 #include <dlfcn.h>
 
 #include <cstring>
+#include <vector>
 
 #include "api/common.hpp"
+#include "backends/core33/selection.hpp"
 #include "backends/forward/forwarding.hpp"
 #include "state/handle.hpp"
+#include "state/log.hpp"
 
 namespace {
 
@@ -43,9 +46,91 @@ void afterMakeCurrent(const void* driverCtx) {
     }
 }
 
+// OSMesa attribute names (GL/osmesa.h).
+constexpr int kOsmesaFormat = 0x22, kOsmesaDepthBits = 0x30, kOsmesaStencilBits = 0x31, kOsmesaAccumBits = 0x32,
+              kOsmesaProfile = 0x33, kOsmesaCoreProfile = 0x34, kOsmesaMajor = 0x36, kOsmesaMinor = 0x37;
+
+using OSMesaCreateAttribs = void* (*)(const int*, void*);
+
+OSMesaCreateAttribs realCreateAttribs() {
+    static Proc<OSMesaCreateAttribs> real("OSMesaCreateContextAttribs");
+    return real.get();
+}
+
+// With GLSHIM_BACKEND=core an OSMesa context is created as a 3.3 (or the requested later) core
+// profile context, and the core backend draws into it; nullptr if the driver refuses.
+void* createCoreInstead(const std::vector<int>& pairs, void* sharelist) {
+    OSMesaCreateAttribs create = realCreateAttribs();
+    if (!create) return nullptr;
+    std::vector<int> a;
+    int major = 3, minor = 3;
+    for (std::size_t i = 0; i + 1 < pairs.size(); i += 2) {
+        const int name = pairs[i], value = pairs[i + 1];
+        if (name == kOsmesaMajor) major = value;
+        else if (name == kOsmesaMinor) minor = value;
+        else if (name == kOsmesaProfile || name == kOsmesaAccumBits) continue;  // no accumulation buffer in core
+        else a.insert(a.end(), {name, value});
+    }
+    if (major < 3 || (major == 3 && minor < 3)) {
+        major = 3;
+        minor = 3;
+    }
+    a.insert(a.end(), {kOsmesaProfile, kOsmesaCoreProfile, kOsmesaMajor, major, kOsmesaMinor, minor, 0});
+    void* ctx = create(a.data(), sharelist);
+    if (ctx) {
+        glshim::state::requestDriverBackend(ctx, GLSHIM_BACKEND_CORE);
+    } else {
+        glshim::state::warnOnce("GLSHIM_BACKEND=core: OSMesa could not create a core-profile context; "
+                                "creating the requested context with the forward backend");
+    }
+    return ctx;
+}
+
+bool coreRequested() { return glshim::backends::core33::backendFromEnvironment() == GLSHIM_BACKEND_CORE; }
+
 }  // namespace
 
 // OSMesa (GL/osmesa.h): OSMesaContext is a pointer.
+GLSHIM_EXPORT void* OSMesaCreateContextAttribs(const int* attribList, void* sharelist) {
+    OSMesaCreateAttribs create = realCreateAttribs();
+    if (!create) return nullptr;
+    std::vector<int> pairs;
+    bool askedCore = false;
+    for (const int* p = attribList; p && p[0] != 0; p += 2) {
+        pairs.insert(pairs.end(), {p[0], p[1]});
+        if (p[0] == kOsmesaProfile && p[1] == kOsmesaCoreProfile) askedCore = true;
+    }
+    if (!askedCore && coreRequested())
+        if (void* ctx = createCoreInstead(pairs, sharelist)) return ctx;
+    void* ctx = create(attribList, sharelist);
+    if (ctx && askedCore) glshim::state::requestDriverBackend(ctx, GLSHIM_BACKEND_CORE);
+    return ctx;
+}
+
+GLSHIM_EXPORT void* OSMesaCreateContextExt(GLenum format, GLint depthBits, GLint stencilBits, GLint accumBits,
+                                           void* sharelist) {
+    if (coreRequested()) {
+        const std::vector<int> pairs = {kOsmesaFormat, static_cast<int>(format), kOsmesaDepthBits, depthBits,
+                                        kOsmesaStencilBits, stencilBits};
+        if (void* ctx = createCoreInstead(pairs, sharelist)) return ctx;
+    }
+    static Proc<void* (*)(GLenum, GLint, GLint, GLint, void*)> real("OSMesaCreateContextExt");
+    auto* f = real.get();
+    return f ? f(format, depthBits, stencilBits, accumBits, sharelist) : nullptr;
+}
+
+GLSHIM_EXPORT void* OSMesaCreateContext(GLenum format, void* sharelist) {
+    if (coreRequested()) {
+        // NOTE: Mesa's OSMesaCreateContext is OSMesaCreateContextExt(format, 24, 8, 0, sharelist).
+        const std::vector<int> pairs = {kOsmesaFormat, static_cast<int>(format), kOsmesaDepthBits, 24,
+                                        kOsmesaStencilBits, 8};
+        if (void* ctx = createCoreInstead(pairs, sharelist)) return ctx;
+    }
+    static Proc<void* (*)(GLenum, void*)> real("OSMesaCreateContext");
+    auto* f = real.get();
+    return f ? f(format, sharelist) : nullptr;
+}
+
 GLSHIM_EXPORT GLboolean OSMesaMakeCurrent(void* ctx, void* buffer, GLenum type, GLsizei width, GLsizei height) {
     static Proc<GLboolean (*)(void*, void*, GLenum, GLsizei, GLsizei)> real("OSMesaMakeCurrent");
     auto* f = real.get();

@@ -62,6 +62,9 @@ public:
     // glPushAttrib / glPopAttrib for the driver's own groups (texture, blend, fog, …).
     virtual void pushAttrib(GLbitfield) {}
     virtual void popAttrib() {}
+    // True when popAttrib restores the driver's enables itself; otherwise glshim re-issues the
+    // recorded enables a pop changed.
+    virtual bool restoresOwnAttribs() const { return false; }
 };
 
 }  // namespace glshim::backends

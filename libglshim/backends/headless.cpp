@@ -55,20 +55,22 @@ GlshimContext* createHeadlessContext(const GlshimContextDesc& desc) {
         state::warnOnce("OSMesa (libOSMesa.so.8) is not available: no headless context");
         return nullptr;
     }
-    if (desc.backend == GLSHIM_BACKEND_CORE) {
-        state::warnOnce("the core backend is not available in this version of glshim");
+    const bool core = desc.backend == GLSHIM_BACKEND_CORE;
+    // The forward backend draws with the driver's fixed-function pipeline (compatibility); the
+    // core backend needs GLSL 3.30 and vertex array objects, and gets no more than a 3.3 core context.
+    const int compatAttribs[] = {kOsmesaFormat, kOsmesaRgba, kOsmesaDepthBits, 24, kOsmesaStencilBits, 8,
+                                 kOsmesaProfile, kOsmesaCompatProfile, 0};
+    const int coreAttribs[] = {kOsmesaFormat, kOsmesaRgba, kOsmesaDepthBits, 24, kOsmesaStencilBits, 8,
+                               kOsmesaProfile, kOsmesaCoreProfile, kOsmesaMajor, 3, kOsmesaMinor, 3, 0};
+    void* osctx = o.createAttribs(core ? coreAttribs : compatAttribs, nullptr);
+    if (!osctx) {
+        state::warnOnce(core ? "OSMesa could not create a 3.3 core-profile context: no core headless context"
+                             : "OSMesa could not create a compatibility context: no forward headless context");
         return nullptr;
     }
-    const int attribs[] = {kOsmesaFormat, kOsmesaRgba, kOsmesaDepthBits, 24, kOsmesaStencilBits, 8,
-                           kOsmesaProfile, kOsmesaCompatProfile, 0};
-    (void)kOsmesaCoreProfile;
-    (void)kOsmesaMajor;
-    (void)kOsmesaMinor;
-    void* osctx = o.createAttribs(attribs, nullptr);
-    if (!osctx) return nullptr;
     const int w = desc.width > 0 ? desc.width : 1, h = desc.height > 0 ? desc.height : 1;
     auto* buffer = new std::vector<unsigned char>(static_cast<std::size_t>(w) * static_cast<std::size_t>(h) * 4);
-    GlshimContext* handle = state::newContext(GLSHIM_BACKEND_FORWARD);
+    GlshimContext* handle = state::newContext(core ? GLSHIM_BACKEND_CORE : GLSHIM_BACKEND_FORWARD);
     handle->onMakeCurrent = [osctx, buffer, w, h] {
         osmesa().makeCurrent(osctx, buffer->data(), GL_UNSIGNED_BYTE, w, h);
     };

@@ -6,9 +6,12 @@
 #include <cstring>
 #include <map>
 #include <mutex>
+#include <optional>
 #include <set>
 
 #include "backends/capture.hpp"
+#include "backends/core33/core_backend.hpp"
+#include "backends/core33/selection.hpp"
 #include "backends/forward/forward_backend.hpp"
 
 namespace glshim::state {
@@ -21,6 +24,7 @@ struct Registry {
     std::mutex mutex;
     std::set<GlshimContext*> live;
     std::map<const void*, GlshimContext*> byDriver;
+    std::map<const void*, GlshimBackend> requested;  // backends chosen when glshim created the driver context
 };
 
 Registry& registry() {
@@ -93,6 +97,7 @@ GlshimContext* newContext(GlshimBackend backend) {
     switch (backend) {
         case GLSHIM_BACKEND_CAPTURE: h->impl.backendImpl = std::make_unique<backends::CaptureBackend>(); break;
         case GLSHIM_BACKEND_FORWARD: h->impl.backendImpl = std::make_unique<backends::ForwardBackend>(); break;
+        case GLSHIM_BACKEND_CORE: h->impl.backendImpl = std::make_unique<backends::CoreBackend>(); break;
         case GLSHIM_BACKEND_NULL: break;
         default: delete h; return nullptr;
     }
@@ -103,15 +108,26 @@ GlshimContext* newContext(GlshimBackend backend) {
 GlshimContext* contextForDriver(const void* driverContext) {
     if (!driverContext) return nullptr;
     Registry& r = registry();
+    std::optional<GlshimBackend> requested;
     {
         std::lock_guard<std::mutex> lock(r.mutex);
         const auto it = r.byDriver.find(driverContext);
         if (it != r.byDriver.end()) return it->second;
+        const auto req = r.requested.find(driverContext);
+        if (req != r.requested.end()) requested = req->second;
     }
-    GlshimContext* h = newContext(GLSHIM_BACKEND_FORWARD);
+    // NOTE: called right after the driver made driverContext current, so its profile can be asked.
+    GlshimContext* h = newContext(backends::core33::chooseForCurrentDriverContext(requested));
     std::lock_guard<std::mutex> lock(r.mutex);
     r.byDriver[driverContext] = h;
     return h;
+}
+
+void requestDriverBackend(const void* driverContext, GlshimBackend backend) {
+    if (!driverContext) return;
+    Registry& r = registry();
+    std::lock_guard<std::mutex> lock(r.mutex);
+    r.requested[driverContext] = backend;
 }
 
 void destroyContextForDriver(const void* driverContext) {
@@ -119,6 +135,7 @@ void destroyContextForDriver(const void* driverContext) {
     {
         Registry& r = registry();
         std::lock_guard<std::mutex> lock(r.mutex);
+        r.requested.erase(driverContext);
         const auto it = r.byDriver.find(driverContext);
         if (it == r.byDriver.end()) return;
         h = it->second;

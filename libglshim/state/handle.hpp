@@ -24,12 +24,15 @@ namespace glshim::state {
 void makeCurrentHandle(GlshimContext* handle);
 GlshimContext* currentHandle();
 
-// glshim's state for a driver context (GLX, EGL, OSMesa), created with a forward backend on
-// first use; nullptr key gives nullptr.
+// glshim's state for a driver context (GLX, EGL, OSMesa), created on first use (the driver
+// context current) with the backend requestDriverBackend named, else by its profile and
+// GLSHIM_BACKEND (core33/selection.hpp); nullptr key gives nullptr.
 GlshimContext* contextForDriver(const void* driverContext);
+// Remembers the backend glshim chose when it created driverContext (interposed OSMesa creation).
+void requestDriverBackend(const void* driverContext, GlshimBackend backend);
 void destroyContextForDriver(const void* driverContext);
 
-// A new context with the given backend (null, capture, forward); nullptr if unavailable.
+// A new context with the given backend (null, capture, forward, core); nullptr if unavailable.
 GlshimContext* newContext(GlshimBackend backend);
 
 // Every live context, for GLSHIM_STATS at exit.

@@ -17,6 +17,7 @@ for s in $exported; do
     glshim[A-Z]*) continue ;;
     # interposed for context tracking and get-proc-address (README: relinking and preloading)
     OSMesaMakeCurrent|OSMesaDestroyContext|OSMesaGetProcAddress) continue ;;
+    OSMesaCreateContext|OSMesaCreateContextExt|OSMesaCreateContextAttribs) continue ;;
     eglMakeCurrent|eglDestroyContext|eglGetProcAddress) continue ;;
     glXMakeCurrent|glXMakeContextCurrent|glXDestroyContext|glXGetProcAddress|glXGetProcAddressARB) continue ;;
   esac

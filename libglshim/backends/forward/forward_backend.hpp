@@ -19,6 +19,7 @@ public:
     GLenum takeError() override;
     void pushAttrib(GLbitfield mask) override;
     void popAttrib() override;
+    bool restoresOwnAttribs() const override { return true; }
 
 private:
     void loadMatrices(const glm::mat4& modelview, const glm::mat4& projection);

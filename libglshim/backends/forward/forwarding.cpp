@@ -8,6 +8,7 @@
 #include <set>
 #include <string>
 
+#include "backends/core33/legacy_features.hpp"
 #include "state/context.hpp"
 #include "state/log.hpp"
 
@@ -42,10 +43,16 @@ bool illegalInsideBeginEnd() {
     return false;
 }
 
-bool beforeForwardedCall(bool rasterPos) {
+bool beforeForwardedCall(bool rasterPos, bool coreOk, const char* name) {
     state::Context* c = state::current();
     if (!c) return true;  // a context glshim does not track: pass straight through
     if (!c->backendImpl || !c->backendImpl->forwards()) return false;
+    if (!coreOk && c->backend == GLSHIM_BACKEND_CORE) {
+        // NOTE: a core driver would raise GL_INVALID_OPERATION (or crash on a missing entry);
+        // the program asked for fixed-function behaviour glshim does not emulate: say so once.
+        backends::core33::dropLegacyCommand(name);
+        return false;
+    }
     c->backendImpl->sync(state::driverSync(*c, rasterPos));
     return true;
 }

@@ -37,9 +37,11 @@ private:
 // Records GL_INVALID_OPERATION and returns true when a glBegin is open in the current context.
 bool illegalInsideBeginEnd();
 
-// Brings the driver's transform state up to date before a forwarded call; returns false when
-// the call must not reach a driver (the current glshim context has no forward backend).
-bool beforeForwardedCall(bool rasterPos);
+// Brings the driver's transform state up to date before the forwarded call `name`; returns false
+// when the call must not reach a driver: the current glshim context has no backend over a driver,
+// or its backend is core and the command does not exist in the core profile (!coreOk: dropped
+// with one warning per feature).
+bool beforeForwardedCall(bool rasterPos, bool coreOk, const char* name);
 
 // Warns once that `name` executes immediately even while a display list is compiled.
 void notCompiled(const char* name);
