@@ -116,11 +116,15 @@ void ForwardBackend::drawPrimitives(const PrimitiveBatch& batch) {
     d.vertexPointer.get()(4, GL_FLOAT, stride, &v->position);
     d.enableClientState.get()(GL_COLOR_ARRAY);
     d.colorPointer.get()(4, GL_FLOAT, stride, &v->color);
-    const bool colorSum = batch.separateSpecular;
-    GLboolean colorSumWas = GL_FALSE;
-    if (colorSum && d.secondaryColorPointer.get()) {
+    // NOTE: the secondary color always goes as an array: with lighting on it is the lit one
+    // ((0,0,0) under SINGLE_COLOR), which fragment programs and color sum may read.
+    if (d.secondaryColorPointer.get()) {
         d.enableClientState.get()(GL_SECONDARY_COLOR_ARRAY);
         d.secondaryColorPointer.get()(3, GL_FLOAT, stride, &v->secondaryColor);
+    }
+    const bool colorSum = batch.separateSpecular;
+    GLboolean colorSumWas = GL_FALSE;
+    if (colorSum) {
         colorSumWas = d.isEnabled.get()(GL_COLOR_SUM);
         if (!colorSumWas) d.enable.get()(GL_COLOR_SUM);
     }
@@ -137,8 +141,7 @@ void ForwardBackend::drawPrimitives(const PrimitiveBatch& batch) {
     d.popClientAttrib.get()();
     // The driver's current color is undefined after a color array draw (§2.8): put back ours.
     if (auto* f = d.color4fv.get()) f(&last_.color[0]);
-    if (colorSum)
-        if (auto* f = d.secondaryColor3fv.get()) f(&last_.secondaryColor[0]);
+    if (auto* f = d.secondaryColor3fv.get()) f(&last_.secondaryColor[0]);
 }
 
 void ForwardBackend::enableCap(GLenum cap, bool on) {
