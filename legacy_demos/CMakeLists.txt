@@ -6,7 +6,6 @@
 #   freeglut  the system freeglut + libGL in a window (-DGLSHIM_DEMOS_FREEGLUT=ON)
 # tests/scripts/render_states.sh renders every state in states.txt for one variant.
 pkg_check_modules(GLU REQUIRED IMPORTED_TARGET glu)   # libglu1-mesa-dev
-find_package(PNG REQUIRED)                            # libpng-dev (png_probe)
 
 option(GLSHIM_DEMOS_FREEGLUT "Also build <demo>-freeglut against the system freeglut (needs a display)" OFF)
 if(GLSHIM_DEMOS_FREEGLUT)
@@ -48,12 +47,4 @@ glshim_add_demo(tutorial13_lights    tutorial13_lights.c)
 glshim_add_demo(tutorial14_materials tutorial14_materials.c)
 glshim_add_demo(tutorial15_lamp      tutorial15_lamp.c)
 
-# Tools for checking the demos (tests/demos/):
-#   png_probe      prints pixels of a PNG (the reference renders' hand-checked values)
-#   glut_selftest  the headless GLUT's loop contract; run it as its header comment says
-add_executable(png_probe ${PROJECT_SOURCE_DIR}/tests/demos/png_probe.c)
-target_compile_options(png_probe PRIVATE ${GLSHIM_DEMO_C_FLAGS})
-target_link_libraries(png_probe PRIVATE PNG::PNG)
-add_executable(glut_selftest ${PROJECT_SOURCE_DIR}/tests/demos/glut_selftest.c)
-target_compile_options(glut_selftest PRIVATE ${GLSHIM_DEMO_C_FLAGS})
-target_link_libraries(glut_selftest PRIVATE glshim_glut PkgConfig::GLU PkgConfig::OSMESA)
+# The tools for checking the demos (png_probe, glut_selftest, ...) are in tests/demos/.
