@@ -35,8 +35,9 @@ typedef struct GlshimContextDesc {
 typedef struct GlshimContext GlshimContext;
 
 /* Creates a context. desc may be NULL (null backend). GLSHIM_BACKEND_FORWARD creates a headless
- * OSMesa compatibility context of width x height that glshim draws into (glshimMakeCurrent makes
- * both current). Returns NULL if the backend is not available. The new context is not made current. */
+ * OSMesa compatibility context of width x height that glshim draws into, GLSHIM_BACKEND_CORE an
+ * OSMesa 3.3 core-profile one drawn by the core backend (glshimMakeCurrent makes both current).
+ * Returns NULL if the backend is not available. The new context is not made current. */
 GLSHIM_API GlshimContext* glshimCreateContext(const GlshimContextDesc* desc);
 
 /* Makes ctx current on the calling thread (NULL releases). Returns 1 on success. */
