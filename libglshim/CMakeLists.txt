@@ -2,17 +2,30 @@
 file(GLOB_RECURSE GLSHIM_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/api/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/state/*.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/validate/*.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/kernels/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/geometry/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/backends/*.cpp)
+
+# glshim_lighting: derived lighting, the reference evaluator and the SIMD kernels (one object per
+# Highway target, dispatched at run time). Static and PIC: linked into libglshim.so, and into the
+# kernel tests and benchmarks, which call its internals directly.
+file(GLOB GLSHIM_LIGHTING_SOURCES CONFIGURE_DEPENDS
+  ${CMAKE_CURRENT_SOURCE_DIR}/validate/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/kernels/*.cpp)
+add_library(glshim_lighting STATIC ${GLSHIM_LIGHTING_SOURCES})
+target_include_directories(glshim_lighting PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/include)
+target_compile_definitions(glshim_lighting PUBLIC GL_GLEXT_PROTOTYPES GLM_FORCE_CTOR_INIT)
+target_link_libraries(glshim_lighting PUBLIC glm::glm hwy::hwy Threads::Threads PRIVATE glshim_warnings)
+set_target_properties(glshim_lighting PROPERTIES
+  POSITION_INDEPENDENT_CODE ON
+  CXX_VISIBILITY_PRESET hidden
+  VISIBILITY_INLINES_HIDDEN ON)
 
 add_library(glshim SHARED ${GLSHIM_SOURCES})
 target_include_directories(glshim
   PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(glshim PRIVATE GL_GLEXT_PROTOTYPES GLM_FORCE_CTOR_INIT)
-target_link_libraries(glshim PRIVATE glm::glm PNG::PNG ${CMAKE_DL_LIBS} glshim_warnings)
+target_link_libraries(glshim PRIVATE glshim_lighting glm::glm PNG::PNG ${CMAKE_DL_LIBS} glshim_warnings)
 set_target_properties(glshim PROPERTIES
   CXX_VISIBILITY_PRESET hidden
   VISIBILITY_INLINES_HIDDEN ON
@@ -25,7 +38,9 @@ target_link_options(glshim PRIVATE
 set_property(TARGET glshim APPEND PROPERTY LINK_DEPENDS ${GLSHIM_EXPORTS_MAP})
 
 # glshim-run: preloads the library for an unchanged program (build tree and installed copies).
-set(GLSHIM_RUN_LIBRARY ${CMAKE_LIBRARY_OUTPUT_DIRECTORY}/libglshim.so.${PROJECT_VERSION_MAJOR})
+# (the library is found relative to the script, so both trees can move)
+file(RELATIVE_PATH GLSHIM_RUN_LIBRARY ${CMAKE_RUNTIME_OUTPUT_DIRECTORY}
+     ${CMAKE_LIBRARY_OUTPUT_DIRECTORY}/libglshim.so.${PROJECT_VERSION_MAJOR})
 configure_file(glshim-run.in ${CMAKE_RUNTIME_OUTPUT_DIRECTORY}/glshim-run @ONLY
   FILE_PERMISSIONS OWNER_READ OWNER_WRITE OWNER_EXECUTE GROUP_READ GROUP_EXECUTE WORLD_READ WORLD_EXECUTE)
 
@@ -43,8 +58,10 @@ write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/glshimConfigVersion
   COMPATIBILITY SameMajorVersion)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/glshimConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/glshimConfigVersion.cmake
   DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/glshim)
+file(RELATIVE_PATH GLSHIM_PC_TO_PREFIX ${CMAKE_INSTALL_FULL_LIBDIR}/pkgconfig ${CMAKE_INSTALL_PREFIX})
 configure_file(${PROJECT_SOURCE_DIR}/cmake/glshim.pc.in ${CMAKE_CURRENT_BINARY_DIR}/glshim.pc @ONLY)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/glshim.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
-set(GLSHIM_RUN_LIBRARY ${CMAKE_INSTALL_FULL_LIBDIR}/libglshim.so.${PROJECT_VERSION_MAJOR})
+file(RELATIVE_PATH GLSHIM_RUN_LIBRARY ${CMAKE_INSTALL_FULL_BINDIR}
+     ${CMAKE_INSTALL_FULL_LIBDIR}/libglshim.so.${PROJECT_VERSION_MAJOR})
 configure_file(glshim-run.in ${CMAKE_CURRENT_BINARY_DIR}/glshim-run.installed @ONLY)
 install(PROGRAMS ${CMAKE_CURRENT_BINARY_DIR}/glshim-run.installed DESTINATION ${CMAKE_INSTALL_BINDIR} RENAME glshim-run)
