@@ -235,15 +235,12 @@ void drawElements(Context& c, GLenum mode, GLsizei count, GLenum type, const voi
     const std::uint32_t maxIndex = readIndices(type, src, n, idx.data());
     if (maxIndex >= s.limit) return drawError(c, GL_INVALID_OPERATION);  // an index past a buffer's end
     geometry::SoaBatch batch;
-    if (compiling(c)) {
-        // The list keeps the expanded sequence, in index order.
-        gatherVertices(c, s, idx.data(), 0, n, batch);
-        if (recordGeometry(c, mode, batch, s.attribs)) return;
-    }
     // Each referenced vertex is fetched and lit once; primitives follow the remapped indices.
     std::vector<std::uint32_t> unique;
     compactIndices(idx, unique);
     gatherVertices(c, s, unique.data(), 0, unique.size(), batch);
+    // A list keeps the draw in the same form, so its replays light each vertex once too.
+    if (compiling(c) && recordIndexedGeometry(c, mode, batch, idx, s.attribs)) return;
     c.pipeline.drawIndexed(c, mode, batch, idx.data(), idx.size());
 }
 

@@ -155,6 +155,49 @@ bool recordGeometry(Context& c, GLenum mode, const geometry::SoaBatch& vertices,
     return lists.compilingMode == GL_COMPILE;
 }
 
+bool recordIndexedGeometry(Context& c, GLenum mode, const geometry::SoaBatch& unique,
+                           const std::vector<std::uint32_t>& indices, unsigned explicitAttribs) {
+    auto& lists = L(c);
+    if (!compiling(c)) return false;
+    if (lists.block) return recordCommand(c, [](Context& cc) { cc.setError(GL_INVALID_OPERATION); });
+    struct Indexed {
+        GLenum mode;
+        geometry::SoaBatch unique;
+        std::vector<std::uint32_t> indices;
+        unsigned attribs;
+    };
+    auto rec = std::make_shared<const Indexed>(Indexed{mode, unique, indices, explicitAttribs});
+    lists.compiling->commands.push_back([rec](Context& cc) {
+        if (cc.insideBeginEnd) return cc.setError(GL_INVALID_OPERATION);
+        if (rec->indices.empty()) return;
+        // Attributes the draw did not take from arrays are the current values now.
+        geometry::SoaBatch batch = rec->unique;
+        const unsigned inherited = ~rec->attribs;
+        for (std::size_t i = 0; i < batch.size(); ++i) {
+            if (inherited & kAttrNormal) {
+                batch.nx[i] = cc.current.normal.x; batch.ny[i] = cc.current.normal.y; batch.nz[i] = cc.current.normal.z;
+            }
+            if (inherited & kAttrColor) {
+                batch.cr[i] = cc.current.color.r; batch.cg[i] = cc.current.color.g;
+                batch.cb[i] = cc.current.color.b; batch.ca[i] = cc.current.color.a;
+            }
+            if (inherited & kAttrSecondaryColor) {
+                batch.sr[i] = cc.current.secondaryColor.r; batch.sg[i] = cc.current.secondaryColor.g;
+                batch.sb[i] = cc.current.secondaryColor.b; batch.sa[i] = cc.current.secondaryColor.a;
+            }
+            if (inherited & kAttrTexCoord) {
+                batch.ts[i] = cc.current.texCoord.s; batch.tt[i] = cc.current.texCoord.t;
+                batch.tr[i] = cc.current.texCoord.p; batch.tq[i] = cc.current.texCoord.q;
+            }
+            if (inherited & kAttrEdgeFlag) batch.edge[i] = cc.current.edgeFlag ? 1 : 0;
+        }
+        cc.pipeline.drawIndexed(cc, rec->mode, batch, rec->indices.data(), rec->indices.size(), true);
+        // As the recorded sequence of array elements would leave them (the last vertex's values).
+        applyAttribs(cc, rec->unique.at(rec->indices.back()), rec->attribs);
+    });
+    return lists.compilingMode == GL_COMPILE;
+}
+
 bool recordBegin(Context& c, GLenum mode) {
     auto& lists = L(c);
     if (!compiling(c)) return false;

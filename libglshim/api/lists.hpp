@@ -29,6 +29,11 @@ bool recordCommand(Context& c, std::function<void(Context&)> replay);
 // vertices; the rest are the current values at execution. Returns as recordCommand does.
 bool recordGeometry(Context& c, GLenum mode, const geometry::SoaBatch& vertices, unsigned explicitAttribs);
 
+// As recordGeometry for an indexed draw: `unique` holds each referenced vertex once and
+// `indices` the primitive sequence into it, so a replay lights each vertex once too.
+bool recordIndexedGeometry(Context& c, GLenum mode, const geometry::SoaBatch& unique,
+                           const std::vector<std::uint32_t>& indices, unsigned explicitAttribs);
+
 // True while compiling (glNewList … glEndList), except while a called list executes.
 bool compiling(const Context& c);
 

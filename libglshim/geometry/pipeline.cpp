@@ -137,10 +137,10 @@ void Pipeline::drawBatch(state::Context& c, GLenum mode, const SoaBatch& vertice
 }
 
 void Pipeline::drawIndexed(state::Context& c, GLenum mode, const SoaBatch& unique, const std::uint32_t* indices,
-                           std::size_t count) {
+                           std::size_t count, bool fromList) {
     light(c, unique);  // each referenced vertex once
     std::vector<LitVertex> lit = std::move(lit_);
-    begin(c, mode);
+    begin(c, mode, fromList);
     for (std::size_t i = 0; i < count; ++i) assembler_.push(lit[indices[i]]);
     stats.verticesSubmitted += count;
     lit_ = std::move(lit);

@@ -44,7 +44,7 @@ public:
     void drawBatch(state::Context& c, GLenum mode, const SoaBatch& vertices);
     // Indexed: each vertex of `unique` is lit once, then primitives follow `indices` into it.
     void drawIndexed(state::Context& c, GLenum mode, const SoaBatch& unique, const std::uint32_t* indices,
-                     std::size_t count);
+                     std::size_t count, bool fromList = false);
 
     Stats stats;
 
