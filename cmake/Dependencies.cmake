@@ -6,3 +6,8 @@ pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)   # libosmesa6-dev
 if(GLSHIM_BUILD_TESTS)
   find_package(GTest REQUIRED)        # libgtest-dev
 endif()
+find_package(hwy REQUIRED)            # libhwy-dev: SIMD lighting kernels with runtime dispatch
+find_package(Threads REQUIRED)        # the lighting worker pool
+if(GLSHIM_BUILD_TESTS)
+  find_package(benchmark QUIET)       # libbenchmark-dev: tests/bench (optional)
+endif()

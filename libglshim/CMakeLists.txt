@@ -2,17 +2,30 @@
 file(GLOB_RECURSE GLSHIM_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/api/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/state/*.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/validate/*.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/kernels/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/geometry/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/backends/*.cpp)
+
+# glshim_lighting: derived lighting, the reference evaluator and the SIMD kernels (one object per
+# Highway target, dispatched at run time). Static and PIC: linked into libglshim.so, and into the
+# kernel tests and benchmarks, which call its internals directly.
+file(GLOB GLSHIM_LIGHTING_SOURCES CONFIGURE_DEPENDS
+  ${CMAKE_CURRENT_SOURCE_DIR}/validate/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/kernels/*.cpp)
+add_library(glshim_lighting STATIC ${GLSHIM_LIGHTING_SOURCES})
+target_include_directories(glshim_lighting PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/include)
+target_compile_definitions(glshim_lighting PUBLIC GL_GLEXT_PROTOTYPES GLM_FORCE_CTOR_INIT)
+target_link_libraries(glshim_lighting PUBLIC glm::glm hwy::hwy Threads::Threads PRIVATE glshim_warnings)
+set_target_properties(glshim_lighting PROPERTIES
+  POSITION_INDEPENDENT_CODE ON
+  CXX_VISIBILITY_PRESET hidden
+  VISIBILITY_INLINES_HIDDEN ON)
 
 add_library(glshim SHARED ${GLSHIM_SOURCES})
 target_include_directories(glshim
   PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(glshim PRIVATE GL_GLEXT_PROTOTYPES GLM_FORCE_CTOR_INIT)
-target_link_libraries(glshim PRIVATE glm::glm PNG::PNG ${CMAKE_DL_LIBS} glshim_warnings)
+target_link_libraries(glshim PRIVATE glshim_lighting glm::glm PNG::PNG ${CMAKE_DL_LIBS} glshim_warnings)
 set_target_properties(glshim PROPERTIES
   CXX_VISIBILITY_PRESET hidden
   VISIBILITY_INLINES_HIDDEN ON

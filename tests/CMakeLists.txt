@@ -10,7 +10,7 @@ function(glshim_add_gtest name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endfunction()
 
-foreach(dir abi api kernels mesa geometry backends core arrays demos)
+foreach(dir abi api kernels kernels_simd bench mesa geometry backends core arrays demos)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})
   endif()

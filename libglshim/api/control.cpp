@@ -3,6 +3,7 @@
 #include "backends/capture.hpp"
 #include "backends/headless.hpp"
 #include "kernels/reference.hpp"
+#include "kernels/simd.hpp"
 #include "state/handle.hpp"
 
 
@@ -52,7 +53,8 @@ GLSHIM_EXPORT unsigned int glshimLightVertices(int n, const float* positions, co
     const auto batch = glshim::kernels::VertexBatch::packed(static_cast<std::size_t>(n), positions, normals, colors);
     const auto out = glshim::kernels::LitColors::packed(out_front_primary, out_front_secondary, out_back_primary,
                                                         out_back_secondary);
-    glshim::kernels::lightReference(in, batch, out);
+    // The SIMD kernel under GLSHIM_PRECISION where the state allows it, else the reference.
+    glshim::kernels::lightBatch(in, batch, out, glshim::kernels::precisionFromEnvironment());
     return 0;
 }
 

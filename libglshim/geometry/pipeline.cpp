@@ -5,6 +5,7 @@
 #include <chrono>
 
 #include "kernels/reference.hpp"
+#include "kernels/simd.hpp"
 #include "state/context.hpp"
 
 namespace glshim::geometry {
@@ -63,31 +64,48 @@ void Pipeline::light(state::Context& c, const SoaBatch& in) {
     for (std::size_t k = 0; k < 3; ++k) b.normal[k] = {nrm[k]->data(), 1};
     for (std::size_t k = 0; k < 4; ++k) b.color[k] = {col[k]->data(), 1};
     b.hasColor = true;
+    // Only the colors assembly can use are computed: the back colors when two-sided, the
+    // secondary when separate specular; the others are copies or the constant (0,0,0,1).
+    const bool twoSided = c.lighting.twoSide;
+    const bool separate = c.lighting.colorControl == GL_SEPARATE_SPECULAR_COLOR;
     out_.resize(16 * n);
     kernels::LitColors lc;
     for (std::size_t k = 0; k < 4; ++k) {
         lc.frontPrimary[k] = {out_.data() + (0 + k) * n, 1};
-        lc.frontSecondary[k] = {out_.data() + (4 + k) * n, 1};
-        lc.backPrimary[k] = {out_.data() + (8 + k) * n, 1};
-        lc.backSecondary[k] = {out_.data() + (12 + k) * n, 1};
+        lc.frontSecondary[k] = {separate ? out_.data() + (4 + k) * n : nullptr, 1};
+        lc.backPrimary[k] = {twoSided ? out_.data() + (8 + k) * n : nullptr, 1};
+        lc.backSecondary[k] = {twoSided && separate ? out_.data() + (12 + k) * n : nullptr, 1};
     }
     const auto t0 = std::chrono::steady_clock::now();
-    kernels::lightReference(ri, b, lc);
+    // The SIMD kernel for every state it supports (derived once and cached across batches),
+    // the scalar reference otherwise (architecture: kernels/).
+    if (prepared_.prepare(ri, true, kernels::precisionFromEnvironment())) {
+        prepared_.light(b, lc, n >= kernels::kParallelVertices ? threads() : 1);
+        stats.kernelKeys.insert(prepared_.keyHash());
+    } else {
+        kernels::lightReference(ri, b, lc);
+        stats.kernelKeys.insert(0);
+    }
     stats.lightingSeconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    stats.kernelKeys.insert(0);  // the scalar reference evaluator is the only kernel so far
     stats.verticesLit += n;
     stats.lightingBatches += 1;
     auto rgba = [&](std::size_t base, std::size_t i) {
         return glm::vec4(out_[(base + 0) * n + i], out_[(base + 1) * n + i], out_[(base + 2) * n + i],
                          out_[(base + 3) * n + i]);
     };
+    const glm::vec4 noSecondary(0.0f, 0.0f, 0.0f, 1.0f);
     for (std::size_t i = 0; i < n; ++i) {
         LitVertex& v = lit_[i];
         v.frontPrimary = rgba(0, i);
-        v.frontSecondary = rgba(4, i);
-        v.backPrimary = rgba(8, i);
-        v.backSecondary = rgba(12, i);
+        v.frontSecondary = separate ? rgba(4, i) : noSecondary;
+        v.backPrimary = twoSided ? rgba(8, i) : v.frontPrimary;
+        v.backSecondary = twoSided ? (separate ? rgba(12, i) : noSecondary) : v.frontSecondary;
     }
+}
+
+unsigned Pipeline::threads() {
+    if (threads_ == 0) threads_ = kernels::threadsFromEnvironment();
+    return threads_;
 }
 
 void Pipeline::begin(state::Context& c, GLenum mode, bool fromList) {

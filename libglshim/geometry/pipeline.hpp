@@ -9,6 +9,7 @@
 
 #include "geometry/assembler.hpp"
 #include "geometry/vertex.hpp"
+#include "kernels/simd.hpp"
 
 namespace glshim::state {
 struct Context;
@@ -23,7 +24,7 @@ struct Stats {
     std::uint64_t verticesSubmitted = 0;
     std::uint64_t primitives = 0;
     std::uint64_t draws = 0;
-    std::set<std::uint32_t> kernelKeys;  // distinct lighting kernel keys used
+    std::set<std::uint64_t> kernelKeys;  // distinct lighting kernel keys used (0: the scalar reference)
     double lightingSeconds = 0.0;        // time spent in the evaluator
 };
 
@@ -51,6 +52,7 @@ public:
 private:
     // Lights vertices [0, n) of `in` into lit_ (resized to n).
     void light(state::Context& c, const SoaBatch& in);
+    unsigned threads();
     AssemblyState assemblyState(const state::Context& c, GLenum mode, bool fromList) const;
 
     bool active_ = false;
@@ -59,6 +61,8 @@ private:
     std::vector<float> out_;  // SoA lit colors: 16 streams of kBatchVertices
     Assembler assembler_;
     std::uint64_t primitivesAtBegin_ = 0;
+    kernels::PreparedLighting prepared_;  // derived lighting, reused while the inputs are unchanged
+    unsigned threads_ = 0;
 };
 
 }  // namespace glshim::geometry

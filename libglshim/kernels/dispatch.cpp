@@ -1,0 +1,170 @@
+// Runtime dispatch of the SIMD lighting kernels over Highway targets, batch preparation and threads (GL 2.1 §2.14.1).
+#undef HWY_TARGET_INCLUDE
+#define HWY_TARGET_INCLUDE "kernels/dispatch.cpp"
+// SSSE3 adds compile time and nothing over SSE4 on the machines we run on.
+#ifndef HWY_DISABLED_TARGETS
+#define HWY_DISABLED_TARGETS HWY_SSSE3
+#endif
+#include "hwy/foreach_target.h"  // IWYU pragma: keep
+#include "hwy/highway.h"
+#include "kernels/light_batch-inl.hpp"
+
+#if HWY_ONCE
+#include <algorithm>
+#include <cstdlib>
+#include <cstring>
+#include <thread>
+#include <vector>
+
+#include "kernels/simd.hpp"
+#include "kernels/thread_pool.hpp"
+
+namespace glshim::kernels {
+
+HWY_EXPORT(LightSoa);
+
+Precision precisionFromEnvironment() {
+    const char* v = std::getenv("GLSHIM_PRECISION");
+    return (v && std::strcmp(v, "fast") == 0) ? Precision::Fast : Precision::Exact;
+}
+
+unsigned threadsFromEnvironment() {
+    const char* v = std::getenv("GLSHIM_THREADS");
+    if (v && *v) {
+        const long n = std::strtol(v, nullptr, 10);
+        if (n >= 1) return static_cast<unsigned>(std::min(n, 64L));
+    }
+    const unsigned hc = std::thread::hardware_concurrency();
+    return hc ? hc : 1;
+}
+
+const char* activeTargetName() {
+    const std::int64_t t = hwy::SupportedTargets() & HWY_TARGETS;
+    return hwy::TargetName(t & -t);
+}
+
+std::int64_t compiledTargets() { return hwy::SupportedTargets() & HWY_TARGETS; }
+
+void forceTargets(std::int64_t targets) { hwy::SetSupportedTargetsForTest(targets); }
+
+bool PreparedLighting::prepare(const ReferenceInputs& in, bool hasColor, Precision p) {
+    const bool usesColor = in.lighting->colorMaterialEnabled && !hasColor;
+    if (cached_ && p == precision_ && hasColor == hasColor_ && *in.lighting == lighting_ &&
+        in.normalizeEnabled == normalize_ && in.rescaleNormalEnabled == rescale_ && in.modelview == modelview_ &&
+        (!usesColor || in.currentColor == currentColor_))
+        return valid_;
+    cached_ = true;
+    precision_ = p;
+    hasColor_ = hasColor;
+    lighting_ = *in.lighting;
+    normalize_ = in.normalizeEnabled;
+    rescale_ = in.rescaleNormalEnabled;
+    modelview_ = in.modelview;
+    currentColor_ = in.currentColor;
+    valid_ = validate::deriveLighting(in, hasColor, p == Precision::Fast, exact_);
+    if (valid_ && p == Precision::Fast) {
+        // An infinite attenuation turns float underflow (x^e → 0 where double keeps a tiny value)
+        // into a saturated color: those keys take the exact kernel even in fast mode.
+        // Without GL_NORMALIZE a normal of any length can push the terms far outside [0,1],
+        // where float cancellation between large terms breaks the 1e-3 bound: exact as well.
+        bool saturating = exact_.key.normalMode != static_cast<std::uint8_t>(validate::NormalMode::Normalize);
+        for (int l = 0; l < exact_.key.lightCount; ++l) saturating = saturating || exact_.key.lights[l].attenuationMayBeInfinite;
+        if (saturating) {
+            valid_ = validate::deriveLighting(in, hasColor, false, exact_);
+            effective_ = Precision::Exact;
+        } else {
+            fast_ = validate::toFloat(exact_);
+            effective_ = Precision::Fast;
+        }
+    } else {
+        effective_ = Precision::Exact;
+    }
+    keyHash_ = valid_ ? (exact_.key.hash() | 1u) : 0;
+    return valid_;
+}
+
+namespace {
+
+bool unitStrides(const VertexBatch& b, const LitColors& out) {
+    for (const FloatStream& s : b.position)
+        if (s.stride != 1) return false;
+    for (const FloatStream& s : b.normal)
+        if (s.stride != 1) return false;
+    if (b.hasColor)
+        for (const FloatStream& s : b.color)
+            if (s.stride != 1) return false;
+    const OutStream* groups[4] = {out.frontPrimary, out.frontSecondary, out.backPrimary, out.backSecondary};
+    for (const OutStream* g : groups)
+        for (int k = 0; k < 4; ++k)
+            if (g[k].data && g[k].stride != 1) return false;
+    return true;
+}
+
+SoaIo ioOf(const VertexBatch& b, const LitColors& out) {
+    SoaIo io;
+    for (int k = 0; k < 4; ++k) io.in[kPx + k] = b.position[k].data;
+    for (int k = 0; k < 3; ++k) io.in[kNx + k] = b.normal[k].data;
+    if (b.hasColor)
+        for (int k = 0; k < 4; ++k) io.in[kCr + k] = b.color[k].data;
+    const OutStream* groups[4] = {out.frontPrimary, out.frontSecondary, out.backPrimary, out.backSecondary};
+    for (int g = 0; g < 4; ++g)
+        for (int k = 0; k < 4; ++k) io.out[g * 4 + k] = groups[g][k].data;
+    return io;
+}
+
+}  // namespace
+
+void PreparedLighting::light(const VertexBatch& batch, const LitColors& out, unsigned threads) const {
+    const auto fn = HWY_DYNAMIC_DISPATCH(LightSoa);
+    const validate::DerivedLighting* ex = effective_ == Precision::Exact ? &exact_ : nullptr;
+    const validate::DerivedLightingT<float>* fa = effective_ == Precision::Fast ? &fast_ : nullptr;
+    const std::size_t n = batch.count;
+    if (unitStrides(batch, out)) {
+        const SoaIo io = ioOf(batch, out);
+        if (threads > 1 && n >= kParallelVertices) {
+            // Split on multiples of 64 so every vertex goes through the same vector code as on
+            // one thread: the results are identical.
+            ThreadPool::instance().parallelFor(n, threads, 64, [&](std::size_t b, std::size_t e) { fn(ex, fa, &io, b, e); });
+        } else {
+            fn(ex, fa, &io, 0, n);
+        }
+        return;
+    }
+    // Strided (packed AoS) data: gather blocks into unit-stride scratch, light, scatter.
+    constexpr std::size_t kBlock = 256;
+    std::vector<float> scratch((kInStreams + kOutStreams) * kBlock);
+    for (std::size_t base = 0; base < n; base += kBlock) {
+        const std::size_t m = std::min(kBlock, n - base);
+        SoaIo io;
+        for (int s = 0; s < kInStreams; ++s) {
+            float* dst = scratch.data() + static_cast<std::size_t>(s) * kBlock;
+            const FloatStream* src = s < kNx ? &batch.position[s] : s < kCr ? &batch.normal[s - kNx] : &batch.color[s - kCr];
+            if (s >= kCr && !batch.hasColor) continue;
+            for (std::size_t k = 0; k < m; ++k) dst[k] = (*src)[base + k];
+            io.in[s] = dst;
+        }
+        const OutStream* groups[4] = {out.frontPrimary, out.frontSecondary, out.backPrimary, out.backSecondary};
+        for (int s = 0; s < kOutStreams; ++s)
+            io.out[s] = groups[s / 4][s % 4].data ? scratch.data() + static_cast<std::size_t>(kInStreams + s) * kBlock : nullptr;
+        fn(ex, fa, &io, 0, m);
+        for (int s = 0; s < kOutStreams; ++s) {
+            if (!io.out[s]) continue;
+            const OutStream& o = groups[s / 4][s % 4];
+            for (std::size_t k = 0; k < m; ++k) o.set(base + k, io.out[s][k]);
+        }
+    }
+}
+
+std::uint64_t lightBatch(const ReferenceInputs& in, const VertexBatch& batch, const LitColors& out, Precision p,
+                         unsigned threads) {
+    PreparedLighting prep;
+    if (!prep.prepare(in, batch.hasColor, p)) {
+        lightReference(in, batch, out);
+        return 0;
+    }
+    prep.light(batch, out, threads);
+    return prep.keyHash();
+}
+
+}  // namespace glshim::kernels
+#endif  // HWY_ONCE

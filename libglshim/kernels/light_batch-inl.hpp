@@ -1,0 +1,343 @@
+// The SIMD batch lighting kernel, compiled once per Highway target (GL 2.1 §2.14.1 on SoA batches, spec notes §10).
+//
+// One vector of vertices at a time, every light of the LightingKey in turn. Lane type double
+// (GLSHIM_PRECISION=exact: within 1e-5 of the reference, pow as exp(e·log x)) or float (fast:
+// approximate reciprocal square roots, float pow).
+// NOTE: no include guard on purpose: foreach_target.h re-includes this file per target.
+#if defined(GLSHIM_KERNELS_LIGHT_BATCH_INL_H_) == defined(HWY_TARGET_TOGGLE)
+#ifdef GLSHIM_KERNELS_LIGHT_BATCH_INL_H_
+#undef GLSHIM_KERNELS_LIGHT_BATCH_INL_H_
+#else
+#define GLSHIM_KERNELS_LIGHT_BATCH_INL_H_
+#endif
+
+#include <cstddef>
+#include <type_traits>
+
+#include "hwy/contrib/math/math-inl.h"
+#include "hwy/highway.h"
+#include "kernels/soa_io.hpp"
+#include "validate/derived_lighting.hpp"
+
+HWY_BEFORE_NAMESPACE();
+namespace glshim::kernels::HWY_NAMESPACE {
+namespace hn = hwy::HWY_NAMESPACE;
+
+template <class D>
+HWY_INLINE hn::Vec<D> LoadStream(D d, const float* p) {
+    if constexpr (std::is_same_v<hn::TFromD<D>, float>) {
+        return hn::LoadU(d, p);
+    } else {
+        const hn::Rebind<float, D> df;
+        return hn::PromoteTo(d, hn::LoadU(df, p));
+    }
+}
+
+template <class D>
+HWY_INLINE void StoreStream(D d, hn::Vec<D> v, float* p) {
+    if (!p) return;
+    if constexpr (std::is_same_v<hn::TFromD<D>, float>) {
+        hn::StoreU(v, d, p);
+    } else {
+        const hn::Rebind<float, D> df;
+        hn::StoreU(hn::DemoteTo(df, v), df, p);
+    }
+}
+
+// 1/√x for x > 0, 0 for x = 0 (so unit(0) = 0, §10). Fast: the hardware estimate and one Newton step.
+template <class D, bool kFast>
+HWY_INLINE hn::Vec<D> RsqrtOrZero(D d, hn::Vec<D> x) {
+    using T = hn::TFromD<D>;
+    hn::Vec<D> r;
+    // The scalar targets' estimate is a bit trick too coarse for one Newton step: divide there.
+    if constexpr (kFast && std::is_same_v<T, float> && HWY_TARGET != HWY_SCALAR && HWY_TARGET != HWY_EMU128) {
+        const auto e = hn::ApproximateReciprocalSqrt(x);
+        r = hn::Mul(e, hn::NegMulAdd(hn::Mul(hn::Set(d, T(0.5)), x), hn::Mul(e, e), hn::Set(d, T(1.5))));
+    } else {
+        r = hn::Div(hn::Set(d, T(1)), hn::Sqrt(x));
+    }
+    return hn::IfThenElseZero(hn::Gt(x, hn::Zero(d)), r);
+}
+
+// x^e for x ≥ 0 and e > 0 (the caller handles e = 0 → 1, §2.1.1): exp(e·ln x), 0 at x = 0.
+template <class D>
+HWY_INLINE hn::Vec<D> PowPositive(D d, hn::Vec<D> x, hn::TFromD<D> e) {
+    using T = hn::TFromD<D>;
+    constexpr T kTiny = sizeof(T) == 4 ? T(1.17549435e-38f) : T(2.2250738585072014e-308);
+    const auto lg = hn::Log(d, hn::Max(x, hn::Set(d, kTiny)));
+    // NOTE: no floor on the argument: Highway's Exp returns subnormals down to its bound and 0
+    // below, like std::pow, which matters when an infinite attenuation multiplies the result.
+    // Highway's Exp is valid up to 104 (float) / 706 (double): cap at the overflow point.
+    constexpr T kCap = sizeof(T) == 4 ? T(88.72) : T(709.7);
+    auto r = hn::Exp(d, hn::Min(hn::Mul(hn::Set(d, e), lg), hn::Set(d, kCap)));
+    // Float lanes: an unnormalized normal can overflow x^e where double does not; the largest
+    // float still saturates the color, without the NaN that ∞ · 0 would give.
+    if constexpr (sizeof(T) == 4) r = hn::Min(r, hn::Set(d, T(3.4028234663852886e38)));
+    return hn::IfThenElseZero(hn::Gt(x, hn::Zero(d)), r);
+}
+
+template <class D>
+HWY_INLINE hn::Vec<D> Clamp01(D d, hn::Vec<D> v) {
+    using T = hn::TFromD<D>;
+    return hn::IfThenElseZero(hn::Gt(v, hn::Zero(d)), hn::Min(v, hn::Set(d, T(1))));  // NaN → 0
+}
+
+template <class D>
+HWY_INLINE hn::Vec<D> Dot3(hn::Vec<D> ax, hn::Vec<D> ay, hn::Vec<D> az, hn::Vec<D> bx, hn::Vec<D> by, hn::Vec<D> bz) {
+    return hn::MulAdd(az, bz, hn::MulAdd(ay, by, hn::Mul(ax, bx)));
+}
+
+// a·x with 0·∞ = 0 (§10), for lights whose attenuation may be infinite.
+template <class D>
+HWY_INLINE hn::Vec<D> MulSat(D d, hn::Vec<D> a, hn::Vec<D> x) {
+    return hn::IfThenZeroElse(hn::Eq(x, hn::Zero(d)), hn::Mul(a, x));
+}
+
+// Lights the N vertices at offset i of io.
+template <class D, bool kCM, bool kFast>
+HWY_INLINE void LightVector(D d, const validate::DerivedLightingT<hn::TFromD<D>>& g, const SoaIo& io, std::size_t i) {
+    using T = hn::TFromD<D>;
+    using V = hn::Vec<D>;
+    const validate::LightingKey& key = g.key;
+    const V zero = hn::Zero(d), one = hn::Set(d, T(1));
+    auto bc = [d](T x) { return hn::Set(d, x); };
+    const int sides = key.twoSided ? 2 : 1;
+
+    // The eye-space normal (§2.11.3): rescale is folded into the matrix.
+    const V nox = LoadStream(d, io.in[kNx] + i), noy = LoadStream(d, io.in[kNy] + i), noz = LoadStream(d, io.in[kNz] + i);
+    const T* nm = g.normalMatrix;
+    V nx = hn::MulAdd(bc(nm[2]), noz, hn::MulAdd(bc(nm[1]), noy, hn::Mul(bc(nm[0]), nox)));
+    V ny = hn::MulAdd(bc(nm[5]), noz, hn::MulAdd(bc(nm[4]), noy, hn::Mul(bc(nm[3]), nox)));
+    V nz = hn::MulAdd(bc(nm[8]), noz, hn::MulAdd(bc(nm[7]), noy, hn::Mul(bc(nm[6]), nox)));
+    if (key.normalMode == static_cast<std::uint8_t>(validate::NormalMode::Normalize)) {
+        const V inv = RsqrtOrZero<D, kFast>(d, Dot3<D>(nx, ny, nz, nx, ny, nz));  // zero stays zero (§10)
+        nx = hn::Mul(nx, inv);
+        ny = hn::Mul(ny, inv);
+        nz = hn::Mul(nz, inv);
+    }
+
+    // Eye-space vertex: eye w = 0 gives the unlit result (§10).
+    const T* m = g.modelview;
+    const V ox = key.needEyePosition || !key.affineModelview ? LoadStream(d, io.in[kPx] + i) : zero;
+    const V oy = key.needEyePosition || !key.affineModelview ? LoadStream(d, io.in[kPy] + i) : zero;
+    const V oz = key.needEyePosition || !key.affineModelview ? LoadStream(d, io.in[kPz] + i) : zero;
+    const V ow = LoadStream(d, io.in[kPw] + i);
+    V ew = key.affineModelview ? ow
+                               : hn::MulAdd(bc(m[15]), ow, hn::MulAdd(bc(m[11]), oz, hn::MulAdd(bc(m[7]), oy, hn::Mul(bc(m[3]), ox))));
+    const auto wZero = hn::Eq(ew, zero);
+    V vx = zero, vy = zero, vz = zero, ex = zero, ey = zero, ez = zero;
+    if (key.needEyePosition) {
+        const V invW = hn::Div(one, hn::IfThenElse(wZero, one, ew));
+        vx = hn::Mul(hn::MulAdd(bc(m[12]), ow, hn::MulAdd(bc(m[8]), oz, hn::MulAdd(bc(m[4]), oy, hn::Mul(bc(m[0]), ox)))), invW);
+        vy = hn::Mul(hn::MulAdd(bc(m[13]), ow, hn::MulAdd(bc(m[9]), oz, hn::MulAdd(bc(m[5]), oy, hn::Mul(bc(m[1]), ox)))), invW);
+        vz = hn::Mul(hn::MulAdd(bc(m[14]), ow, hn::MulAdd(bc(m[10]), oz, hn::MulAdd(bc(m[6]), oy, hn::Mul(bc(m[2]), ox)))), invW);
+        if (key.localViewer) {  // VP_e = unit(−V)
+            const V inv = RsqrtOrZero<D, kFast>(d, Dot3<D>(vx, vy, vz, vx, vy, vz));
+            ex = hn::Neg(hn::Mul(vx, inv));
+            ey = hn::Neg(hn::Mul(vy, inv));
+            ez = hn::Neg(hn::Mul(vz, inv));
+        }
+    }
+
+    // Per-side material: constants, or the vertex color for the tracked properties.
+    V cr = zero, cg = zero, cb = zero, ca = one;
+    if constexpr (kCM) {
+        cr = LoadStream(d, io.in[kCr] + i);
+        cg = LoadStream(d, io.in[kCg] + i);
+        cb = LoadStream(d, io.in[kCb] + i);
+        ca = LoadStream(d, io.in[kCa] + i);
+    }
+    using validate::ColorMaterialMode;
+    auto tracks = [&key](int s, ColorMaterialMode a, ColorMaterialMode b) {
+        const auto mode = static_cast<ColorMaterialMode>(key.colorMaterial[s]);
+        return mode == a || mode == b;
+    };
+
+    V pri[2][3], sec[2][3], alpha[2], unlit[2][3];
+    for (int s = 0; s < sides; ++s) {
+        const int su = static_cast<int>(s);
+        if constexpr (kCM) {
+            const bool tE = tracks(s, ColorMaterialMode::Emission, ColorMaterialMode::Emission);
+            const bool tA = tracks(s, ColorMaterialMode::Ambient, ColorMaterialMode::AmbientAndDiffuse);
+            const bool tD = tracks(s, ColorMaterialMode::Diffuse, ColorMaterialMode::AmbientAndDiffuse);
+            const V c[3] = {cr, cg, cb};
+            for (int k = 0; k < 3; ++k) {
+                const V e = tE ? c[k] : bc(g.emission[su][k]);
+                const V a = tA ? c[k] : bc(g.ambient[su][k]);
+                unlit[s][k] = hn::MulAdd(a, bc(g.sceneAmbient[k]), e);
+                pri[s][k] = unlit[s][k];
+            }
+            alpha[s] = tD ? ca : bc(g.alpha[su]);
+        } else {
+            for (int k = 0; k < 3; ++k) {
+                pri[s][k] = bc(g.base[su][k]);
+                unlit[s][k] = bc(g.unlitBase[su][k]);
+            }
+            alpha[s] = bc(g.alpha[su]);
+        }
+        for (int k = 0; k < 3; ++k) sec[s][k] = zero;
+    }
+
+    for (int l = 0; l < key.lightCount; ++l) {
+        const validate::LightKey lk = key.lights[l];
+        const validate::DerivedLightT<T>& L = g.lights[l];
+        const auto kind = static_cast<validate::LightKind>(lk.kind);
+        V px, py, pz;  // VP
+        V attSpot = one;
+        bool scaled = false;
+        if (kind == validate::LightKind::Directional) {
+            px = bc(L.direction[0]);
+            py = bc(L.direction[1]);
+            pz = bc(L.direction[2]);
+        } else {
+            const V dx = hn::Sub(bc(L.position[0]), vx), dy = hn::Sub(bc(L.position[1]), vy),
+                    dz = hn::Sub(bc(L.position[2]), vz);
+            const V len2 = Dot3<D>(dx, dy, dz, dx, dy, dz);
+            const V inv = RsqrtOrZero<D, kFast>(d, len2);  // light at the vertex: VP = 0 (§10)
+            px = hn::Mul(dx, inv);
+            py = hn::Mul(dy, inv);
+            pz = hn::Mul(dz, inv);
+            if (!lk.attenuationTrivial) {
+                const V dist = hn::Sqrt(len2);
+                const V denom = hn::MulAdd(hn::MulAdd(bc(L.k2), dist, bc(L.k1)), dist, bc(L.k0));
+                attSpot = hn::Div(one, denom);  // denominator 0 → +∞ (§10 saturation)
+                scaled = true;
+            }
+            if (kind == validate::LightKind::Spot) {
+                const V sd = hn::Neg(Dot3<D>(px, py, pz, bc(L.spotDirection[0]), bc(L.spotDirection[1]), bc(L.spotDirection[2])));
+                const auto inside = hn::Ge(sd, bc(L.cosCutoff));  // unclamped, inclusive (§10)
+                const V sp = lk.spotExponentZero ? one : PowPositive(d, hn::Max(sd, zero), L.spotExponent);
+                const V spot = hn::IfThenElseZero(inside, sp);
+                attSpot = scaled ? (lk.attenuationMayBeInfinite ? MulSat(d, attSpot, spot) : hn::Mul(attSpot, spot)) : spot;
+                scaled = true;
+            }
+        }
+        const V nl = Dot3<D>(nx, ny, nz, px, py, pz);
+        V nh = zero;
+        if (lk.specularActive) {
+            if (kind == validate::LightKind::Directional && !key.localViewer) {
+                nh = Dot3<D>(nx, ny, nz, bc(L.halfVector[0]), bc(L.halfVector[1]), bc(L.halfVector[2]));
+            } else {
+                const V hx = hn::Add(px, key.localViewer ? ex : zero);
+                const V hy = hn::Add(py, key.localViewer ? ey : zero);
+                const V hz = hn::Add(pz, key.localViewer ? ez : one);
+                const V inv = RsqrtOrZero<D, kFast>(d, Dot3<D>(hx, hy, hz, hx, hy, hz));
+                nh = hn::Mul(Dot3<D>(nx, ny, nz, hx, hy, hz), inv);
+            }
+        }
+        for (int s = 0; s < sides; ++s) {
+            const int su = s;
+            const V nls = s == 0 ? nl : hn::Neg(nl);  // the back side uses −n (§1.6)
+            const auto f = hn::Gt(nls, zero);          // eq. 2.2
+            const V diff = hn::IfThenElseZero(f, nls);
+            V spec = zero;
+            bool hasSpec = false;
+            const bool sideSpec = lk.specularActive && (kCM ? true
+                                                            : (L.specular[su][0] != T(0) || L.specular[su][1] != T(0) ||
+                                                               L.specular[su][2] != T(0)));
+            if (sideSpec) {
+                const T srm = g.shininess[su];
+                const V nhs = s == 0 ? nh : hn::Neg(nh);
+                const V p = srm == T(0) ? one : PowPositive(d, hn::Max(nhs, zero), srm);  // 0^0 = 1
+                spec = hn::IfThenElseZero(f, p);
+                hasSpec = true;
+            }
+            V cols[3] = {cr, cg, cb};
+            for (int k = 0; k < 3; ++k) {
+                V amb = L.ambientFolded ? zero : bc(L.ambient[su][k]);
+                V dif = bc(L.diffuse[su][k]);
+                V spc = bc(L.specular[su][k]);
+                if constexpr (kCM) {
+                    if (!L.ambientFolded && tracks(s, ColorMaterialMode::Ambient, ColorMaterialMode::AmbientAndDiffuse))
+                        amb = hn::Mul(amb, cols[k]);
+                    if (tracks(s, ColorMaterialMode::Diffuse, ColorMaterialMode::AmbientAndDiffuse))
+                        dif = hn::Mul(dif, cols[k]);
+                    if (tracks(s, ColorMaterialMode::Specular, ColorMaterialMode::Specular)) spc = hn::Mul(spc, cols[k]);
+                }
+                const V ad = hn::MulAdd(diff, dif, amb);
+                const V sp = hasSpec ? hn::Mul(spec, spc) : zero;
+                if (key.separateSpecular) {
+                    if (scaled) {
+                        pri[s][k] = hn::Add(pri[s][k], lk.attenuationMayBeInfinite ? MulSat(d, attSpot, ad) : hn::Mul(attSpot, ad));
+                        if (hasSpec)
+                            sec[s][k] = hn::Add(sec[s][k], lk.attenuationMayBeInfinite ? MulSat(d, attSpot, sp) : hn::Mul(attSpot, sp));
+                    } else {
+                        pri[s][k] = hn::Add(pri[s][k], ad);
+                        if (hasSpec) sec[s][k] = hn::Add(sec[s][k], sp);
+                    }
+                } else {
+                    const V t = hasSpec ? hn::Add(ad, sp) : ad;
+                    if (scaled)
+                        pri[s][k] = hn::Add(pri[s][k], lk.attenuationMayBeInfinite ? MulSat(d, attSpot, t) : hn::Mul(attSpot, t));
+                    else
+                        pri[s][k] = hn::Add(pri[s][k], t);
+                }
+            }
+        }
+    }
+
+    // Clamp (NaN → 0) and store; one-sided lighting stores the front colors as the back ones.
+    for (int o = 0; o < 2; ++o) {
+        const int s = key.twoSided ? o : 0;
+        float* const* prim = io.out + (o == 0 ? kFrontPrimary : kBackPrimary);
+        float* const* secd = io.out + (o == 0 ? kFrontSecondary : kBackSecondary);
+        for (int k = 0; k < 3; ++k) {
+            const V p = hn::IfThenElse(wZero, unlit[s][k], pri[s][k]);
+            StoreStream(d, Clamp01(d, p), prim[k] ? prim[k] + i : nullptr);
+            const V q = hn::IfThenZeroElse(wZero, sec[s][k]);
+            StoreStream(d, Clamp01(d, q), secd[k] ? secd[k] + i : nullptr);
+        }
+        StoreStream(d, Clamp01(d, alpha[s]), prim[3] ? prim[3] + i : nullptr);
+        StoreStream(d, one, secd[3] ? secd[3] + i : nullptr);
+    }
+}
+
+template <class D, bool kCM, bool kFast>
+HWY_NOINLINE void LightRange(D d, const validate::DerivedLightingT<hn::TFromD<D>>& g, const SoaIo& io, std::size_t begin,
+                             std::size_t end) {
+    const std::size_t N = hn::Lanes(d);
+    std::size_t i = begin;
+    for (; i + N <= end; i += N) LightVector<D, kCM, kFast>(d, g, io, i);
+    if (i == end) return;
+    // The tail goes through the same code on a padded copy (architecture: principle 5).
+    constexpr std::size_t kMax = 64;
+    HWY_ALIGN float inBuf[kInStreams][kMax];
+    HWY_ALIGN float outBuf[kOutStreams][kMax];
+    const std::size_t n = end - i;
+    SoaIo tail;
+    for (int s = 0; s < kInStreams; ++s) {
+        const float pad = (s == kPw || s == kNz || s == kCa) ? 1.0f : 0.0f;
+        for (std::size_t k = 0; k < N; ++k) inBuf[s][k] = (io.in[s] && k < n) ? io.in[s][i + k] : pad;
+        tail.in[s] = inBuf[s];
+    }
+    for (int s = 0; s < kOutStreams; ++s) tail.out[s] = io.out[s] ? outBuf[s] : nullptr;
+    LightVector<D, kCM, kFast>(d, g, tail, 0);
+    for (int s = 0; s < kOutStreams; ++s)
+        if (io.out[s])
+            for (std::size_t k = 0; k < n; ++k) io.out[s][i + k] = outBuf[s][k];
+}
+
+// The exported per-target entry: exact (double lanes) or fast (float lanes).
+HWY_NOINLINE void LightSoa(const validate::DerivedLighting* exact, const validate::DerivedLightingT<float>* fast,
+                           const SoaIo* io, std::size_t begin, std::size_t end) {
+    if (exact) {
+        const hn::ScalableTag<double> d;
+        const bool cm = exact->key.colorMaterial[0] != 0 || exact->key.colorMaterial[1] != 0;
+        if (cm)
+            LightRange<decltype(d), true, false>(d, *exact, *io, begin, end);
+        else
+            LightRange<decltype(d), false, false>(d, *exact, *io, begin, end);
+    } else {
+        const hn::ScalableTag<float> d;
+        const bool cm = fast->key.colorMaterial[0] != 0 || fast->key.colorMaterial[1] != 0;
+        if (cm)
+            LightRange<decltype(d), true, true>(d, *fast, *io, begin, end);
+        else
+            LightRange<decltype(d), false, true>(d, *fast, *io, begin, end);
+    }
+}
+
+}  // namespace glshim::kernels::HWY_NAMESPACE
+HWY_AFTER_NAMESPACE();
+
+#endif  // include guard toggle

@@ -1,0 +1,17 @@
+// Stream indices of a SoA batch as the SIMD kernels read and write it (GL 2.1 §2.14).
+#pragma once
+
+namespace glshim::kernels {
+
+inline constexpr int kPx = 0, kPy = 1, kPz = 2, kPw = 3, kNx = 4, kNy = 5, kNz = 6, kCr = 7, kCg = 8, kCb = 9, kCa = 10,
+                     kInStreams = 11;
+// Output streams: four RGBA groups.
+inline constexpr int kFrontPrimary = 0, kFrontSecondary = 4, kBackPrimary = 8, kBackSecondary = 12, kOutStreams = 16;
+
+// Unit-stride float streams; a null output is not written.
+struct SoaIo {
+    const float* in[kInStreams] = {};
+    float* out[kOutStreams] = {};
+};
+
+}  // namespace glshim::kernels

@@ -1,0 +1,45 @@
+// Mesa llvmpipe's own fixed-function lighting of the bench scenes: OSMesa compatibility context, GL_RASTERIZER_DISCARD, glDrawArrays(GL_POINTS).
+// Links only OSMesa. Run under glshim-run it measures glshim end-to-end (forward backend into llvmpipe).
+// Output: one line per scene, "scene,Mvertices_per_second".
+#include <GL/gl.h>
+#include <GL/glext.h>
+#include <GL/osmesa.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <vector>
+
+#include "scenes.hpp"
+
+int main(int argc, char** argv) {
+    const std::size_t n = argc > 1 ? static_cast<std::size_t>(std::atol(argv[1])) : 1000000;
+    const int reps = argc > 2 ? std::atoi(argv[2]) : 5;
+    OSMesaContext ctx = OSMesaCreateContextExt(OSMESA_RGBA, 16, 0, 0, nullptr);
+    if (!ctx) return 1;
+    std::vector<unsigned char> fb(64 * 64 * 4);
+    if (!OSMesaMakeCurrent(ctx, fb.data(), GL_UNSIGNED_BYTE, 64, 64)) return 1;
+    std::vector<float> pos, nrm;
+    glshim::bench::benchVertices(n, pos, nrm);
+    glEnableClientState(GL_VERTEX_ARRAY);
+    glEnableClientState(GL_NORMAL_ARRAY);
+    glVertexPointer(4, GL_FLOAT, 0, pos.data());
+    glNormalPointer(GL_FLOAT, 0, nrm.data());
+    glEnable(GL_RASTERIZER_DISCARD);
+    for (const auto& s : glshim::bench::benchScenes()) {
+        glshim::bench::applyBenchScene(s);
+        glDrawArrays(GL_POINTS, 0, static_cast<GLsizei>(n));  // warm-up (program compile)
+        glFinish();
+        double best = 1e30;
+        for (int r = 0; r < reps; ++r) {
+            const auto t0 = std::chrono::steady_clock::now();
+            glDrawArrays(GL_POINTS, 0, static_cast<GLsizei>(n));
+            glFinish();
+            best = std::min(best, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+        }
+        std::printf("%s,%.2f\n", s.name, static_cast<double>(n) / best / 1e6);
+    }
+    OSMesaDestroyContext(ctx);
+    return 0;
+}

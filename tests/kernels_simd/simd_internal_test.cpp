@@ -1,0 +1,174 @@
+// The SIMD kernels called directly: LightingKey derivation, kernel vs the scalar reference (the oracle), threads identical to one thread.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <vector>
+
+#include "kernels/reference.hpp"
+#include "kernels/simd.hpp"
+#include "validate/derived_lighting.hpp"
+
+namespace glshim::test {
+namespace {
+
+using kernels::Precision;
+
+state::LightingGroup fourLights() {
+    state::LightingGroup g;
+    g.lightingEnabled = true;
+    g.lightEnabled[0] = true;  // directional, default
+    g.lightEnabled[2] = true;
+    g.lights[2].diffuse = {0.5f, 0.4f, 0.3f, 1.0f};
+    g.lights[2].specular = {1.0f, 1.0f, 1.0f, 1.0f};
+    g.lights[2].position = {1.0f, 2.0f, 3.0f, 1.0f};
+    g.lights[2].linearAttenuation = 0.25f;
+    g.lightEnabled[5] = true;  // spot
+    g.lights[5].diffuse = {0.2f, 0.9f, 0.3f, 1.0f};
+    g.lights[5].ambient = {0.1f, 0.1f, 0.1f, 1.0f};
+    g.lights[5].position = {-1.0f, 0.5f, 2.0f, 1.0f};
+    g.lights[5].spotDirection = {0.3f, -0.2f, -1.0f};
+    g.lights[5].spotCutoff = 40.0f;
+    g.lights[5].spotExponent = 12.0f;
+    g.lightEnabled[7] = true;  // enabled but dark: every color 0
+    g.lights[7].specular = {0.0f, 0.0f, 0.0f, 1.0f};
+    g.material[0].specular = {0.6f, 0.6f, 0.6f, 1.0f};
+    g.material[0].shininess = 30.0f;
+    g.material[1] = g.material[0];
+    g.material[1].diffuse = {0.1f, 0.7f, 0.2f, 0.5f};
+    g.twoSide = true;
+    g.localViewer = true;
+    g.colorControl = GL_SEPARATE_SPECULAR_COLOR;
+    return g;
+}
+
+struct Data {
+    std::vector<float> pos, nrm, col;
+    explicit Data(std::size_t n) : pos(n * 4), nrm(n * 3), col(n * 4) {
+        for (std::size_t i = 0; i < n; ++i) {
+            const double t = static_cast<double>(i);
+            pos[i * 4 + 0] = static_cast<float>(std::sin(t * 0.37) * 3.0);
+            pos[i * 4 + 1] = static_cast<float>(std::cos(t * 0.11) * 2.0);
+            pos[i * 4 + 2] = static_cast<float>(-2.0 - std::sin(t * 0.07));
+            pos[i * 4 + 3] = 1.0f;
+            nrm[i * 3 + 0] = static_cast<float>(std::sin(t * 0.5));
+            nrm[i * 3 + 1] = static_cast<float>(std::cos(t * 0.3));
+            nrm[i * 3 + 2] = static_cast<float>(0.5 + std::sin(t * 0.2));
+            for (int k = 0; k < 4; ++k) col[i * 4 + static_cast<std::size_t>(k)] = static_cast<float>(0.5 + 0.5 * std::sin(t + k));
+        }
+    }
+};
+
+kernels::ReferenceInputs inputs(const state::LightingGroup& g) {
+    kernels::ReferenceInputs in;
+    in.lighting = &g;
+    in.normalizeEnabled = true;
+    in.modelview = glm::mat4(1.0f);
+    in.modelview[3] = glm::vec4(0.5f, -0.25f, -1.0f, 1.0f);
+    return in;
+}
+
+TEST(LightingKey, DarkAndDisabledLightsAreDropped) {
+    const state::LightingGroup g = fourLights();
+    validate::DerivedLighting d;
+    ASSERT_TRUE(validate::deriveLighting(inputs(g), false, false, d));
+    EXPECT_EQ(d.key.lightCount, 3);  // lights 0, 2, 5; 7 is dark, the rest disabled
+    EXPECT_EQ(d.key.lights[0].kind, static_cast<std::uint8_t>(validate::LightKind::Directional));
+    EXPECT_EQ(d.key.lights[1].kind, static_cast<std::uint8_t>(validate::LightKind::Point));
+    EXPECT_FALSE(d.key.lights[1].attenuationTrivial);
+    EXPECT_EQ(d.key.lights[2].kind, static_cast<std::uint8_t>(validate::LightKind::Spot));
+    EXPECT_TRUE(d.key.twoSided && d.key.localViewer && d.key.separateSpecular && d.key.needEyePosition);
+    EXPECT_TRUE(d.lights[0].ambientFolded);
+    // LIGHT0's specular product with the material specular is non-zero: specular active.
+    EXPECT_TRUE(d.key.lights[0].specularActive);
+}
+
+TEST(LightingKey, ZeroSpecularProductSkipsThePower) {
+    state::LightingGroup g = fourLights();
+    g.material[0].specular = g.material[1].specular = {0, 0, 0, 1};
+    validate::DerivedLighting d;
+    ASSERT_TRUE(validate::deriveLighting(inputs(g), false, false, d));
+    for (int l = 0; l < d.key.lightCount; ++l) EXPECT_FALSE(d.key.lights[l].specularActive);
+}
+
+TEST(LightingKey, NonFiniteParametersGoToTheReference) {
+    state::LightingGroup g = fourLights();
+    g.lights[2].diffuse.x = NAN;
+    validate::DerivedLighting d;
+    EXPECT_FALSE(validate::deriveLighting(inputs(g), false, false, d));
+    g = fourLights();
+    g.lightingEnabled = false;
+    EXPECT_FALSE(validate::deriveLighting(inputs(g), false, false, d));
+}
+
+void lightBoth(const state::LightingGroup& g, bool colorMaterial, std::size_t n, Precision p, unsigned threads,
+               std::vector<float> (&kout)[4], std::vector<float> (&rout)[4]) {
+    Data data(n);
+    state::LightingGroup gg = g;
+    gg.colorMaterialEnabled = colorMaterial;
+    const kernels::ReferenceInputs in = inputs(gg);
+    const auto batch = kernels::VertexBatch::packed(n, data.pos.data(), data.nrm.data(), data.col.data());
+    for (auto& o : kout) o.assign(n * 4, -1.0f);
+    for (auto& o : rout) o.assign(n * 4, -1.0f);
+    kernels::PreparedLighting prep;
+    ASSERT_TRUE(prep.prepare(in, true, p));
+    prep.light(batch, kernels::LitColors::packed(kout[0].data(), kout[1].data(), kout[2].data(), kout[3].data()), threads);
+    kernels::lightReference(in, batch, kernels::LitColors::packed(rout[0].data(), rout[1].data(), rout[2].data(), rout[3].data()));
+}
+
+double worst(const std::vector<float> (&a)[4], const std::vector<float> (&b)[4]) {
+    double w = 0.0;
+    for (int o = 0; o < 4; ++o)
+        for (std::size_t i = 0; i < a[o].size(); ++i) w = std::fmax(w, std::fabs(double(a[o][i]) - double(b[o][i])));
+    return w;
+}
+
+TEST(SimdKernel, MatchesTheReferenceWithAndWithoutColorMaterial) {
+    for (bool cm : {false, true})
+        for (Precision p : {Precision::Exact, Precision::Fast}) {
+            std::vector<float> k[4], r[4];
+            lightBoth(fourLights(), cm, 3001, p, 1, k, r);
+            EXPECT_LE(worst(k, r), p == Precision::Exact ? 1e-5 : 1e-3) << "color material " << cm;
+        }
+}
+
+// Unit-stride (SoA) batches of ≥ 64k vertices split across the pool; each vertex goes through
+// the same vector code, so the output is bitwise that of one thread.
+TEST(SimdKernel, ThreadsGiveIdenticalResults) {
+    const std::size_t n = 200003;
+    Data data(n);
+    const state::LightingGroup g = fourLights();
+    const kernels::ReferenceInputs in = inputs(g);
+    std::vector<float> soa[11];
+    for (int k = 0; k < 4; ++k) soa[k].resize(n);
+    for (int k = 0; k < 3; ++k) soa[4 + k].resize(n);
+    for (std::size_t i = 0; i < n; ++i) {
+        for (std::size_t k = 0; k < 4; ++k) soa[k][i] = data.pos[i * 4 + k];
+        for (std::size_t k = 0; k < 3; ++k) soa[4 + k][i] = data.nrm[i * 3 + k];
+    }
+    kernels::VertexBatch b;
+    b.count = n;
+    for (std::size_t k = 0; k < 4; ++k) b.position[k] = {soa[k].data(), 1};
+    for (std::size_t k = 0; k < 3; ++k) b.normal[k] = {soa[4 + k].data(), 1};
+    for (Precision p : {Precision::Exact, Precision::Fast}) {
+        std::vector<float> one(16 * n, -1.0f), many(16 * n, -2.0f);
+        auto colors = [n](std::vector<float>& buf) {
+            kernels::LitColors c;
+            for (std::size_t k = 0; k < 4; ++k) {
+                c.frontPrimary[k] = {buf.data() + k * n, 1};
+                c.frontSecondary[k] = {buf.data() + (4 + k) * n, 1};
+                c.backPrimary[k] = {buf.data() + (8 + k) * n, 1};
+                c.backSecondary[k] = {buf.data() + (12 + k) * n, 1};
+            }
+            return c;
+        };
+        kernels::PreparedLighting prep;
+        ASSERT_TRUE(prep.prepare(in, false, p));
+        prep.light(b, colors(one), 1);
+        prep.light(b, colors(many), 3);
+        EXPECT_TRUE(one == many) << (p == Precision::Exact ? "exact" : "fast");
+    }
+}
+
+}  // namespace
+}  // namespace glshim::test

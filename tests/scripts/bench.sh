@@ -1,0 +1,70 @@
+#!/usr/bin/env bash
+# ./run bench: kernel throughput and error (Google Benchmark), Mesa llvmpipe and glshim end-to-end in the same run; CSV + gnuplot PNG (issue 6).
+# Usage: tests/scripts/bench.sh [BUILD_DIR]   (default: build). Writes out/bench/{results.csv,summary.txt,throughput-vs-error.png}.
+set -euo pipefail
+ROOT="$(cd "$(dirname "$0")/../.." && pwd)"
+BUILD="${1:-$ROOT/build}"
+OUT="$ROOT/out/bench"
+mkdir -p "$OUT"
+BIN="$BUILD/bin"
+export LP_NUM_THREADS=0   # llvmpipe single-threaded, like glshim's one-thread figures
+"$BIN/glshim_bench" --benchmark_min_time=0.2 --benchmark_format=json --benchmark_out="$OUT/kernels.json" \
+  --benchmark_out_format=json >/dev/null
+"$BIN/glshim_mesa_bench" 1000000 5 >"$OUT/mesa.csv"
+"$BIN/glshim-run" "$BIN/glshim_mesa_bench" 1000000 3 >"$OUT/glshim_e2e.csv" 2>/dev/null || true
+python3 - "$OUT" <<'PY'
+import csv, json, sys
+out = sys.argv[1]
+k = json.load(open(f"{out}/kernels.json"))
+mesa = dict(l.strip().split(",") for l in open(f"{out}/mesa.csv") if "," in l)
+e2e = dict(l.strip().split(",") for l in open(f"{out}/glshim_e2e.csv") if "," in l)
+bw = next(b["bytes_per_second"] for b in k["benchmarks"] if b["name"].startswith("triad"))
+rows = []
+for b in k["benchmarks"]:
+    if not b["name"].startswith("light") or "label" not in b: continue
+    scene, kernel, threads, target = b["label"].split("/")
+    mvps = b["items_per_second"] / 1e6
+    roof = bw / b["bytes_per_vertex"] / 1e6
+    m = float(mesa.get(scene, "nan"))
+    rows.append(dict(scene=scene, kernel=kernel, threads=threads, target=target, mvps=f"{mvps:.2f}",
+                     worst_err=f"{b['worst_err']:.3g}", mean_err=f"{b['mean_err']:.3g}", mesa_mvps=f"{m:.2f}",
+                     ratio_to_mesa=f"{mvps / m:.2f}", roofline_mvps=f"{roof:.1f}", fraction_of_roofline=f"{mvps / roof:.2f}",
+                     glshim_e2e_mvps=e2e.get(scene, "nan")))
+with open(f"{out}/results.csv", "w", newline="") as f:
+    w = csv.DictWriter(f, fieldnames=list(rows[0].keys()))
+    w.writeheader(); w.writerows(rows)
+with open(f"{out}/summary.txt", "w") as f:
+    f.write(f"triad bandwidth (one core, this run): {bw / 1e9:.2f} GB/s\n")
+    f.write("scene  kernel     threads  Mvert/s  worst_err  mean_err  Mesa  ratio  roofline  e2e_glshim  e2e/Mesa\n")
+    for r in rows:
+        e = r["glshim_e2e_mvps"]; er = (float(e) / float(r["mesa_mvps"])) if e != "nan" else float("nan")
+        f.write(f"{r['scene']:5}  {r['kernel']:9}  {r['threads']:7}  {r['mvps']:>7}  {r['worst_err']:>9}  {r['mean_err']:>8}  "
+                f"{r['mesa_mvps']:>5}  {r['ratio_to_mesa']:>5}  {r['roofline_mvps']:>8}  {e:>10}  {er:8.2f}\n")
+# gnuplot data: one block per kernel (one thread), Mesa as its own block (error: Mesa not measured here, plotted at 1e-9)
+with open(f"{out}/plot.dat", "w") as f:
+    for kern in ("reference", "exact", "fast"):
+        f.write(f"# {kern}\n")
+        for r in rows:
+            if r["kernel"] == kern and r["threads"] == "one":
+                f.write(f"{r['scene']} {r['mvps']} {max(float(r['worst_err']), 1e-9)}\n")
+        f.write("\n\n")
+    f.write("# mesa\n")
+    for s, v in mesa.items(): f.write(f"{s} {v} 1e-9\n")
+PY
+cat "$OUT/summary.txt"
+if command -v gnuplot >/dev/null; then
+  gnuplot <<GP
+set terminal pngcairo size 900,600 noenhanced
+set output "$OUT/throughput-vs-error.png"
+set logscale xy
+set xlabel "worst abs error vs double reference (floor 1e-9)"
+set ylabel "M vertices/s (one thread)"
+set title "glshim lighting kernels vs Mesa llvmpipe (Mesa: error not measured, drawn at 1e-9)"
+set key outside
+plot "$OUT/plot.dat" index 0 using 3:2:1 with labels point pt 7 offset 1,0.5 title "reference", \
+     "" index 1 using 3:2:1 with labels point pt 5 offset 1,0.5 title "exact", \
+     "" index 2 using 3:2:1 with labels point pt 9 offset 1,0.5 title "fast", \
+     "" index 3 using 3:2:1 with labels point pt 13 ps 2 offset 1,0.5 title "Mesa llvmpipe"
+GP
+fi
+echo "wrote $OUT/results.csv $OUT/summary.txt $OUT/throughput-vs-error.png"
