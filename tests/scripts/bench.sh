@@ -57,7 +57,7 @@ if command -v gnuplot >/dev/null; then
 set terminal pngcairo size 900,600 noenhanced
 set output "$OUT/throughput-vs-error.png"
 set logscale xy
-set xlabel "worst abs error vs double reference (floor 1e-9)"
+set xlabel "worst abs error vs the reference evaluator (double, rounded to float; floor 1e-9)"
 set ylabel "M vertices/s (one thread)"
 set title "glshim lighting kernels vs Mesa llvmpipe (Mesa: error not measured, drawn at 1e-9)"
 set key outside
