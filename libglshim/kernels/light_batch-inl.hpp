@@ -87,6 +87,37 @@ HWY_INLINE hn::Vec<D> Dot3(hn::Vec<D> ax, hn::Vec<D> ay, hn::Vec<D> az, hn::Vec<
     return hn::MulAdd(az, bz, hn::MulAdd(ay, by, hn::Mul(ax, bx)));
 }
 
+// Scales (x, y, z) to unit length (0 stays 0, §10). Float lanes: a squared length outside
+// float's normal range (|v| below ~1e-18 or above ~1e18, e.g. a denormal normal or a 1e30 light
+// distance) would underflow or overflow; those lanes are first divided by their largest
+// component (spec notes §7). Returns the length of the vector as given, for callers that need
+// the distance.
+template <class D, bool kFast>
+HWY_INLINE hn::Vec<D> NormalizeInPlace(D d, hn::Vec<D>& x, hn::Vec<D>& y, hn::Vec<D>& z) {
+    using T = hn::TFromD<D>;
+    const auto len2 = Dot3<D>(x, y, z, x, y, z);
+    auto n2 = len2;
+    auto scale = hn::Set(d, T(1));
+    if constexpr (sizeof(T) == 4) {
+        const auto inRange = hn::And(hn::Ge(len2, hn::Set(d, T(1e-36f))), hn::Le(len2, hn::Set(d, T(1e36f))));
+        if (HWY_UNLIKELY(!hn::AllTrue(d, inRange))) {
+            const auto m = hn::Max(hn::Abs(x), hn::Max(hn::Abs(y), hn::Abs(z)));
+            // A NaN or an infinite component has no direction to save; 0 stays 0.
+            const auto rescue = hn::AndNot(inRange, hn::And(hn::Gt(m, hn::Zero(d)), hn::Lt(m, hn::Inf(d))));
+            scale = hn::IfThenElse(rescue, m, scale);
+            x = hn::Div(x, scale);
+            y = hn::Div(y, scale);
+            z = hn::Div(z, scale);
+            n2 = Dot3<D>(x, y, z, x, y, z);
+        }
+    }
+    const auto inv = RsqrtOrZero<D, kFast>(d, n2);
+    x = hn::Mul(x, inv);
+    y = hn::Mul(y, inv);
+    z = hn::Mul(z, inv);
+    return hn::Mul(hn::Sqrt(n2), scale);
+}
+
 // a·x with 0·∞ = 0 (§10), for lights whose attenuation may be infinite.
 template <class D>
 HWY_INLINE hn::Vec<D> MulSat(D d, hn::Vec<D> a, hn::Vec<D> x) {
@@ -110,10 +141,7 @@ HWY_INLINE void LightVector(D d, const validate::DerivedLightingT<hn::TFromD<D>>
     V ny = hn::MulAdd(bc(nm[5]), noz, hn::MulAdd(bc(nm[4]), noy, hn::Mul(bc(nm[3]), nox)));
     V nz = hn::MulAdd(bc(nm[8]), noz, hn::MulAdd(bc(nm[7]), noy, hn::Mul(bc(nm[6]), nox)));
     if (key.normalMode == static_cast<std::uint8_t>(validate::NormalMode::Normalize)) {
-        const V inv = RsqrtOrZero<D, kFast>(d, Dot3<D>(nx, ny, nz, nx, ny, nz));  // zero stays zero (§10)
-        nx = hn::Mul(nx, inv);
-        ny = hn::Mul(ny, inv);
-        nz = hn::Mul(nz, inv);
+        NormalizeInPlace<D, kFast>(d, nx, ny, nz);  // zero stays zero (§10)
     }
 
     // Eye-space vertex: eye w = 0 gives the unlit result (§10).
@@ -132,10 +160,10 @@ HWY_INLINE void LightVector(D d, const validate::DerivedLightingT<hn::TFromD<D>>
         vy = hn::Mul(hn::MulAdd(bc(m[13]), ow, hn::MulAdd(bc(m[9]), oz, hn::MulAdd(bc(m[5]), oy, hn::Mul(bc(m[1]), ox)))), invW);
         vz = hn::Mul(hn::MulAdd(bc(m[14]), ow, hn::MulAdd(bc(m[10]), oz, hn::MulAdd(bc(m[6]), oy, hn::Mul(bc(m[2]), ox)))), invW);
         if (key.localViewer) {  // VP_e = unit(−V)
-            const V inv = RsqrtOrZero<D, kFast>(d, Dot3<D>(vx, vy, vz, vx, vy, vz));
-            ex = hn::Neg(hn::Mul(vx, inv));
-            ey = hn::Neg(hn::Mul(vy, inv));
-            ez = hn::Neg(hn::Mul(vz, inv));
+            ex = hn::Neg(vx);
+            ey = hn::Neg(vy);
+            ez = hn::Neg(vz);
+            NormalizeInPlace<D, kFast>(d, ex, ey, ez);
         }
     }
 
@@ -192,13 +220,11 @@ HWY_INLINE void LightVector(D d, const validate::DerivedLightingT<hn::TFromD<D>>
         } else {
             const V dx = hn::Sub(bc(L.position[0]), vx), dy = hn::Sub(bc(L.position[1]), vy),
                     dz = hn::Sub(bc(L.position[2]), vz);
-            const V len2 = Dot3<D>(dx, dy, dz, dx, dy, dz);
-            const V inv = RsqrtOrZero<D, kFast>(d, len2);  // light at the vertex: VP = 0 (§10)
-            px = hn::Mul(dx, inv);
-            py = hn::Mul(dy, inv);
-            pz = hn::Mul(dz, inv);
+            px = dx;
+            py = dy;
+            pz = dz;
+            const V dist = NormalizeInPlace<D, kFast>(d, px, py, pz);  // light at the vertex: VP = 0 (§10)
             if (!lk.attenuationTrivial) {
-                const V dist = hn::Sqrt(len2);
                 const V denom = hn::MulAdd(hn::MulAdd(bc(L.k2), dist, bc(L.k1)), dist, bc(L.k0));
                 attSpot = hn::Div(one, denom);  // denominator 0 → +∞ (§10 saturation)
                 scaled = true;
