@@ -47,7 +47,8 @@ GLSHIM_API int glshimMakeCurrent(GlshimContext* ctx);
 GLSHIM_API GlshimContext* glshimGetCurrentContext(void);
 
 /* Destroys ctx. If it is current on the calling thread, the thread is left without a
- * current context. */
+ * current context. If it is current on another thread, that thread keeps using it and it is
+ * destroyed when that thread releases it (makes another context or none current, or ends). */
 GLSHIM_API void glshimDestroyContext(GlshimContext* ctx);
 
 /* Lights n object-space vertices with the current context's lighting state and its current

@@ -297,6 +297,7 @@ Context* drawContext(GLenum mode) {
 }
 
 void drawArraysEntry(GLenum mode, GLint first, GLsizei count) {
+    const state::NonStopFloatingPoint nonStop;  // no FP trap inside glshim (state/fp_env.hpp)
     Context* c = drawContext(mode);
     if (!c) return;
     // NOTE: a negative first is a glshim guard (GL 2.1 leaves it undefined): it would read before the arrays.
@@ -305,6 +306,7 @@ void drawArraysEntry(GLenum mode, GLint first, GLsizei count) {
 }
 
 void drawElementsEntry(GLenum mode, GLsizei count, GLenum type, const void* indices) {
+    const state::NonStopFloatingPoint nonStop;
     Context* c = drawContext(mode);
     if (!c) return;
     if (count < 0) return drawError(*c, GL_INVALID_VALUE);
@@ -313,6 +315,7 @@ void drawElementsEntry(GLenum mode, GLsizei count, GLenum type, const void* indi
 }
 
 void drawRangeElementsEntry(GLenum mode, GLuint start, GLuint end, GLsizei count, GLenum type, const void* indices) {
+    const state::NonStopFloatingPoint nonStop;
     Context* c = drawContext(mode);
     if (!c) return;
     if (count < 0 || end < start) return drawError(*c, GL_INVALID_VALUE);
@@ -322,6 +325,7 @@ void drawRangeElementsEntry(GLenum mode, GLuint start, GLuint end, GLsizei count
 }
 
 void multiDrawArraysEntry(GLenum mode, const GLint* first, const GLsizei* count, GLsizei drawcount) {
+    const state::NonStopFloatingPoint nonStop;
     Context* c = drawContext(mode);
     if (!c) return;
     if (drawcount < 0 || (drawcount > 0 && (!first || !count))) return drawError(*c, GL_INVALID_VALUE);
@@ -333,6 +337,7 @@ void multiDrawArraysEntry(GLenum mode, const GLint* first, const GLsizei* count,
 
 void multiDrawElementsEntry(GLenum mode, const GLsizei* count, GLenum type, const void* const* indices,
                             GLsizei drawcount) {
+    const state::NonStopFloatingPoint nonStop;
     Context* c = drawContext(mode);
     if (!c) return;
     if (drawcount < 0 || (drawcount > 0 && (!count || !indices))) return drawError(*c, GL_INVALID_VALUE);
@@ -527,9 +532,11 @@ GLSHIM_EXPORT void glPopClientAttrib(void) {
 // ---- Transferring array elements and drawing -----------------------------------------------
 
 GLSHIM_EXPORT void glArrayElement(GLint i) {
+    const state::NonStopFloatingPoint nonStop;
     if (Context* c = ctx()) guarded(*c, [&] { arrayElement(*c, i); });  // legal between Begin and End
 }
 GLSHIM_EXPORT void glArrayElementEXT(GLint i) {
+    const state::NonStopFloatingPoint nonStop;
     if (Context* c = ctx()) guarded(*c, [&] { arrayElement(*c, i); });
 }
 

@@ -9,6 +9,7 @@
 #include <limits>
 
 #include "state/context.hpp"
+#include "state/fp_env.hpp"
 
 #define GLSHIM_EXPORT extern "C" __attribute__((visibility("default")))
 

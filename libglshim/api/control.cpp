@@ -26,17 +26,13 @@ GLSHIM_EXPORT int glshimMakeCurrent(GlshimContext* ctx) {
 
 GLSHIM_EXPORT GlshimContext* glshimGetCurrentContext(void) { return glshim::state::currentHandle(); }
 
-GLSHIM_EXPORT void glshimDestroyContext(GlshimContext* ctx) {
-    if (!ctx) return;
-    if (glshim::state::currentHandle() == ctx) glshim::state::makeCurrentHandle(nullptr);
-    glshim::state::unregisterContext(ctx);
-    delete ctx;
-}
+GLSHIM_EXPORT void glshimDestroyContext(GlshimContext* ctx) { glshim::state::destroyHandle(ctx); }
 
 GLSHIM_EXPORT unsigned int glshimLightVertices(int n, const float* positions, const float* normals,
                                                const float* colors, float* out_front_primary,
                                                float* out_front_secondary, float* out_back_primary,
                                                float* out_back_secondary) {
+    const state::NonStopFloatingPoint nonStop;  // no FP trap inside glshim (state/fp_env.hpp)
     Context* c = ctx();
     if (!c) return GL_INVALID_OPERATION;
     if (n < 0 || (n > 0 && (!positions || !normals))) {

@@ -17,6 +17,7 @@ namespace {
 
 template <int N, typename T>
 void colorv(const T* v) {
+    const state::NonStopFloatingPoint nonStop;  // no FP trap inside glshim (state/fp_env.hpp)
     Context* c = ctx();
     if (!c) return;
     if (!v) return nullArgument(*c);
@@ -28,6 +29,7 @@ void colorv(const T* v) {
 
 template <typename T>
 void secondaryColorv(const T* v) {
+    const state::NonStopFloatingPoint nonStop;
     Context* c = ctx();
     if (!c) return;
     if (!v) return nullArgument(*c);
@@ -40,6 +42,7 @@ void secondaryColorv(const T* v) {
 
 template <typename T>
 void normalv(const T* v) {
+    const state::NonStopFloatingPoint nonStop;
     Context* c = ctx();
     if (!c) return;
     if (!v) return nullArgument(*c);
@@ -98,6 +101,7 @@ namespace glshim::api {
 namespace {
 template <int N, typename T>
 void texCoordv(const T* v) {
+    const state::NonStopFloatingPoint nonStop;
     Context* c = ctx();
     if (!c) return;
     if (!v) return nullArgument(*c);

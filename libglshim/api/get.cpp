@@ -31,6 +31,14 @@ void put(Query& q, Kind kind, const V& vec, int n) {
     for (int k = 0; k < n; ++k) q.v[k] = static_cast<double>(vec[k]);
 }
 
+// Integer state (counts, enums, names) as GLint. NOTE: names are unsigned (a list base or a
+// buffer name may be ≥ 2^31): they come back as their 32-bit pattern, as a C cast would give,
+// where converting the double directly would be undefined behaviour.
+GLint integerBits(double v) {
+    if (!(std::fabs(v) < 4294967296.0)) return clampToInt(v);
+    return static_cast<GLint>(static_cast<std::uint32_t>(static_cast<std::int64_t>(v)));
+}
+
 void put1(Query& q, Kind kind, double v) {
     q.kind = kind;
     q.count = 1;
@@ -97,6 +105,7 @@ bool query(Context& c, GLenum pname, Query& q) {
 
 template <typename T>
 void get(GLenum pname, T* out) {
+    const state::NonStopFloatingPoint nonStop;  // widening a stored signaling NaN raises invalid
     Context* c = ctxOutsideBeginEnd();
     if (!c) return;
     Query q;
@@ -121,7 +130,7 @@ void get(GLenum pname, T* out) {
             switch (q.kind) {
                 case Kind::Color: out[k] = colorToInt(static_cast<float>(v)); break;
                 case Kind::Float: out[k] = roundToInt(v); break;
-                default: out[k] = static_cast<GLint>(v); break;
+                default: out[k] = integerBits(v); break;
             }
         } else {
             out[k] = static_cast<T>(v);

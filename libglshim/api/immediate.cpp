@@ -22,6 +22,7 @@ template <int N, typename T>
 void vertexv(const T* v) {
     Context* c = ctx();
     if (!c) return;
+    const state::NonStopFloatingPoint nonStop;  // no FP trap inside glshim (state/fp_env.hpp)
     if (!v) return nullArgument(*c);
     glm::vec4 p(0.0f, 0.0f, 0.0f, 1.0f);
     for (int k = 0; k < N; ++k) p[k] = static_cast<float>(v[k]);  // positions convert directly
@@ -37,6 +38,7 @@ void vertexv(const T* v) {
 using namespace glshim::api;
 
 GLSHIM_EXPORT void glBegin(GLenum mode) {
+    const state::NonStopFloatingPoint nonStop;
     if (Context* rc = ctx(); rc && recordBegin(*rc, mode)) return;
     Context* c = ctxOutsideBeginEnd();
     if (!c) return;
@@ -49,6 +51,7 @@ GLSHIM_EXPORT void glBegin(GLenum mode) {
 GLSHIM_EXPORT void glEnd(void) {
     Context* c = ctx();
     if (!c) return;
+    const state::NonStopFloatingPoint nonStop;
     if (recordEnd(*c)) return;
     if (!c->insideBeginEnd) return c->setError(GL_INVALID_OPERATION);
     c->pipeline.end(*c);
@@ -78,8 +81,12 @@ GLSHIM_VERTEX_ENTRY_POINTS(f, GLfloat)
 GLSHIM_VERTEX_ENTRY_POINTS(d, GLdouble)
 
 // glRect is exactly Begin(POLYGON), four vertices, End (§2.10), so it is lit like them.
+// NOTE: it is not among the commands allowed between Begin and End (§2.6.3): there it is an
+// INVALID_OPERATION and ignored, rather than its glEnd closing the open primitive.
 #define GLSHIM_RECT_ENTRY_POINTS(suffix, T)                                                         \
     GLSHIM_EXPORT void glRect##suffix(T x1, T y1, T x2, T y2) {                                     \
+        if (Context* c = ctx(); c && c->insideBeginEnd && !compiling(*c))                           \
+            return c->setError(GL_INVALID_OPERATION);                                               \
         glBegin(GL_POLYGON);                                                                        \
         glVertex2##suffix(x1, y1);                                                                  \
         glVertex2##suffix(x2, y1);                                                                  \

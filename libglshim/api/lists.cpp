@@ -3,6 +3,7 @@
 #include "api/lists.hpp"
 
 #include <cstring>
+#include <new>
 
 #include "state/display_lists.hpp"
 
@@ -76,7 +77,16 @@ bool listOffset(GLenum type, const void* data, GLsizei i, GLuint* out) {
         case GL_UNSIGNED_SHORT: *out = static_cast<const GLushort*>(data)[i]; return true;
         case GL_INT: *out = static_cast<GLuint>(static_cast<const GLint*>(data)[i]); return true;
         case GL_UNSIGNED_INT: *out = static_cast<const GLuint*>(data)[i]; return true;
-        case GL_FLOAT: *out = static_cast<GLuint>(static_cast<GLint>(static_cast<const GLfloat*>(data)[i])); return true;
+        case GL_FLOAT: {
+            // NOTE: toward zero as a GLint; NaN gives 0 and out-of-range values saturate (a float
+            // cast outside the int range is undefined behaviour in C++).
+            GLfloat f;
+            std::memcpy(&f, static_cast<const GLfloat*>(data) + i, sizeof f);
+            const GLint v = std::isnan(f) ? 0 : f >= 2147483648.0f ? 2147483647 : f < -2147483648.0f ? (-2147483647 - 1)
+                                                                                                       : static_cast<GLint>(f);
+            *out = static_cast<GLuint>(v);
+            return true;
+        }
         case GL_2_BYTES: *out = static_cast<GLuint>(b[2 * i] << 8 | b[2 * i + 1]); return true;
         case GL_3_BYTES: *out = static_cast<GLuint>(b[3 * i] << 16 | b[3 * i + 1] << 8 | b[3 * i + 2]); return true;
         case GL_4_BYTES:
@@ -261,6 +271,11 @@ GLSHIM_EXPORT GLuint glGenLists(GLsizei range) {
         return 0;
     }
     if (range == 0) return 0;
+    // NOTE: an implementation limit (GL_OUT_OF_MEMORY, §2.5): every name costs a map node.
+    if (range > state::kMaxGenListsRange) {
+        c->setError(GL_OUT_OF_MEMORY);
+        return 0;
+    }
     auto& lists = c->lists.lists;
     // The first run of `range` unused names, scanning the gaps between used ones.
     GLuint candidate = 1;
@@ -272,7 +287,15 @@ GLSHIM_EXPORT GLuint glGenLists(GLsizei range) {
         c->setError(GL_OUT_OF_MEMORY);
         return 0;
     }
-    for (GLuint k = 0; k < static_cast<GLuint>(range); ++k) lists[candidate + k] = std::make_shared<DisplayList>();
+    // The names start as empty lists, all sharing one (glEndList replaces the pointer).
+    static const std::shared_ptr<const DisplayList> empty = std::make_shared<DisplayList>();
+    try {
+        for (GLuint k = 0; k < static_cast<GLuint>(range); ++k) lists[candidate + k] = empty;
+    } catch (const std::bad_alloc&) {
+        for (GLuint k = 0; k < static_cast<GLuint>(range); ++k) lists.erase(candidate + k);
+        c->setError(GL_OUT_OF_MEMORY);
+        return 0;
+    }
     return candidate;
 }
 
@@ -308,6 +331,7 @@ GLSHIM_EXPORT void glEndList(void) {
 }
 
 GLSHIM_EXPORT void glCallList(GLuint list) {
+    const state::NonStopFloatingPoint nonStop;  // no FP trap inside glshim (state/fp_env.hpp)
     Context* c = ctx();  // legal between Begin and End
     if (!c) return;
     if (recordCommand(*c, [list](Context& cc) { callList(cc, list); })) return;
@@ -315,6 +339,7 @@ GLSHIM_EXPORT void glCallList(GLuint list) {
 }
 
 GLSHIM_EXPORT void glCallLists(GLsizei n, GLenum type, const GLvoid* lists) {
+    const state::NonStopFloatingPoint nonStop;
     Context* c = ctx();
     if (!c) return;
     if (compiling(*c)) {
@@ -351,12 +376,13 @@ GLSHIM_EXPORT void glDeleteLists(GLuint list, GLsizei range) {
     Context* c = ctxOutsideBeginEnd();
     if (!c) return;
     if (range < 0) return c->setError(GL_INVALID_VALUE);
+    if (range == 0) return;
+    // The existing names in [list, list + range − 1], the range cut at the last name (no wrap):
+    // glDeleteLists(1, INT_MAX) costs what exists, not 2^31 lookups.
     auto& lists = c->lists.lists;
-    for (GLsizei k = 0; k < range; ++k) {
-        const GLuint name = list + static_cast<GLuint>(k);
-        if (name < list) break;  // wrapped
-        lists.erase(name);
-    }
+    const GLuint room = 0xFFFFFFFFu - list;
+    const GLuint last = static_cast<GLuint>(range - 1) > room ? 0xFFFFFFFFu : list + static_cast<GLuint>(range - 1);
+    lists.erase(lists.lower_bound(list), lists.upper_bound(last));
 }
 
 GLSHIM_EXPORT GLboolean glIsList(GLuint list) {

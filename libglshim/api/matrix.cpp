@@ -35,8 +35,18 @@ void matrixv(const T* m, bool load, bool transpose) {
 }
 
 dmat4 rotation(double angleDegrees, double x, double y, double z) {
-    const double len = std::sqrt(x * x + y * y + z * z);
-    if (!(len > 0.0) || !std::isfinite(len)) return dmat4(1.0);  // no axis: no rotation
+    double len = std::sqrt(x * x + y * y + z * z);
+    if (!(len > 0.0) || !std::isfinite(len)) {
+        // NOTE: an axis like (0, 0, 1e300) or (1e-45, 0, 0) still has a direction: scale by the
+        // largest component before taking the length (spec notes §7, hypot-style).
+        const double m = std::fmax(std::fabs(x), std::fmax(std::fabs(y), std::fabs(z)));
+        if (!(m > 0.0) || !std::isfinite(m)) return dmat4(1.0);  // no axis: no rotation
+        x /= m;
+        y /= m;
+        z /= m;
+        len = std::sqrt(x * x + y * y + z * z);
+        if (!(len > 0.0) || !std::isfinite(len)) return dmat4(1.0);  // a NaN component
+    }
     x /= len;
     y /= len;
     z /= len;
@@ -110,68 +120,84 @@ GLSHIM_EXPORT void glLoadIdentity(void) {
     apply(dmat4(1.0), true);
 }
 GLSHIM_EXPORT void glLoadMatrixf(const GLfloat* m) {
+    const state::NonStopFloatingPoint nonStop;  // before any float argument is widened
     GLSHIM_COMPILE_V(GLfloat, 16, 16, m, glLoadMatrixf(P_));
     matrixv(m, true, false);
 }
 GLSHIM_EXPORT void glLoadMatrixd(const GLdouble* m) {
+    const state::NonStopFloatingPoint nonStop;  // before any float argument is widened
     GLSHIM_COMPILE_V(GLdouble, 16, 16, m, glLoadMatrixd(P_));
     matrixv(m, true, false);
 }
 GLSHIM_EXPORT void glMultMatrixf(const GLfloat* m) {
+    const state::NonStopFloatingPoint nonStop;  // before any float argument is widened
     GLSHIM_COMPILE_V(GLfloat, 16, 16, m, glMultMatrixf(P_));
     matrixv(m, false, false);
 }
 GLSHIM_EXPORT void glMultMatrixd(const GLdouble* m) {
+    const state::NonStopFloatingPoint nonStop;  // before any float argument is widened
     GLSHIM_COMPILE_V(GLdouble, 16, 16, m, glMultMatrixd(P_));
     matrixv(m, false, false);
 }
 GLSHIM_EXPORT void glLoadTransposeMatrixf(const GLfloat* m) {
+    const state::NonStopFloatingPoint nonStop;  // before any float argument is widened
     GLSHIM_COMPILE_V(GLfloat, 16, 16, m, glLoadTransposeMatrixf(P_));
     matrixv(m, true, true);
 }
 GLSHIM_EXPORT void glLoadTransposeMatrixd(const GLdouble* m) {
+    const state::NonStopFloatingPoint nonStop;  // before any float argument is widened
     GLSHIM_COMPILE_V(GLdouble, 16, 16, m, glLoadTransposeMatrixd(P_));
     matrixv(m, true, true);
 }
 GLSHIM_EXPORT void glMultTransposeMatrixf(const GLfloat* m) {
+    const state::NonStopFloatingPoint nonStop;  // before any float argument is widened
     GLSHIM_COMPILE_V(GLfloat, 16, 16, m, glMultTransposeMatrixf(P_));
     matrixv(m, false, true);
 }
 GLSHIM_EXPORT void glMultTransposeMatrixd(const GLdouble* m) {
+    const state::NonStopFloatingPoint nonStop;  // before any float argument is widened
     GLSHIM_COMPILE_V(GLdouble, 16, 16, m, glMultTransposeMatrixd(P_));
     matrixv(m, false, true);
 }
 
 GLSHIM_EXPORT void glTranslatef(GLfloat x, GLfloat y, GLfloat z) {
+    const state::NonStopFloatingPoint nonStop;  // before any float argument is widened
     GLSHIM_COMPILE(glTranslatef(x, y, z));
     apply(translation(x, y, z), false);
 }
 GLSHIM_EXPORT void glTranslated(GLdouble x, GLdouble y, GLdouble z) {
+    const state::NonStopFloatingPoint nonStop;  // before any float argument is widened
     GLSHIM_COMPILE(glTranslated(x, y, z));
     apply(translation(x, y, z), false);
 }
 GLSHIM_EXPORT void glScalef(GLfloat x, GLfloat y, GLfloat z) {
+    const state::NonStopFloatingPoint nonStop;  // before any float argument is widened
     GLSHIM_COMPILE(glScalef(x, y, z));
     apply(scaling(x, y, z), false);
 }
 GLSHIM_EXPORT void glScaled(GLdouble x, GLdouble y, GLdouble z) {
+    const state::NonStopFloatingPoint nonStop;  // before any float argument is widened
     GLSHIM_COMPILE(glScaled(x, y, z));
     apply(scaling(x, y, z), false);
 }
 GLSHIM_EXPORT void glRotatef(GLfloat a, GLfloat x, GLfloat y, GLfloat z) {
+    const state::NonStopFloatingPoint nonStop;  // before any float argument is widened
     GLSHIM_COMPILE(glRotatef(a, x, y, z));
     apply(rotation(a, x, y, z), false);
 }
 GLSHIM_EXPORT void glRotated(GLdouble a, GLdouble x, GLdouble y, GLdouble z) {
+    const state::NonStopFloatingPoint nonStop;  // before any float argument is widened
     GLSHIM_COMPILE(glRotated(a, x, y, z));
     apply(rotation(a, x, y, z), false);
 }
 
 GLSHIM_EXPORT void glFrustum(GLdouble l, GLdouble r, GLdouble b, GLdouble t, GLdouble n, GLdouble f) {
+    const state::NonStopFloatingPoint nonStop;  // before any float argument is widened
     GLSHIM_COMPILE(glFrustum(l, r, b, t, n, f));
     frustum(l, r, b, t, n, f);
 }
 GLSHIM_EXPORT void glOrtho(GLdouble l, GLdouble r, GLdouble b, GLdouble t, GLdouble n, GLdouble f) {
+    const state::NonStopFloatingPoint nonStop;  // before any float argument is widened
     GLSHIM_COMPILE(glOrtho(l, r, b, t, n, f));
     ortho(l, r, b, t, n, f);
 }
@@ -203,6 +229,7 @@ GLSHIM_EXPORT void glViewport(GLint x, GLint y, GLsizei w, GLsizei h) {
 }
 
 GLSHIM_EXPORT void glDepthRange(GLclampd n, GLclampd f) {
+    const state::NonStopFloatingPoint nonStop;  // before any float argument is widened
     GLSHIM_COMPILE(glDepthRange(n, f));
     Context* c = ctxOutsideBeginEnd();
     if (!c) return;

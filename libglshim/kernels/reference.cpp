@@ -36,9 +36,11 @@ double powSpec(double x, double e) {
     return std::pow(x, e);
 }
 
-// a·x with 0·∞ = 0: the attenuation-saturation rule of §10.
+// a·x with 0·∞ = 0: the attenuation-saturation rule of §10, used for every product of the
+// equation that may meet an infinity (att, an overflowed power, an infinite color).
 double mul0(double a, double x) { return (a == 0.0 || x == 0.0) ? 0.0 : a * x; }
 dvec3 mul0(double a, const dvec3& x) { return {mul0(a, x.x), mul0(a, x.y), mul0(a, x.z)}; }
+dvec3 mul0(const dvec3& a, const dvec3& x) { return {mul0(a.x, x.x), mul0(a.y, x.y), mul0(a.z, x.z)}; }
 
 // Clamp to [0,1] with NaN → 0 (§2.14.6, §10).
 float clamp01(double v) {
@@ -74,7 +76,7 @@ Side lightSide(const state::LightingGroup& g, const state::Material& m, const dv
     Side out;
     const dvec3 ecm = rgb(m.emission), acm = rgb(m.ambient), dcm = rgb(m.diffuse), scm = rgb(m.specular);
     const double srm = m.shininess;
-    dvec3 pri = ecm + acm * rgb(g.modelAmbient);
+    dvec3 pri = ecm + mul0(acm, rgb(g.modelAmbient));
     dvec3 sec(0.0);
     const bool separate = g.colorControl == GL_SEPARATE_SPECULAR_COLOR;
 
@@ -122,9 +124,12 @@ Side lightSide(const state::LightingGroup& g, const state::Material& m, const dv
         const dvec3 hHat = unit(h);
         const double spec = f == 0.0 ? 0.0 : powSpec(dotPlus(n, hHat), srm);
 
-        const dvec3 ambient = acm * rgb(L.ambient);
-        const dvec3 diffuse = nDotVP * (dcm * rgb(L.diffuse));
-        const dvec3 specular = spec * (scm * rgb(L.specular));
+        // NOTE: without NORMALIZE, (n·ĥ)^s overflows double once n·ĥ > ~250 at s = 128: the
+        // term of a zero specular component is still exactly 0 (x·0 = 0 for the finite real
+        // power), not ∞·0 = NaN, which would blacken the whole channel.
+        const dvec3 ambient = mul0(acm, rgb(L.ambient));
+        const dvec3 diffuse = mul0(nDotVP, mul0(dcm, rgb(L.diffuse)));
+        const dvec3 specular = mul0(spec, mul0(scm, rgb(L.specular)));
 
         if (separate) {
             pri += mul0(attSpot, ambient + diffuse);
@@ -217,7 +222,7 @@ void lightReference(const ReferenceInputs& in, const VertexBatch& batch, const L
             // Undefined in the spec; §10: the unlit result, emission + scene ambient.
             for (int s = 0; s < 2; ++s) {
                 Side& side = s == 0 ? front : back;
-                side.primary = rgb(mat[s].emission) + rgb(mat[s].ambient) * rgb(g.modelAmbient);
+                side.primary = rgb(mat[s].emission) + mul0(rgb(mat[s].ambient), rgb(g.modelAmbient));
                 side.alpha = mat[s].diffuse.a;
             }
         } else {

@@ -16,6 +16,8 @@ namespace glshim::state {
 struct Context;
 
 inline constexpr int kMaxListNesting = 64;
+// glGenLists hands out at most this many names at once (more: GL_OUT_OF_MEMORY).
+inline constexpr int kMaxGenListsRange = 1 << 20;
 
 // A glBegin … glEnd sequence (or a dereferenced draw call) stored as one SoA batch.
 struct GeometryBlock {

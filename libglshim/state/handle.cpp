@@ -18,7 +18,13 @@ namespace glshim::state {
 
 namespace {
 
-thread_local GlshimContext* tCurrentHandle = nullptr;
+// The calling thread's current context; released when the thread ends, so a context current on
+// a thread that exits without releasing it can still be destroyed.
+struct CurrentSlot {
+    GlshimContext* handle = nullptr;
+    ~CurrentSlot();
+};
+thread_local CurrentSlot tCurrent;
 
 struct Registry {
     std::mutex mutex;
@@ -63,15 +69,51 @@ void printAllStats() {
     for (const GlshimContext* h : r.live) printStats(h);
 }
 
+void finishDestroy(GlshimContext* handle) {
+    unregisterContext(handle);
+    delete handle;
+}
+
+// Makes handle the slot's context; deletes the previous one if this was its last thread and its
+// destruction was requested meanwhile.
+void switchCurrent(CurrentSlot& slot, GlshimContext* handle) {
+    GlshimContext* old = slot.handle;
+    if (old == handle) return;
+    GlshimContext* dead = nullptr;
+    {
+        std::lock_guard<std::mutex> lock(registry().mutex);
+        if (handle) ++handle->currentThreads;
+        if (old && --old->currentThreads == 0 && old->destroyRequested) dead = old;
+    }
+    slot.handle = handle;
+    setCurrent(handle ? &handle->impl : nullptr);
+    if (dead) finishDestroy(dead);
+}
+
+CurrentSlot::~CurrentSlot() { switchCurrent(*this, nullptr); }
+
 }  // namespace
 
 void makeCurrentHandle(GlshimContext* handle) {
-    tCurrentHandle = handle;
-    setCurrent(handle ? &handle->impl : nullptr);
+    switchCurrent(tCurrent, handle);
     if (handle && handle->onMakeCurrent) handle->onMakeCurrent();
 }
 
-GlshimContext* currentHandle() { return tCurrentHandle; }
+GlshimContext* currentHandle() { return tCurrent.handle; }
+
+void destroyHandle(GlshimContext* handle) {
+    if (!handle) return;
+    if (tCurrent.handle == handle) switchCurrent(tCurrent, nullptr);
+    {
+        std::lock_guard<std::mutex> lock(registry().mutex);
+        if (handle->currentThreads > 0) {
+            // NOTE: current on another thread, which keeps using it: it goes with the last release.
+            handle->destroyRequested = true;
+            return;
+        }
+    }
+    finishDestroy(handle);
+}
 
 void registerContext(GlshimContext* handle) {
     static const bool stats = [] {
@@ -139,13 +181,9 @@ void destroyContextForDriver(const void* driverContext) {
         const auto it = r.byDriver.find(driverContext);
         if (it == r.byDriver.end()) return;
         h = it->second;
+        r.byDriver.erase(it);  // the driver may reuse the address for its next context at once
     }
-    if (tCurrentHandle == h) {
-        tCurrentHandle = nullptr;
-        setCurrent(nullptr);
-    }
-    unregisterContext(h);
-    delete h;
+    destroyHandle(h);
 }
 
 }  // namespace glshim::state

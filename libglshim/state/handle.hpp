@@ -16,13 +16,20 @@ struct GlshimContext {
     std::function<void()> onDestroy;      // releases what the context owns outside glshim (a driver context)
     std::function<void()> onMakeCurrent;  // makes that driver context current too
     const char* label = "null";      // for GLSHIM_STATS
+    // Threads it is current on, and a destruction waiting for them (state::destroyHandle);
+    // both guarded by the context registry's mutex.
+    int currentThreads = 0;
+    bool destroyRequested = false;
 };
 
 namespace glshim::state {
 
-// Makes handle current on this thread (nullptr: none).
+// Makes handle current on this thread (nullptr: none). A thread that ends releases its context.
 void makeCurrentHandle(GlshimContext* handle);
 GlshimContext* currentHandle();
+// Destroys handle: now if it is current nowhere (the calling thread releases it first), else
+// when the last thread it is current on releases it (EGL 1.4 §3.7.1 defers the same way).
+void destroyHandle(GlshimContext* handle);
 
 // glshim's state for a driver context (GLX, EGL, OSMesa), created on first use (the driver
 // context current) with the backend requestDriverBackend named, else by its profile and

@@ -10,6 +10,7 @@
 
 #include "backends/core33/legacy_features.hpp"
 #include "state/context.hpp"
+#include "state/fp_env.hpp"
 #include "state/log.hpp"
 
 namespace glshim::forward {
@@ -53,6 +54,7 @@ bool beforeForwardedCall(bool rasterPos, bool coreOk, const char* name) {
         backends::core33::dropLegacyCommand(name);
         return false;
     }
+    const state::NonStopFloatingPoint nonStop;  // driverSync lights the raster position
     c->backendImpl->sync(state::driverSync(*c, rasterPos));
     return true;
 }
