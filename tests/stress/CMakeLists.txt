@@ -1,0 +1,22 @@
+# Issue 7: numerical stress (spec §7, §10), hostile use of the API (§2.5, §2.6.3, §5.4, §6.1.15),
+# and contexts on several threads. The numerical tests are built twice: as they are, and with
+# GLSHIM_STRESS_TRAPS, where every library call runs with invalid, divide-by-zero and overflow
+# traps unmasked (a SIGFPE inside glshim is a failure naming the call).
+set(GLSHIM_STRESS_NUMERIC_SOURCES numeric_stress_test.cpp hostile_values_test.cpp)
+
+glshim_add_gtest(glshim_stress_tests ${GLSHIM_STRESS_NUMERIC_SOURCES} hostile_use_test.cpp reference_path.cpp)
+# The scalar reference evaluator is also called directly (the SIMD kernels take every finite state).
+target_link_libraries(glshim_stress_tests PRIVATE glshim_lighting)
+target_compile_definitions(glshim_stress_tests PRIVATE GLSHIM_STRESS_REFERENCE)
+
+# The same numerical tests with FP traps: glshim_add_gtest's settings, its own ctest prefix.
+add_executable(glshim_stress_fp_trap_tests ${GLSHIM_STRESS_NUMERIC_SOURCES})
+target_include_directories(glshim_stress_fp_trap_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/tests)
+target_compile_definitions(glshim_stress_fp_trap_tests PRIVATE GL_GLEXT_PROTOTYPES GLSHIM_STRESS_TRAPS)
+target_link_libraries(glshim_stress_fp_trap_tests PRIVATE glshim glm::glm GTest::gtest GTest::gtest_main glshim_warnings)
+gtest_discover_tests(glshim_stress_fp_trap_tests TEST_PREFIX "fptraps." DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+
+# Two threads, each with its own context, lighting at once, with context switches (TSan's target).
+glshim_add_gtest(glshim_thread_tests threads_test.cpp)
+find_package(Threads REQUIRED)
+target_link_libraries(glshim_thread_tests PRIVATE Threads::Threads)
