@@ -10,7 +10,24 @@ function(glshim_add_gtest name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endfunction()
 
-foreach(dir abi api kernels kernels_simd bench mesa geometry backends core arrays demos)
+# glshim_add_gtest_asan_options(<name> <gtest filter> <ASAN_OPTIONS> <sources...>): glshim_add_gtest,
+# except that in the ASan build the tests matching the filter run with their own ASAN_OPTIONS
+# (each use says why).
+function(glshim_add_gtest_asan_options name filter options)
+  add_executable(${name} ${ARGN})
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/tests)
+  target_compile_definitions(${name} PRIVATE GL_GLEXT_PROTOTYPES)
+  target_link_libraries(${name} PRIVATE glshim glm::glm GTest::gtest GTest::gtest_main glshim_warnings)
+  if(GLSHIM_SANITIZE STREQUAL "address")
+    gtest_discover_tests(${name} TEST_FILTER "-${filter}" DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+    gtest_discover_tests(${name} TEST_FILTER "${filter}" DISCOVERY_TIMEOUT 60
+                         PROPERTIES TIMEOUT 600 ENVIRONMENT "ASAN_OPTIONS=${options}")
+  else()
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+  endif()
+endfunction()
+
+foreach(dir abi api kernels kernels_simd bench mesa geometry backends core arrays demos stress fuzz)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})
   endif()

@@ -19,6 +19,15 @@ add_test(NAME dropin_glx_xvfb
 add_test(NAME dropin_egl_surfaceless
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_dropin.sh $<TARGET_FILE:glshim> $<TARGET_FILE:glshim_egl_lit>
           env EGL_PLATFORM=surfaceless)
+if(GLSHIM_SANITIZE STREQUAL "address")
+  # The drop-in programs are not instrumented; only the preloaded libglshim.so is. At exit
+  # LeakSanitizer reports 2 × 56 bytes allocated from a module unloaded by then ("<unknown
+  # module>"; LD_DEBUG=files shows Mesa's swrast_dri.so and its dependencies being unloaded), so
+  # no suppression can name it: leak checking is off for these two processes only (glshim's own
+  # leaks are checked by every other test).
+  set_tests_properties(dropin_glx_xvfb dropin_egl_surfaceless PROPERTIES
+    ENVIRONMENT "ASAN_OPTIONS=verify_asan_link_order=0:detect_leaks=0")
+endif()
 # xvfb-run serialises on its display lock only with -a; keep the Xvfb test alone.
 set_tests_properties(dropin_glx_xvfb PROPERTIES RUN_SERIAL TRUE)
 

@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <string>
 #include <thread>
+#include <memory>
 #include <vector>
 
 #include "kernels/reference.hpp"
@@ -94,10 +95,10 @@ struct Fixture {
     double bytesPerVertex() const { return 12.0 + 16.0 + (scene.twoSide ? 32.0 : 16.0); }
 };
 
-std::vector<Fixture*>& fixtures() {
-    static std::vector<Fixture*> f = [] {
-        std::vector<Fixture*> v;
-        for (const auto& s : bench::benchScenes()) v.push_back(new Fixture(s));
+std::vector<std::unique_ptr<Fixture>>& fixtures() {
+    static std::vector<std::unique_ptr<Fixture>> f = [] {
+        std::vector<std::unique_ptr<Fixture>> v;
+        for (const auto& s : bench::benchScenes()) v.push_back(std::make_unique<Fixture>(s));
         return v;
     }();
     return f;

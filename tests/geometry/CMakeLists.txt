@@ -1,5 +1,8 @@
 # Geometry-layer tests: immediate mode, display lists, primitive assembly and bounded memory (issue 3).
 file(GLOB GEOMETRY_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 if(GEOMETRY_TEST_SOURCES)
-  glshim_add_gtest(glshim_geometry_tests ${GEOMETRY_TEST_SOURCES})
+  # The bounded-memory tests measure peak RSS: ASan's quarantine of freed blocks (256 MiB by
+  # default) would be counted as glshim's growth, so it is off for them.
+  glshim_add_gtest_asan_options(glshim_geometry_tests "*BoundedMemory*"
+    "verify_asan_link_order=0:quarantine_size_mb=0:thread_local_quarantine_size_kb=0" ${GEOMETRY_TEST_SOURCES})
 endif()
