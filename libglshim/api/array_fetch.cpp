@@ -3,6 +3,11 @@
 
 #include <algorithm>
 #include <cstring>
+#include <type_traits>
+
+#if defined(__SSE__)
+#include <xmmintrin.h>
+#endif
 
 #include "api/convert.hpp"
 #include "api/lists.hpp"
@@ -42,21 +47,63 @@ GLenum resolveArray(const Context& c, const ArrayState& a, ResolvedArray& r) {
     return GL_NO_ERROR;
 }
 
-template <typename T, bool Normalized>
-void gatherTyped(const ResolvedArray& a, const std::uint32_t* idx, std::uint64_t first, std::size_t n,
+template <typename T, bool Normalized, std::size_t Size, bool Indexed>
+void gatherSized(const ResolvedArray& a, const std::uint32_t* idx, std::uint64_t first, std::size_t n,
                  float* const* dst) {
-    const std::size_t size = static_cast<std::size_t>(a.size);
-    for (std::size_t i = 0; i < n; ++i) {
-        const std::uint64_t e = idx ? idx[i] : first + i;
-        const std::uint8_t* p = a.base + e * a.stride;
-        for (std::size_t k = 0; k < size; ++k) {
+    float* d[Size];
+    for (std::size_t k = 0; k < Size; ++k) d[k] = dst[k];
+    const std::uint8_t* base = a.base;
+    const std::size_t stride = a.stride;
+    std::size_t i = 0;
+#if defined(__SSE__)
+    if constexpr (std::is_same_v<T, GLfloat> && !Indexed && (Size == 3 || Size == 4)) {
+        // Four elements at a time, transposed into the columns. A 3-component load reads 4 bytes
+        // past its element, which belong to the next one: the last element never takes this path,
+        // and neither do strides shorter than an element (overlapping elements are legal).
+        for (; stride >= Size * sizeof(GLfloat) && i + 4 < n; i += 4) {
+            const std::uint8_t* p = base + (first + i) * stride;
+            __builtin_prefetch(p + 16 * stride);  // far enough ahead to hide a miss
+            __m128 r0 = _mm_loadu_ps(reinterpret_cast<const float*>(p));
+            __m128 r1 = _mm_loadu_ps(reinterpret_cast<const float*>(p + stride));
+            __m128 r2 = _mm_loadu_ps(reinterpret_cast<const float*>(p + 2 * stride));
+            __m128 r3 = _mm_loadu_ps(reinterpret_cast<const float*>(p + 3 * stride));
+            _MM_TRANSPOSE4_PS(r0, r1, r2, r3);
+            _mm_storeu_ps(d[0] + i, r0);
+            _mm_storeu_ps(d[1] + i, r1);
+            _mm_storeu_ps(d[2] + i, r2);
+            if constexpr (Size == 4) _mm_storeu_ps(d[Size - 1] + i, r3);
+        }
+    }
+#endif
+    for (; i < n; ++i) {
+        const std::uint64_t e = Indexed ? idx[i] : first + i;
+        const std::uint8_t* p = base + e * stride;
+        for (std::size_t k = 0; k < Size; ++k) {
             T v;
             std::memcpy(&v, p + k * sizeof(T), sizeof(T));  // arrays need not be aligned
             if constexpr (Normalized)
-                dst[k][i] = conv(v);
+                d[k][i] = conv(v);
             else
-                dst[k][i] = static_cast<float>(v);
+                d[k][i] = static_cast<float>(v);
         }
+    }
+}
+
+// The component count and indexing as template arguments, so the loops unroll.
+template <typename T, bool Normalized>
+void gatherTyped(const ResolvedArray& a, const std::uint32_t* idx, std::uint64_t first, std::size_t n,
+                 float* const* dst) {
+    auto sized = [&](auto size) {
+        if (idx)
+            gatherSized<T, Normalized, decltype(size)::value, true>(a, idx, first, n, dst);
+        else
+            gatherSized<T, Normalized, decltype(size)::value, false>(a, idx, first, n, dst);
+    };
+    switch (a.size) {
+        case 1: return sized(std::integral_constant<std::size_t, 1>{});
+        case 2: return sized(std::integral_constant<std::size_t, 2>{});
+        case 3: return sized(std::integral_constant<std::size_t, 3>{});
+        default: return sized(std::integral_constant<std::size_t, 4>{});  // sizes are 1–4 (Table 2.4)
     }
 }
 
@@ -184,6 +231,94 @@ void gatherVertices(const Context& c, const DrawSources& s, const std::uint32_t*
     } else {
         std::fill(out.edge.begin(), out.edge.end(), cur.edgeFlag ? 1 : 0);
     }
+}
+
+namespace {
+
+// An enabled array's N components into columns of `cols` (grown, never shrunk or refilled);
+// missing components are `defaults`.
+template <int N, bool Normalized>
+geometry::Columns<N> columnsOf(const ResolvedArray& a, const std::uint32_t* idx, std::uint64_t first, std::size_t n,
+                               std::vector<float>* const (&cols)[N], const float (&defaults)[N]) {
+    geometry::Columns<N> out;
+    float* dst[N];
+    for (std::size_t k = 0; k < N; ++k) {
+        if (cols[k]->size() < n) cols[k]->resize(n);
+        dst[k] = cols[k]->data();
+        out.col[k] = dst[k];
+    }
+    for (std::size_t k = static_cast<std::size_t>(a.size); k < N; ++k) std::fill_n(dst[k], n, defaults[k]);
+    gather<Normalized>(a, idx, first, n, dst);
+    return out;
+}
+
+template <int N>
+geometry::Columns<N> sharedValue(const float (&v)[N]) {
+    geometry::Columns<N> out;
+    for (int k = 0; k < N; ++k) out.value[k] = v[k];
+    return out;
+}
+
+}  // namespace
+
+geometry::SoaView gatherColumns(const Context& c, const DrawSources& s, const std::uint32_t* idx, std::uint64_t first,
+                                std::size_t n, geometry::SoaBatch& out) {
+    const state::CurrentGroup& cur = c.current;
+    geometry::SoaView v;
+    v.count = n;
+    const float none[4] = {0.0f, 0.0f, 0.0f, 1.0f};
+    {
+        std::vector<float>* const cols[4] = {&out.px, &out.py, &out.pz, &out.pw};
+        if (s.vertex) {
+            v.position = columnsOf<4, false>(s.position, idx, first, n, cols, none);
+        } else {
+            // Positions are always columns (the pipeline reads them per vertex).
+            for (std::size_t k = 0; k < 4; ++k) {
+                if (cols[k]->size() < n) cols[k]->resize(n);
+                std::fill_n(cols[k]->data(), n, none[k]);
+                v.position.col[k] = cols[k]->data();
+            }
+        }
+    }
+    {
+        std::vector<float>* const cols[3] = {&out.nx, &out.ny, &out.nz};
+        const float current[3] = {cur.normal.x, cur.normal.y, cur.normal.z};
+        v.normal = (s.attribs & kAttrNormal) ? columnsOf<3, true>(s.normal, idx, first, n, cols, current)
+                                             : sharedValue(current);
+    }
+    {
+        std::vector<float>* const cols[4] = {&out.cr, &out.cg, &out.cb, &out.ca};
+        const float current[4] = {cur.color.r, cur.color.g, cur.color.b, cur.color.a};
+        v.color = (s.attribs & kAttrColor) ? columnsOf<4, true>(s.color, idx, first, n, cols, none)
+                                           : sharedValue(current);
+    }
+    {
+        std::vector<float>* const cols[4] = {&out.sr, &out.sg, &out.sb, &out.sa};
+        const glm::vec4& sc = cur.secondaryColor;
+        const float current[4] = {sc.r, sc.g, sc.b, sc.a};
+        v.secondaryColor = (s.attribs & kAttrSecondaryColor)
+                               ? columnsOf<4, true>(s.secondaryColor, idx, first, n, cols, none)
+                               : sharedValue(current);
+    }
+    {
+        std::vector<float>* const cols[4] = {&out.ts, &out.tt, &out.tr, &out.tq};
+        const glm::vec4& tc = cur.texCoord;
+        const float current[4] = {tc.s, tc.t, tc.p, tc.q};
+        v.texCoord = (s.attribs & kAttrTexCoord) ? columnsOf<4, false>(s.texCoord, idx, first, n, cols, none)
+                                                 : sharedValue(current);
+    }
+    if (s.attribs & kAttrEdgeFlag) {
+        if (out.edge.size() < n) out.edge.resize(n);
+        const ResolvedArray& a = s.edgeFlag;
+        for (std::size_t i = 0; i < n; ++i) {
+            const std::uint64_t e = idx ? idx[i] : first + i;
+            out.edge[i] = a.base[e * a.stride] != GL_FALSE ? 1 : 0;
+        }
+        v.edge = out.edge.data();
+    } else {
+        v.edgeValue = cur.edgeFlag;
+    }
+    return v;
 }
 
 std::size_t indexSize(GLenum type) {

@@ -45,6 +45,12 @@ GLenum resolveSources(const Context& c, DrawSources& out);
 void gatherVertices(const Context& c, const DrawSources& s, const std::uint32_t* indices, std::uint64_t first,
                     std::size_t n, geometry::SoaBatch& out);
 
+// As gatherVertices, for the pipeline alone: only enabled arrays are read into columns of
+// `storage` (which may be longer than n); the other attributes are shared current values in the
+// returned view, and nothing is filled per vertex for them.
+geometry::SoaView gatherColumns(const Context& c, const DrawSources& s, const std::uint32_t* indices,
+                                std::uint64_t first, std::size_t n, geometry::SoaBatch& storage);
+
 // Bytes per index of an UNSIGNED_BYTE/SHORT/INT index type, or 0 for another type.
 std::size_t indexSize(GLenum type);
 

@@ -190,23 +190,21 @@ void drawArrays(Context& c, GLenum mode, GLint first, GLsizei count) {
     const std::uint64_t base = static_cast<std::uint64_t>(first);
     const std::size_t n = static_cast<std::size_t>(count);
     if (base + n - 1 >= s.limit) return drawError(c, GL_INVALID_OPERATION);  // past a buffer's end
-    geometry::SoaBatch batch;
     if (compiling(c)) {
         // Dereferenced now; the list keeps the vertices (§5.4).
+        geometry::SoaBatch batch;
         gatherVertices(c, s, nullptr, base, n, batch);
         if (recordGeometry(c, mode, batch, s.attribs)) return;
         return c.pipeline.drawBatch(c, mode, batch);
     }
-    if (n <= kStreamVertices) {
-        gatherVertices(c, s, nullptr, base, n, batch);
-        return c.pipeline.drawBatch(c, mode, batch);
-    }
+    // Columns of the enabled arrays only, reused from draw to draw (bounded: one chunk).
+    thread_local geometry::SoaBatch columns;
+    if (n <= kStreamVertices) return c.pipeline.drawBatch(c, mode, gatherColumns(c, s, nullptr, base, n, columns));
     // Long draws stream through one bounded chunk; the pipeline still sees one primitive sequence.
     c.pipeline.begin(c, mode);
     for (std::size_t done = 0; done < n;) {
         const std::size_t m = std::min(kStreamVertices, n - done);
-        gatherVertices(c, s, nullptr, base + done, m, batch);
-        for (std::size_t i = 0; i < m; ++i) c.pipeline.vertex(c, batch.at(i));
+        c.pipeline.submit(c, gatherColumns(c, s, nullptr, base + done, m, columns));
         done += m;
     }
     c.pipeline.end(c);
@@ -238,10 +236,14 @@ void drawElements(Context& c, GLenum mode, GLsizei count, GLenum type, const voi
     // Each referenced vertex is fetched and lit once; primitives follow the remapped indices.
     std::vector<std::uint32_t> unique;
     compactIndices(idx, unique);
-    gatherVertices(c, s, unique.data(), 0, unique.size(), batch);
-    // A list keeps the draw in the same form, so its replays light each vertex once too.
-    if (compiling(c) && recordIndexedGeometry(c, mode, batch, idx, s.attribs)) return;
-    c.pipeline.drawIndexed(c, mode, batch, idx.data(), idx.size());
+    if (compiling(c)) {
+        gatherVertices(c, s, unique.data(), 0, unique.size(), batch);
+        // A list keeps the draw in the same form, so its replays light each vertex once too.
+        if (recordIndexedGeometry(c, mode, batch, idx, s.attribs)) return;
+        return c.pipeline.drawIndexed(c, mode, batch, idx.data(), idx.size());
+    }
+    c.pipeline.drawIndexed(c, mode, gatherColumns(c, s, unique.data(), 0, unique.size(), batch), idx.data(),
+                           idx.size());
 }
 
 // The attributes of `mask` from v become current, as glNormal/glColor/… would set them.

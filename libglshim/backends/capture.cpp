@@ -5,11 +5,17 @@ namespace glshim::backends {
 
 void CaptureBackend::drawPrimitives(const PrimitiveBatch& batch) {
     Draw d;
-    d.batch = batch;
-    d.batch.vertices.clear();
-    d.vertices.reserve(batch.vertices.size());
-    for (const OutVertex& v : batch.vertices) {
-        GlshimCapturedVertex o{};
+    d.batch.primitive = batch.primitive;
+    d.batch.sourceMode = batch.sourceMode;
+    d.batch.flat = batch.flat;
+    d.batch.separateSpecular = batch.separateSpecular;
+    d.batch.modelview = batch.modelview;
+    d.batch.projection = batch.projection;
+    const std::size_t n = batch.size();
+    d.vertices.resize(n);
+    for (std::size_t i = 0; i < n; ++i) {
+        const OutVertex v = batch.vertex(i);
+        GlshimCapturedVertex& o = d.vertices[i];
         for (int k = 0; k < 4; ++k) {
             o.position[k] = v.position[k];
             o.color[k] = v.color[k];
@@ -17,7 +23,6 @@ void CaptureBackend::drawPrimitives(const PrimitiveBatch& batch) {
             o.tex_coord[k] = v.texCoord[k];
         }
         o.edge_flag = v.edgeFlag ? 1 : 0;
-        d.vertices.push_back(o);
     }
     draws.push_back(std::move(d));
 }

@@ -2,7 +2,12 @@
 // (§3.5.1 rule, zero area is back-facing), §2.14.7 Table 2.12 provoking vertices.
 #include "geometry/assembler.hpp"
 
+#include <algorithm>
 #include <array>
+
+#if defined(__SSE__)
+#include <xmmintrin.h>
+#endif
 
 namespace glshim::geometry {
 
@@ -33,7 +38,8 @@ void Assembler::begin(const AssemblyState& s, backends::Backend* backend) {
     s_ = s;
     backend_ = backend;
     mvp_ = glm::dmat4(s.projection) * glm::dmat4(s.modelview);
-    out_ = {};
+    out_.clear();  // the arrays keep their storage from draw to draw
+    out_.reserve(kFlushVertices + 8);  // a batch ends by kFlushVertices + 2 (the last triangle)
     out_.sourceMode = s.mode;
     out_.flat = s.flat;
     out_.separateSpecular = s.separateSpecular;
@@ -55,17 +61,36 @@ void Assembler::begin(const AssemblyState& s, backends::Backend* backend) {
 // behind the eye; front iff a > 0 under CCW (a < 0 under CW).
 bool Assembler::isFront(const LitVertex* const* vs, std::size_t n) const {
     if (!s_.twoSided) return true;
-    std::vector<glm::dvec4> clip(n);
+    // Triangles and quads (nearly every call) stay on the stack; clipping and longer polygons
+    // take vectors.
+    constexpr std::size_t kSmall = 4;
+    std::array<glm::dvec4, kSmall> small;
+    std::vector<glm::dvec4> large;
+    glm::dvec4* clip = small.data();
+    if (n > kSmall) {
+        large.resize(n);
+        clip = large.data();
+    }
     bool allPositive = true;
     for (std::size_t i = 0; i < n; ++i) {
         clip[i] = mvp_ * glm::dvec4(vs[i]->position);
         allPositive = allPositive && clip[i].w > 0.0;
     }
-    if (!allPositive) clip = clipNearFar(std::move(clip));
-    const std::size_t m = clip.size();
+    std::size_t m = n;
+    if (!allPositive) {
+        large = clipNearFar(std::vector<glm::dvec4>(clip, clip + n));
+        clip = large.data();
+        m = large.size();
+    }
     if (m < 3) return true;  // nothing of it is visible; the choice cannot be seen
     const double vx = s_.viewport[0], vy = s_.viewport[1], vw = s_.viewport[2], vh = s_.viewport[3];
-    std::vector<glm::dvec2> win(m);
+    std::array<glm::dvec2, kSmall> winSmall;
+    std::vector<glm::dvec2> winLarge;
+    glm::dvec2* win = winSmall.data();
+    if (m > kSmall) {
+        winLarge.resize(m);
+        win = winLarge.data();
+    }
     for (std::size_t i = 0; i < m; ++i) {
         const double w = clip[i].w;
         if (!(w > 0.0)) return true;
@@ -83,35 +108,134 @@ bool Assembler::isFront(const LitVertex* const* vs, std::size_t n) const {
 
 void Assembler::emitVertex(const LitVertex& v, const LitVertex& provoking, bool front, bool edge) {
     const LitVertex& src = s_.flat ? provoking : v;
-    backends::OutVertex o;
-    o.position = v.position;
-    o.color = front ? src.frontPrimary : src.backPrimary;
-    o.secondaryColor = front ? src.frontSecondary : src.backSecondary;
-    o.texCoord = v.texCoord;
-    o.edgeFlag = edge;
-    out_.vertices.push_back(o);
+    std::size_t& i = out_.count;
+    if (i == out_.position.size()) out_.reserve(2 * i + 16);  // past kFlushVertices + slack only
+    out_.position[i] = v.position;
+    out_.color[i] = front ? src.frontPrimary : src.backPrimary;
+    out_.secondaryColor[i] = front ? src.frontSecondary : src.backSecondary;
+    out_.texCoord[i] = v.texCoord;
+    out_.edgeFlag[i] = edge ? GL_TRUE : GL_FALSE;
+    ++i;
+}
+
+namespace {
+
+// Writes attribute `a` of vertices index(0 … m−1) to out[0 … m−1]; Sequential: index(i) is index(0) + i.
+template <bool Sequential, typename Index>
+void writeColumns(glm::vec4* out, const Columns<4>& a, std::size_t m, Index index) {
+    if (a.shared()) {
+        std::fill_n(out, m, a.value);
+        return;
+    }
+    const float *x = a.col[0], *y = a.col[1], *z = a.col[2], *w = a.col[3];
+    std::size_t i = 0;
+#if defined(__SSE__)
+    if constexpr (Sequential) {
+        // Four vertices at a time: a 4×4 transpose of the columns into RGBA / XYZW vectors.
+        const std::size_t j0 = index(0);
+        for (; i + 4 <= m; i += 4) {
+            __m128 r0 = _mm_loadu_ps(x + j0 + i), r1 = _mm_loadu_ps(y + j0 + i);
+            __m128 r2 = _mm_loadu_ps(z + j0 + i), r3 = _mm_loadu_ps(w + j0 + i);
+            _MM_TRANSPOSE4_PS(r0, r1, r2, r3);
+            float* o = &out[i][0];
+            _mm_storeu_ps(o, r0);
+            _mm_storeu_ps(o + 4, r1);
+            _mm_storeu_ps(o + 8, r2);
+            _mm_storeu_ps(o + 12, r3);
+        }
+    }
+#endif
+    for (; i < m; ++i) {
+        const std::size_t j = index(i);
+        out[i] = glm::vec4(x[j], y[j], z[j], w[j]);
+    }
+}
+
+}  // namespace
+
+template <bool Sequential, typename Index>
+void Assembler::emitPoints(const LitView& v, std::size_t count, Index index) {
+    for (std::size_t done = 0; done < count;) {
+        const std::size_t at = out_.size();
+        const std::size_t m = std::min(count - done, kFlushVertices - std::min(kFlushVertices, at));
+        out_.reserve(at + m);
+        auto idx = [&](std::size_t i) { return index(done + i); };
+        // Attribute by attribute: each output array is written in one sequential pass.
+        const Columns<4>& sec = v.frontSecondary;
+        if (sec.shared() && (at == 0 || (out_.sharedSecondaryColor && out_.secondaryColor[0] == sec.value))) {
+            // One secondary color for the whole batch (lit with SINGLE_COLOR it is (0,0,0,1)).
+            out_.secondaryColor[0] = sec.value;
+            out_.sharedSecondaryColor = true;
+        } else {
+            out_.unshareSecondaryColor();
+            writeColumns<Sequential>(out_.secondaryColor.data() + at, sec, m, idx);
+        }
+        writeColumns<Sequential>(out_.position.data() + at, v.position, m, idx);
+        writeColumns<Sequential>(out_.color.data() + at, v.frontPrimary, m, idx);
+        writeColumns<Sequential>(out_.texCoord.data() + at, v.texCoord, m, idx);
+        GLboolean* e = out_.edgeFlag.data() + at;
+        for (std::size_t i = 0; i < m; ++i) e[i] = (v.edge ? v.edge[idx(i)] != 0 : v.edgeValue) ? GL_TRUE : GL_FALSE;
+        out_.count = at + m;
+        done += m;
+        count_ += m;
+        primitives_ += m;
+        if (out_.size() >= kFlushVertices) flush();
+    }
+}
+
+void Assembler::push(const LitView& v) {
+    if (s_.mode == GL_POINTS) return emitPoints<true>(v, v.count, [](std::size_t i) { return i; });
+    // Whole vertices for the primitive logic, built attribute by attribute (one branch per
+    // attribute, not per vertex).
+    const std::size_t n = v.count;
+    vertices_.resize(n);
+    auto fill = [&](const Columns<4>& a, glm::vec4 LitVertex::*member) {
+        if (a.shared()) {
+            for (std::size_t i = 0; i < n; ++i) vertices_[i].*member = a.value;
+        } else {
+            const float *x = a.col[0], *y = a.col[1], *z = a.col[2], *w = a.col[3];
+            for (std::size_t i = 0; i < n; ++i) vertices_[i].*member = {x[i], y[i], z[i], w[i]};
+        }
+    };
+    fill(v.position, &LitVertex::position);
+    fill(v.frontPrimary, &LitVertex::frontPrimary);
+    fill(v.frontSecondary, &LitVertex::frontSecondary);
+    fill(v.backPrimary, &LitVertex::backPrimary);
+    fill(v.backSecondary, &LitVertex::backSecondary);
+    fill(v.texCoord, &LitVertex::texCoord);
+    for (std::size_t i = 0; i < n; ++i) vertices_[i].edgeFlag = v.edge ? v.edge[i] != 0 : v.edgeValue;
+    for (const LitVertex& x : vertices_) push(x);
+}
+
+void Assembler::push(const LitView& v, const std::uint32_t* indices, std::size_t count) {
+    if (s_.mode == GL_POINTS)
+        return emitPoints<false>(v, count, [indices](std::size_t i) { return std::size_t{indices[i]}; });
+    for (std::size_t i = 0; i < count; ++i) push(v.at(indices[i]));
 }
 
 void Assembler::emitPoint(const LitVertex& v) {
+    out_.unshareSecondaryColor();
     emitVertex(v, v, true, v.edgeFlag);
     ++primitives_;
-    if (out_.vertices.size() >= kFlushVertices) flush();
+    if (out_.size() >= kFlushVertices) flush();
 }
 
 void Assembler::emitLine(const LitVertex& a, const LitVertex& b, const LitVertex& provoking) {
+    out_.unshareSecondaryColor();
     emitVertex(a, provoking, true, a.edgeFlag);  // lines always take the front color
     emitVertex(b, provoking, true, b.edgeFlag);
     ++primitives_;
-    if (out_.vertices.size() >= kFlushVertices) flush();
+    if (out_.size() >= kFlushVertices) flush();
 }
 
 void Assembler::emitTriangle(const LitVertex& a, const LitVertex& b, const LitVertex& c, const LitVertex& provoking,
                              bool front, bool ea, bool eb, bool ec) {
+    out_.unshareSecondaryColor();
     emitVertex(a, provoking, front, ea);
     emitVertex(b, provoking, front, eb);
     emitVertex(c, provoking, front, ec);
     ++primitives_;
-    if (out_.vertices.size() >= kFlushVertices) flush();
+    if (out_.size() >= kFlushVertices) flush();
 }
 
 void Assembler::push(const LitVertex& v) {
@@ -223,12 +347,8 @@ void Assembler::end() {
 }
 
 void Assembler::flush() {
-    if (out_.vertices.empty() || !backend_) {
-        out_.vertices.clear();
-        return;
-    }
-    backend_->drawPrimitives(out_);
-    out_.vertices.clear();
+    if (!out_.empty() && backend_) backend_->drawPrimitives(out_);
+    out_.clear();
 }
 
 }  // namespace glshim::geometry

@@ -38,6 +38,10 @@ public:
 
     void begin(const AssemblyState& s, backends::Backend* backend);
     void push(const LitVertex& v);
+    // Vertices [0, v.count) of a lit range, in order; points go straight to the output batch.
+    void push(const LitView& v);
+    // Vertices v[indices[i]] for i in [0, count), in order.
+    void push(const LitView& v, const std::uint32_t* indices, std::size_t count);
     // Completes the primitive sequence (line-loop closing segment, polygon) and flushes.
     void end();
 
@@ -50,13 +54,18 @@ private:
     // Triangles of one polygon (facing decided once for all of them, from `outline`).
     void emitTriangle(const LitVertex& a, const LitVertex& b, const LitVertex& c, const LitVertex& provoking,
                       bool front, bool ea, bool eb, bool ec);
+    // Appends one output vertex (after unshareSecondaryColor: its secondary color is its own).
     void emitVertex(const LitVertex& v, const LitVertex& provoking, bool front, bool edge);
+    // GL_POINTS: each vertex is its own primitive with its front colors (§2.14.1, Table 2.12).
+    template <bool Sequential, typename Index>
+    void emitPoints(const LitView& v, std::size_t count, Index index);
     void flush();
 
     AssemblyState s_;
     glm::dmat4 mvp_{1.0};
     backends::Backend* backend_ = nullptr;
     backends::PrimitiveBatch out_;
+    std::vector<LitVertex> vertices_;  // a lit range as whole vertices (modes other than points)
     std::vector<LitVertex> pend_;  // vertices of the primitive being completed
     LitVertex first_, prev_;
     std::uint64_t count_ = 0;      // vertices pushed since begin

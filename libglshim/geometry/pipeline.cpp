@@ -32,22 +32,36 @@ AssemblyState Pipeline::assemblyState(const state::Context& c, GLenum mode, bool
     return s;
 }
 
-void Pipeline::light(state::Context& c, const SoaBatch& in) {
-    const std::size_t n = in.size();
-    lit_.resize(n);
-    for (std::size_t i = 0; i < n; ++i) {
-        LitVertex& v = lit_[i];
-        v.position = {in.px[i], in.py[i], in.pz[i], in.pw[i]};
-        v.texCoord = {in.ts[i], in.tt[i], in.tr[i], in.tq[i]};
-        v.edgeFlag = in.edge[i] != 0;
-    }
+void Pipeline::light(state::Context& c, const SoaView& in) {
+    const std::size_t n = in.count;
+    lit_ = LitView{};
+    lit_.count = n;
+    lit_.position = in.position;
+    lit_.texCoord = in.texCoord;
+    lit_.edge = in.edge;
+    lit_.edgeValue = in.edgeValue;
+    if (out_.size() < 16 * n) out_.resize(16 * n);  // grows only: no refill per batch
+    auto stream = [&](std::size_t k) { return out_.data() + k * n; };
+    auto streams = [&](std::size_t base) {
+        Columns<4> r;
+        for (std::size_t k = 0; k < 4; ++k) r.col[k] = stream(base + k);
+        return r;
+    };
     if (!c.lighting.lightingEnabled) {
         // Lighting off: no lighting work, the vertex colors clamped (§2.14.6).
-        for (std::size_t i = 0; i < n; ++i) {
-            LitVertex& v = lit_[i];
-            v.frontPrimary = v.backPrimary = clamp01(glm::vec4(in.cr[i], in.cg[i], in.cb[i], in.ca[i]));
-            v.frontSecondary = v.backSecondary = clamp01(glm::vec4(in.sr[i], in.sg[i], in.sb[i], in.sa[i]));
-        }
+        auto clamped = [&](const Columns<4>& src, std::size_t base) {
+            Columns<4> r;
+            if (src.shared()) {
+                r.value = clamp01(src.value);
+                return r;
+            }
+            r = streams(base);
+            for (std::size_t k = 0; k < 4; ++k)
+                for (std::size_t i = 0; i < n; ++i) stream(base + k)[i] = clamp01(src.col[k][i]);
+            return r;
+        };
+        lit_.frontPrimary = lit_.backPrimary = clamped(in.color, 0);
+        lit_.frontSecondary = lit_.backSecondary = clamped(in.secondaryColor, 4);
         return;
     }
     kernels::ReferenceInputs ri;
@@ -55,31 +69,40 @@ void Pipeline::light(state::Context& c, const SoaBatch& in) {
     ri.normalizeEnabled = c.transform.normalizeEnabled;
     ri.rescaleNormalEnabled = c.transform.rescaleNormalEnabled;
     ri.modelview = c.modelview.top();
+    const bool simd = prepared_.prepare(ri, true, kernels::precisionFromEnvironment());
+    // The evaluators read a normal and (with color material) a color per vertex: a shared value
+    // is spread into columns for them; the SIMD kernel reads no color without color material.
+    const bool needColor =
+        !simd || prepared_.key().colorMaterial[0] != 0 || prepared_.key().colorMaterial[1] != 0;
+    if (scratch_.size() < 7 * n) scratch_.resize(7 * n);
+    auto column = [&](const float* col, float value, int slot) -> const float* {
+        if (col) return col;
+        float* dst = scratch_.data() + static_cast<std::size_t>(slot) * n;
+        std::fill_n(dst, n, value);
+        return dst;
+    };
     kernels::VertexBatch b;
     b.count = n;
-    const std::vector<float>* pos[4] = {&in.px, &in.py, &in.pz, &in.pw};
-    const std::vector<float>* nrm[3] = {&in.nx, &in.ny, &in.nz};
-    const std::vector<float>* col[4] = {&in.cr, &in.cg, &in.cb, &in.ca};
-    for (std::size_t k = 0; k < 4; ++k) b.position[k] = {pos[k]->data(), 1};
-    for (std::size_t k = 0; k < 3; ++k) b.normal[k] = {nrm[k]->data(), 1};
-    for (std::size_t k = 0; k < 4; ++k) b.color[k] = {col[k]->data(), 1};
+    for (std::size_t k = 0; k < 4; ++k) b.position[k] = {in.position.col[k], 1};
+    for (int k = 0; k < 3; ++k) b.normal[k] = {column(in.normal.col[k], in.normal.value[k], k), 1};
+    for (int k = 0; k < 4; ++k)
+        b.color[k] = {needColor ? column(in.color.col[k], in.color.value[k], 3 + k) : nullptr, 1};
     b.hasColor = true;
     // Only the colors assembly can use are computed: the back colors when two-sided, the
     // secondary when separate specular; the others are copies or the constant (0,0,0,1).
     const bool twoSided = c.lighting.twoSide;
     const bool separate = c.lighting.colorControl == GL_SEPARATE_SPECULAR_COLOR;
-    out_.resize(16 * n);
     kernels::LitColors lc;
     for (std::size_t k = 0; k < 4; ++k) {
-        lc.frontPrimary[k] = {out_.data() + (0 + k) * n, 1};
-        lc.frontSecondary[k] = {separate ? out_.data() + (4 + k) * n : nullptr, 1};
-        lc.backPrimary[k] = {twoSided ? out_.data() + (8 + k) * n : nullptr, 1};
-        lc.backSecondary[k] = {twoSided && separate ? out_.data() + (12 + k) * n : nullptr, 1};
+        lc.frontPrimary[k] = {stream(0 + k), 1};
+        lc.frontSecondary[k] = {separate ? stream(4 + k) : nullptr, 1};
+        lc.backPrimary[k] = {twoSided ? stream(8 + k) : nullptr, 1};
+        lc.backSecondary[k] = {twoSided && separate ? stream(12 + k) : nullptr, 1};
     }
     const auto t0 = std::chrono::steady_clock::now();
     // The SIMD kernel for every state it supports (derived once and cached across batches),
     // the scalar reference otherwise (architecture: kernels/).
-    if (prepared_.prepare(ri, true, kernels::precisionFromEnvironment())) {
+    if (simd) {
         prepared_.light(b, lc, n >= kernels::kParallelVertices ? threads() : 1);
         stats.kernelKeys.insert(prepared_.keyHash());
     } else {
@@ -89,17 +112,19 @@ void Pipeline::light(state::Context& c, const SoaBatch& in) {
     stats.lightingSeconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     stats.verticesLit += n;
     stats.lightingBatches += 1;
-    auto rgba = [&](std::size_t base, std::size_t i) {
-        return glm::vec4(out_[(base + 0) * n + i], out_[(base + 1) * n + i], out_[(base + 2) * n + i],
-                         out_[(base + 3) * n + i]);
-    };
-    const glm::vec4 noSecondary(0.0f, 0.0f, 0.0f, 1.0f);
-    for (std::size_t i = 0; i < n; ++i) {
-        LitVertex& v = lit_[i];
-        v.frontPrimary = rgba(0, i);
-        v.frontSecondary = separate ? rgba(4, i) : noSecondary;
-        v.backPrimary = twoSided ? rgba(8, i) : v.frontPrimary;
-        v.backSecondary = twoSided ? (separate ? rgba(12, i) : noSecondary) : v.frontSecondary;
+    Columns<4> noSecondary;
+    noSecondary.value = {0.0f, 0.0f, 0.0f, 1.0f};
+    lit_.frontPrimary = streams(0);
+    lit_.frontSecondary = separate ? streams(4) : noSecondary;
+    lit_.backPrimary = twoSided ? streams(8) : lit_.frontPrimary;
+    lit_.backSecondary = twoSided ? (separate ? streams(12) : noSecondary) : lit_.frontSecondary;
+}
+
+void Pipeline::lightAndAssemble(state::Context& c, const SoaView& in) {
+    // In batches, so the evaluator's output stays in cache until assembly reads it.
+    for (std::size_t first = 0; first < in.count; first += kBatchVertices) {
+        light(c, in.range(first, std::min(kBatchVertices, in.count - first)));
+        assembler_.push(lit_);
     }
 }
 
@@ -125,8 +150,8 @@ void Pipeline::vertex(state::Context& c, const VertexIn& v) {
 
 void Pipeline::flushLighting(state::Context& c) {
     if (pending_.empty()) return;
-    light(c, pending_);
-    for (const LitVertex& v : lit_) assembler_.push(v);
+    light(c, SoaView::of(pending_));
+    assembler_.push(lit_);
     pending_.clear();
 }
 
@@ -137,31 +162,24 @@ void Pipeline::end(state::Context& c) {
     active_ = false;
 }
 
-void Pipeline::drawBatch(state::Context& c, GLenum mode, const SoaBatch& vertices) {
+void Pipeline::submit(state::Context& c, const SoaView& vertices) {
+    flushLighting(c);  // vertices given one by one before these come first
+    lightAndAssemble(c, vertices);
+    stats.verticesSubmitted += vertices.count;
+}
+
+void Pipeline::drawBatch(state::Context& c, GLenum mode, const SoaView& vertices) {
     begin(c, mode);
-    // Light in chunks so long sequences stay in bounded memory.
-    SoaBatch chunk;
-    chunk.reserve(kBatchVertices);
-    for (std::size_t i = 0; i < vertices.size(); ++i) {
-        chunk.push(vertices.at(i));
-        if (chunk.size() == kBatchVertices || i + 1 == vertices.size()) {
-            light(c, chunk);
-            for (const LitVertex& v : lit_) assembler_.push(v);
-            chunk.clear();
-        }
-    }
-    stats.verticesSubmitted += vertices.size();
+    submit(c, vertices);
     end(c);
 }
 
-void Pipeline::drawIndexed(state::Context& c, GLenum mode, const SoaBatch& unique, const std::uint32_t* indices,
+void Pipeline::drawIndexed(state::Context& c, GLenum mode, const SoaView& unique, const std::uint32_t* indices,
                            std::size_t count, bool fromList) {
-    light(c, unique);  // each referenced vertex once
-    std::vector<LitVertex> lit = std::move(lit_);
+    light(c, unique);  // each referenced vertex once; lit_ stays valid through begin()
     begin(c, mode, fromList);
-    for (std::size_t i = 0; i < count; ++i) assembler_.push(lit[indices[i]]);
+    assembler_.push(lit_, indices, count);
     stats.verticesSubmitted += count;
-    lit_ = std::move(lit);
     end(c);
 }
 

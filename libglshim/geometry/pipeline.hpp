@@ -41,24 +41,36 @@ public:
     void end(state::Context& c);
     bool active() const { return active_; }
 
+    // Vertices of the open sequence given in bulk (after any pending ones), lit in place.
+    void submit(state::Context& c, const SoaView& vertices);
     // A whole sequence in one call: `vertices` in submission order.
-    void drawBatch(state::Context& c, GLenum mode, const SoaBatch& vertices);
+    void drawBatch(state::Context& c, GLenum mode, const SoaView& vertices);
+    void drawBatch(state::Context& c, GLenum mode, const SoaBatch& vertices) {
+        drawBatch(c, mode, SoaView::of(vertices));
+    }
     // Indexed: each vertex of `unique` is lit once, then primitives follow `indices` into it.
-    void drawIndexed(state::Context& c, GLenum mode, const SoaBatch& unique, const std::uint32_t* indices,
+    void drawIndexed(state::Context& c, GLenum mode, const SoaView& unique, const std::uint32_t* indices,
                      std::size_t count, bool fromList = false);
+    void drawIndexed(state::Context& c, GLenum mode, const SoaBatch& unique, const std::uint32_t* indices,
+                     std::size_t count, bool fromList = false) {
+        drawIndexed(c, mode, SoaView::of(unique), indices, count, fromList);
+    }
 
     Stats stats;
 
 private:
-    // Lights vertices [0, n) of `in` into lit_ (resized to n).
-    void light(state::Context& c, const SoaBatch& in);
+    // Lights vertices [0, in.count) into lit_, which refers to `in` and to out_ until the next call.
+    void light(state::Context& c, const SoaView& in);
+    // Lights `in` in batches of kBatchVertices and hands them to the assembler.
+    void lightAndAssemble(state::Context& c, const SoaView& in);
     unsigned threads();
     AssemblyState assemblyState(const state::Context& c, GLenum mode, bool fromList) const;
 
     bool active_ = false;
     SoaBatch pending_;
-    std::vector<LitVertex> lit_;
-    std::vector<float> out_;  // SoA lit colors: 16 streams of kBatchVertices
+    LitView lit_;
+    std::vector<float> out_;      // SoA lit colors: 16 streams of the batch's length
+    std::vector<float> scratch_;  // columns for a shared normal or color the evaluator reads per vertex
     Assembler assembler_;
     std::uint64_t primitivesAtBegin_ = 0;
     kernels::PreparedLighting prepared_;  // derived lighting, reused while the inputs are unchanged

@@ -36,4 +36,43 @@ VertexIn SoaBatch::at(std::size_t i) const {
     return v;
 }
 
+SoaView SoaView::of(const SoaBatch& b) {
+    SoaView v;
+    v.count = b.size();
+    const std::vector<float>* cols[] = {&b.px, &b.py, &b.pz, &b.pw, &b.cr, &b.cg, &b.cb, &b.ca, &b.sr,
+                                        &b.sg, &b.sb, &b.sa, &b.ts, &b.tt, &b.tr, &b.tq};
+    Columns<4>* dst[] = {&v.position, &v.color, &v.secondaryColor, &v.texCoord};
+    for (int a = 0; a < 4; ++a)
+        for (int k = 0; k < 4; ++k) dst[a]->col[k] = cols[a * 4 + k]->data();
+    v.normal.col[0] = b.nx.data();
+    v.normal.col[1] = b.ny.data();
+    v.normal.col[2] = b.nz.data();
+    v.edge = b.edge.data();
+    if (v.count == 0) v = SoaView{};  // empty vectors may have null data: nothing to point at
+    return v;
+}
+
+SoaView SoaView::range(std::size_t first, std::size_t n) const {
+    SoaView v = *this;
+    v.count = n;
+    v.position = position.offset(first);
+    v.normal = normal.offset(first);
+    v.color = color.offset(first);
+    v.secondaryColor = secondaryColor.offset(first);
+    v.texCoord = texCoord.offset(first);
+    if (edge) v.edge = edge + first;
+    return v;
+}
+
+VertexIn SoaView::at(std::size_t i) const {
+    VertexIn v;
+    v.position = position.at(i);
+    v.normal = normal.at(i);
+    v.color = color.at(i);
+    v.secondaryColor = secondaryColor.at(i);
+    v.texCoord = texCoord.at(i);
+    v.edgeFlag = edge ? edge[i] != 0 : edgeValue;
+    return v;
+}
+
 }  // namespace glshim::geometry

@@ -41,4 +41,54 @@ struct SoaBatch {
     bool operator==(const SoaBatch&) const = default;
 };
 
+// N float columns of a vertex range, or (columns null) one value every vertex shares: an
+// attribute with no enabled array takes the current value, so nothing is copied per vertex.
+template <int N>
+struct Columns {
+    const float* col[N]{};
+    glm::vec<N, float> value{};
+    bool shared() const { return col[0] == nullptr; }
+    glm::vec<N, float> at(std::size_t i) const {
+        if (shared()) return value;
+        if constexpr (N == 3)
+            return {col[0][i], col[1][i], col[2][i]};
+        else
+            return {col[0][i], col[1][i], col[2][i], col[3][i]};
+    }
+    Columns offset(std::size_t first) const {
+        Columns r = *this;
+        if (!shared())
+            for (int k = 0; k < N; ++k) r.col[k] += first;
+        return r;
+    }
+};
+
+// Submitted vertices [0, count) as the pipeline reads them: columns of a SoaBatch (or of any
+// caller's storage) without a copy.
+struct SoaView {
+    std::size_t count = 0;
+    Columns<4> position, color, secondaryColor, texCoord;
+    Columns<3> normal;
+    const std::uint8_t* edge = nullptr;  // null: every vertex has edgeValue
+    bool edgeValue = true;
+
+    static SoaView of(const SoaBatch& b);
+    SoaView range(std::size_t first, std::size_t n) const;
+    VertexIn at(std::size_t i) const;
+};
+
+// Lit vertices [0, count): columns of positions and carried attributes, and the four lit colors
+// (streams of the evaluator's output, or shared values).
+struct LitView {
+    std::size_t count = 0;
+    Columns<4> position, texCoord, frontPrimary, frontSecondary, backPrimary, backSecondary;
+    const std::uint8_t* edge = nullptr;
+    bool edgeValue = true;
+
+    LitVertex at(std::size_t i) const {
+        return {position.at(i),      frontPrimary.at(i), frontSecondary.at(i), backPrimary.at(i),
+                backSecondary.at(i), texCoord.at(i),     edge ? edge[i] != 0 : edgeValue};
+    }
+};
+
 }  // namespace glshim::geometry

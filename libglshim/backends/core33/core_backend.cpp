@@ -3,6 +3,7 @@
 
 #include <cstddef>
 #include <cstring>
+#include <vector>
 
 #include "backends/core33/core_driver.hpp"
 #include "backends/core33/legacy_features.hpp"
@@ -83,7 +84,8 @@ bool CoreBackend::ensureObjects() {
 
 GLint CoreBackend::upload(const PrimitiveBatch& batch) {
     CoreDriver& d = coreDriver();
-    const std::size_t bytes = batch.vertices.size() * kStride;
+    const std::size_t n = batch.size();
+    const std::size_t bytes = n * kStride;
     std::size_t start = alignToStride(offset_);
     if (bytes > capacity_) {
         while (capacity_ < bytes) capacity_ *= 2;
@@ -99,14 +101,21 @@ GLint CoreBackend::upload(const PrimitiveBatch& batch) {
     const GLbitfield access = GL_MAP_WRITE_BIT | GL_MAP_INVALIDATE_RANGE_BIT | GL_MAP_UNSYNCHRONIZED_BIT;
     void* p = d.mapBufferRange.get()(GL_ARRAY_BUFFER, static_cast<GLintptr>(start), static_cast<GLsizeiptr>(bytes),
                                      access);
+    // The batch's per-attribute arrays are interleaved as the fixed attribute pointers expect.
+    auto interleave = [&](OutVertex* dst) {
+        for (std::size_t i = 0; i < n; ++i) dst[i] = batch.vertex(i);
+    };
     bool written = false;
     if (p) {
-        std::memcpy(p, batch.vertices.data(), bytes);
+        interleave(static_cast<OutVertex*>(p));
         written = d.unmapBuffer.get()(GL_ARRAY_BUFFER) == GL_TRUE;
     }
-    if (!written)
+    if (!written) {
+        std::vector<OutVertex> packed(n);
+        interleave(packed.data());
         d.bufferSubData.get()(GL_ARRAY_BUFFER, static_cast<GLintptr>(start), static_cast<GLsizeiptr>(bytes),
-                              batch.vertices.data());
+                              packed.data());
+    }
     offset_ = start + bytes;
     return static_cast<GLint>(start / kStride);
 }
@@ -124,7 +133,7 @@ bool CoreBackend::textureActive() {
 }
 
 void CoreBackend::drawPrimitives(const PrimitiveBatch& batch) {
-    if (batch.vertices.empty() || broken_) return;
+    if (batch.empty() || broken_) return;
     CoreDriver& d = coreDriver();
     if (!checkedDriver_) {
         checkedDriver_ = true;
@@ -144,8 +153,8 @@ void CoreBackend::drawPrimitives(const PrimitiveBatch& batch) {
         GLint mode[2] = {GL_FILL, GL_FILL};
         d.getIntegerv.get()(GL_POLYGON_MODE, mode);
         if (mode[0] != GL_FILL || mode[1] != GL_FILL) {
-            for (const OutVertex& v : batch.vertices)
-                if (!v.edgeFlag) {
+            for (std::size_t i = 0; i < batch.size(); ++i)
+                if (!batch.edgeFlag[i]) {
                     core33::warnNotEmulated("glEdgeFlag with glPolygonMode(GL_LINE or GL_POINT)", "edge flag handling");
                     break;
                 }
@@ -178,7 +187,7 @@ void CoreBackend::drawPrimitives(const PrimitiveBatch& batch) {
         const GLint prevProvoking = batch.flat ? queryInt(GL_PROVOKING_VERTEX, GL_LAST_VERTEX_CONVENTION)
                                                : GL_LAST_VERTEX_CONVENTION;
         if (prevProvoking != GL_LAST_VERTEX_CONVENTION) d.provokingVertex.get()(GL_LAST_VERTEX_CONVENTION);
-        d.drawArrays.get()(batch.primitive, first, static_cast<GLsizei>(batch.vertices.size()));
+        d.drawArrays.get()(batch.primitive, first, static_cast<GLsizei>(batch.size()));
         if (prevProvoking != GL_LAST_VERTEX_CONVENTION) d.provokingVertex.get()(static_cast<GLenum>(prevProvoking));
     }
     d.bindVertexArray.get()(static_cast<GLuint>(prevVertexArray));

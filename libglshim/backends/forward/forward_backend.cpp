@@ -102,7 +102,7 @@ void ForwardBackend::sync(const DriverSync& s) {
 
 void ForwardBackend::drawPrimitives(const PrimitiveBatch& batch) {
     Driver& d = driver();
-    if (batch.vertices.empty() || !d.drawArrays.get() || !d.pushClientAttrib.get()) return;
+    if (batch.empty() || !d.drawArrays.get() || !d.pushClientAttrib.get()) return;
     loadMatrices(batch.modelview, batch.projection);
 
     // NOTE: everything changed below is client-array state (saved by CLIENT_VERTEX_ARRAY_BIT,
@@ -110,17 +110,20 @@ void ForwardBackend::drawPrimitives(const PrimitiveBatch& batch) {
     d.pushClientAttrib.get()(GL_CLIENT_VERTEX_ARRAY_BIT);
     if (auto* bind = d.bindBuffer.get()) bind(GL_ARRAY_BUFFER, 0);
     for (GLenum a : kClientArrays) d.disableClientState.get()(a);
-    const GLsizei stride = sizeof(OutVertex);
-    const OutVertex* v = batch.vertices.data();
+    // One tightly packed array per attribute (see PrimitiveBatch).
+    constexpr GLsizei kVec4 = sizeof(glm::vec4);
     d.enableClientState.get()(GL_VERTEX_ARRAY);
-    d.vertexPointer.get()(4, GL_FLOAT, stride, &v->position);
+    d.vertexPointer.get()(4, GL_FLOAT, 0, batch.position.data());
     d.enableClientState.get()(GL_COLOR_ARRAY);
-    d.colorPointer.get()(4, GL_FLOAT, stride, &v->color);
+    d.colorPointer.get()(4, GL_FLOAT, 0, batch.color.data());
     // NOTE: the secondary color always goes as an array: with lighting on it is the lit one
     // ((0,0,0) under SINGLE_COLOR), which fragment programs and color sum may read.
-    if (d.secondaryColorPointer.get()) {
+    // One shared by every vertex goes as the current value, which is put back after the draw.
+    if (batch.sharedSecondaryColor) {
+        if (auto* f = d.secondaryColor3fv.get()) f(&batch.secondaryColor[0][0]);
+    } else if (d.secondaryColorPointer.get()) {
         d.enableClientState.get()(GL_SECONDARY_COLOR_ARRAY);
-        d.secondaryColorPointer.get()(3, GL_FLOAT, stride, &v->secondaryColor);
+        d.secondaryColorPointer.get()(3, GL_FLOAT, kVec4, batch.secondaryColor.data());
     }
     const bool colorSum = batch.separateSpecular;
     GLboolean colorSumWas = GL_FALSE;
@@ -130,13 +133,12 @@ void ForwardBackend::drawPrimitives(const PrimitiveBatch& batch) {
     }
     if (auto* cat = d.clientActiveTexture.get()) cat(GL_TEXTURE0);
     d.enableClientState.get()(GL_TEXTURE_COORD_ARRAY);
-    d.texCoordPointer.get()(4, GL_FLOAT, stride, &v->texCoord);
+    d.texCoordPointer.get()(4, GL_FLOAT, 0, batch.texCoord.data());
     if (batch.primitive == GL_TRIANGLES) {
         d.enableClientState.get()(GL_EDGE_FLAG_ARRAY);
-        static_assert(sizeof(bool) == sizeof(GLboolean));
-        d.edgeFlagPointer.get()(stride, &v->edgeFlag);
+        d.edgeFlagPointer.get()(0, batch.edgeFlag.data());
     }
-    d.drawArrays.get()(batch.primitive, 0, static_cast<GLsizei>(batch.vertices.size()));
+    d.drawArrays.get()(batch.primitive, 0, static_cast<GLsizei>(batch.size()));
     if (colorSum && !colorSumWas) d.disable.get()(GL_COLOR_SUM);
     d.popClientAttrib.get()();
     // The driver's current color is undefined after a color array draw (§2.8): put back ours.
