@@ -230,7 +230,8 @@ bool recordEnd(Context& c) {
     return lists.compilingMode == GL_COMPILE;
 }
 
-bool recordAttrib(Context& c, unsigned bit, const geometry::VertexIn& value, std::function<void(Context&)> replay) {
+bool recordAttribCompiling(Context& c, unsigned bit, const geometry::VertexIn& value,
+                           std::function<void(Context&)> replay) {
     auto& lists = L(c);
     if (!compiling(c)) return false;
     if (!lists.block) return recordCommand(c, std::move(replay));
@@ -246,7 +247,7 @@ bool recordAttrib(Context& c, unsigned bit, const geometry::VertexIn& value, std
     return lists.compilingMode == GL_COMPILE;
 }
 
-bool recordVertex(Context& c, const glm::vec4& position, std::function<void(Context&)> replay) {
+bool recordVertexCompiling(Context& c, const glm::vec4& position, std::function<void(Context&)> replay) {
     auto& lists = L(c);
     if (!compiling(c)) return false;
     if (!lists.block) return recordCommand(c, std::move(replay));  // a vertex outside Begin in this list

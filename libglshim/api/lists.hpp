@@ -3,6 +3,7 @@
 
 #include <array>
 #include <functional>
+#include <utility>
 
 #include "api/common.hpp"
 #include "geometry/vertex.hpp"
@@ -41,8 +42,20 @@ bool compiling(const Context& c);
 // vertices inside it are stored in batch form. Outside a block they record `replay`.
 bool recordBegin(Context& c, GLenum mode);
 bool recordEnd(Context& c);
-bool recordAttrib(Context& c, unsigned bit, const geometry::VertexIn& value, std::function<void(Context&)> replay);
-bool recordVertex(Context& c, const glm::vec4& position, std::function<void(Context&)> replay);
+bool recordAttribCompiling(Context& c, unsigned bit, const geometry::VertexIn& value,
+                           std::function<void(Context&)> replay);
+bool recordVertexCompiling(Context& c, const glm::vec4& position, std::function<void(Context&)> replay);
+// NOTE: templates so that immediate mode outside a list (every glVertex, glNormal, glColor)
+// never builds the std::function: the attribute lambdas capture a whole VertexIn, which
+// std::function keeps on the heap (about a fifth of immediate mode's instructions).
+template <typename F>
+bool recordAttrib(Context& c, unsigned bit, const geometry::VertexIn& value, F&& replay) {
+    return compiling(c) && recordAttribCompiling(c, bit, value, std::forward<F>(replay));
+}
+template <typename F>
+bool recordVertex(Context& c, const glm::vec4& position, F&& replay) {
+    return compiling(c) && recordVertexCompiling(c, position, std::forward<F>(replay));
+}
 
 }  // namespace glshim::api
 

@@ -36,8 +36,14 @@ public:
         constexpr unsigned kMasks = 0x1F80u;
         if ((_mm_getcsr() & kMasks) != kMasks) return true;
 #endif
-#if defined(__GLIBC__)
-        return fegetexcept() != 0;  // the x87 (or the only) unit's enabled traps
+#if defined(__x86_64__) || defined(__i386__)
+        // The x87 control word's masks (bits 0-5), read inline: fegetexcept is a libm call,
+        // and this runs on every glVertex.
+        unsigned short cw;
+        __asm__ volatile("fnstcw %0" : "=m"(cw));
+        return (cw & 0x3Fu) != 0x3Fu;
+#elif defined(__GLIBC__)
+        return fegetexcept() != 0;  // the only unit's enabled traps
 #else
         return false;
 #endif

@@ -1,6 +1,6 @@
 // Mesa llvmpipe's own fixed-function lighting of the bench scenes: OSMesa compatibility context, GL_RASTERIZER_DISCARD, glDrawArrays(GL_POINTS).
 // Links only OSMesa. Run under glshim-run it measures glshim end-to-end (forward backend into llvmpipe).
-// Output: one line per scene, "scene,Mvertices_per_second".
+// Output: one line per scene, "scene,Mvertices_per_second", then the same for immediate mode.
 #include <GL/gl.h>
 #include <GL/glext.h>
 #include <GL/osmesa.h>
@@ -39,6 +39,28 @@ int main(int argc, char** argv) {
             best = std::min(best, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
         }
         std::printf("%s,%.2f\n", s.name, static_cast<double>(n) / best / 1e6);
+    }
+    // Immediate mode, the same scenes and vertices: one glNormal3fv and one glVertex3fv per
+    // vertex between glBegin(GL_POINTS) and glEnd. Lines "<scene>-immediate,<Mvertices/s>".
+    for (const auto& s : glshim::bench::benchScenes()) {
+        glshim::bench::applyBenchScene(s);
+        auto immediate = [&] {
+            glBegin(GL_POINTS);
+            for (std::size_t i = 0; i < n; ++i) {
+                glNormal3fv(&nrm[3 * i]);
+                glVertex3fv(&pos[4 * i]);
+            }
+            glEnd();
+            glFinish();
+        };
+        immediate();  // warm-up
+        double best = 1e30;
+        for (int r = 0; r < reps; ++r) {
+            const auto t0 = std::chrono::steady_clock::now();
+            immediate();
+            best = std::min(best, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+        }
+        std::printf("%s-immediate,%.2f\n", s.name, static_cast<double>(n) / best / 1e6);
     }
     OSMesaDestroyContext(ctx);
     return 0;

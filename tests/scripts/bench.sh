@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # ./run bench: kernel throughput and error (Google Benchmark), Mesa llvmpipe and glshim end-to-end in the same run; CSV + gnuplot PNG (issue 6).
-# Usage: tests/scripts/bench.sh [BUILD_DIR]   (default: build). Writes out/bench/{results.csv,summary.txt,throughput-vs-error.png}.
+# Usage: tests/scripts/bench.sh [BUILD_DIR]   (default: build). Writes out/bench/{results.csv,immediate.csv,summary.txt,throughput-vs-error.png}.
 set -euo pipefail
 ROOT="$(cd "$(dirname "$0")/../.." && pwd)"
 BUILD="${1:-$ROOT/build}"
@@ -40,6 +40,16 @@ with open(f"{out}/summary.txt", "w") as f:
         e = r["glshim_e2e_mvps"]; er = (float(e) / float(r["mesa_mvps"])) if e != "nan" else float("nan")
         f.write(f"{r['scene']:5}  {r['kernel']:9}  {r['threads']:7}  {r['mvps']:>7}  {r['worst_err']:>9}  {r['mean_err']:>8}  "
                 f"{r['mesa_mvps']:>5}  {r['ratio_to_mesa']:>5}  {r['roofline_mvps']:>8}  {e:>10}  {er:8.2f}\n")
+    f.write("\nimmediate mode (glBegin(GL_POINTS), glNormal3fv + glVertex3fv per vertex), one thread:\n")
+    f.write("scene  Mesa_Mvert/s  glshim_Mvert/s  glshim/Mesa\n")
+    for s, v in mesa.items():
+        if not s.endswith("-immediate"): continue
+        g = e2e.get(s, "nan")
+        f.write(f"{s[:-len('-immediate')]:5}  {float(v):12.2f}  {float(g):14.2f}  {float(g) / float(v):11.2f}\n")
+    imm = [dict(scene=s[:-len("-immediate")], mesa_mvps=v, glshim_mvps=e2e.get(s, "nan")) for s, v in mesa.items() if s.endswith("-immediate")]
+with open(f"{out}/immediate.csv", "w", newline="") as f:
+    w = csv.DictWriter(f, fieldnames=["scene", "mesa_mvps", "glshim_mvps"])
+    w.writeheader(); w.writerows(imm)
 # gnuplot data: one block per kernel (one thread), Mesa as its own block (error: Mesa not measured here, plotted at 1e-9)
 with open(f"{out}/plot.dat", "w") as f:
     for kern in ("reference", "exact", "fast"):
@@ -49,7 +59,8 @@ with open(f"{out}/plot.dat", "w") as f:
                 f.write(f"{r['scene']} {r['mvps']} {max(float(r['worst_err']), 1e-9)}\n")
         f.write("\n\n")
     f.write("# mesa\n")
-    for s, v in mesa.items(): f.write(f"{s} {v} 1e-9\n")
+    for s, v in mesa.items():
+        if not s.endswith("-immediate"): f.write(f"{s} {v} 1e-9\n")
 PY
 cat "$OUT/summary.txt"
 if command -v gnuplot >/dev/null; then
@@ -67,4 +78,4 @@ plot "$OUT/plot.dat" index 0 using 3:2:1 with labels point pt 7 offset 1,0.5 tit
      "" index 3 using 3:2:1 with labels point pt 13 ps 2 offset 1,0.5 title "Mesa llvmpipe"
 GP
 fi
-echo "wrote $OUT/results.csv $OUT/summary.txt $OUT/throughput-vs-error.png"
+echo "wrote $OUT/results.csv $OUT/immediate.csv $OUT/summary.txt $OUT/throughput-vs-error.png"
