@@ -18,8 +18,9 @@ using state::ArrayState;
 constexpr int kMaxElementsVertices = 65536;
 constexpr int kMaxElementsIndices = 65536;
 
-// DrawArrays longer than this stream through a chunk of this many vertices (bounded memory).
-constexpr std::size_t kStreamVertices = 16 * geometry::Pipeline::kBatchVertices;
+// DrawArrays longer than this stream through a chunk of this many vertices (bounded memory),
+// large enough for the pipeline to split it across threads.
+constexpr std::size_t kStreamVertices = kernels::kParallelVertices;
 
 // Table 2.4: the types each array accepts.
 bool legalType(int kind, GLenum type) {

@@ -70,6 +70,7 @@ void Pipeline::light(state::Context& c, const SoaView& in) {
     ri.rescaleNormalEnabled = c.transform.rescaleNormalEnabled;
     ri.modelview = c.modelview.top();
     const bool simd = prepared_.prepare(ri, true, kernels::precisionFromEnvironment());
+    if (simd && n > 1 && lightOnce(c, in)) return;
     // The evaluators read a normal and (with color material) a color per vertex: a shared value
     // is spread into columns for them; the SIMD kernel reads no color without color material.
     const bool needColor =
@@ -120,8 +121,64 @@ void Pipeline::light(state::Context& c, const SoaView& in) {
     lit_.backSecondary = twoSided ? (separate ? streams(12) : noSecondary) : lit_.frontSecondary;
 }
 
+// A constant normal (no normal array) with lights that ignore the vertex position (directional,
+// infinite viewer, affine modelview: eye w = object w) and no per-vertex color gives every vertex
+// the same colors, unless its w is 0 (the unlit result, §10): one vertex is lit for the batch.
+bool Pipeline::lightOnce(state::Context& c, const SoaView& in) {
+    const validate::LightingKey& key = prepared_.key();
+    if (!in.normal.shared() || key.needEyePosition || !key.affineModelview) return false;
+    if ((key.colorMaterial[0] != 0 || key.colorMaterial[1] != 0) && !in.color.shared()) return false;
+    if (const float* w = in.position.col[3])
+        for (std::size_t i = 0; i < in.count; ++i)
+            if (w[i] == 0.0f) return false;
+    const float position[4] = {0.0f, 0.0f, 0.0f, 1.0f};
+    const float normal[3] = {in.normal.value.x, in.normal.value.y, in.normal.value.z};
+    const float color[4] = {in.color.value.x, in.color.value.y, in.color.value.z, in.color.value.w};
+    float out[16];
+    kernels::VertexBatch b;
+    b.count = 1;
+    for (std::size_t k = 0; k < 4; ++k) b.position[k] = {&position[k], 1};
+    for (std::size_t k = 0; k < 3; ++k) b.normal[k] = {&normal[k], 1};
+    for (std::size_t k = 0; k < 4; ++k) b.color[k] = {&color[k], 1};
+    b.hasColor = true;
+    kernels::LitColors lc;
+    for (std::size_t k = 0; k < 4; ++k) {
+        lc.frontPrimary[k] = {&out[k], 1};
+        lc.frontSecondary[k] = {&out[4 + k], 1};
+        lc.backPrimary[k] = {&out[8 + k], 1};
+        lc.backSecondary[k] = {&out[12 + k], 1};
+    }
+    const auto t0 = std::chrono::steady_clock::now();
+    prepared_.light(b, lc, 1);
+    stats.kernelKeys.insert(prepared_.keyHash());
+    stats.lightingSeconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    stats.verticesLit += 1;
+    stats.lightingBatches += 1;
+    const bool twoSided = c.lighting.twoSide;
+    const bool separate = c.lighting.colorControl == GL_SEPARATE_SPECULAR_COLOR;
+    auto shared = [&](std::size_t base) {
+        Columns<4> r;
+        r.value = {out[base], out[base + 1], out[base + 2], out[base + 3]};
+        return r;
+    };
+    Columns<4> noSecondary;
+    noSecondary.value = {0.0f, 0.0f, 0.0f, 1.0f};
+    lit_.frontPrimary = shared(0);
+    lit_.frontSecondary = separate ? shared(4) : noSecondary;
+    lit_.backPrimary = twoSided ? shared(8) : lit_.frontPrimary;
+    lit_.backSecondary = twoSided ? (separate ? shared(12) : noSecondary) : lit_.frontSecondary;
+    return true;
+}
+
 void Pipeline::lightAndAssemble(state::Context& c, const SoaView& in) {
-    // In batches, so the evaluator's output stays in cache until assembly reads it.
+    // Large draws are lit at once, split across the thread pool (GLSHIM_THREADS; identical
+    // results), then assembled.
+    if (in.count >= kernels::kParallelVertices && threads() > 1) {
+        light(c, in);
+        assembler_.push(lit_);
+        return;
+    }
+    // Otherwise in batches, so the evaluator's output stays in cache until assembly reads it.
     for (std::size_t first = 0; first < in.count; first += kBatchVertices) {
         light(c, in.range(first, std::min(kBatchVertices, in.count - first)));
         assembler_.push(lit_);

@@ -61,7 +61,10 @@ public:
 private:
     // Lights vertices [0, in.count) into lit_, which refers to `in` and to out_ until the next call.
     void light(state::Context& c, const SoaView& in);
-    // Lights `in` in batches of kBatchVertices and hands them to the assembler.
+    // lit_ as one lit vertex shared by all of `in`, where the state makes them alike; false if not.
+    bool lightOnce(state::Context& c, const SoaView& in);
+    // Lights `in` in batches of kBatchVertices (or at once, threaded, if large) and hands them to
+    // the assembler.
     void lightAndAssemble(state::Context& c, const SoaView& in);
     unsigned threads();
     AssemblyState assemblyState(const state::Context& c, GLenum mode, bool fromList) const;
