@@ -47,6 +47,30 @@ std::int64_t compiledTargets() { return hwy::SupportedTargets() & HWY_TARGETS; }
 
 void forceTargets(std::int64_t targets) { hwy::SetSupportedTargetsForTest(targets); }
 
+namespace {
+
+// Exact mode in float lanes (true sqrt and division, Highway's float log/exp): which keys.
+// A power x^e carries the float error δ ≈ 1e-7 of its base as e·δ: up to kMaxFloatExponent the
+// worst stays well inside the exact bound (1e-5); higher powers take double lanes.
+constexpr double kMaxFloatExponent = 32.0;
+bool floatExactKey(const validate::DerivedLighting& g) {
+    const validate::LightingKey& key = g.key;
+    bool specular = false;
+    for (int l = 0; l < key.lightCount; ++l) {
+        const validate::LightKey& lk = key.lights[l];
+        specular = specular || lk.specularActive;
+        if (lk.kind == static_cast<std::uint8_t>(validate::LightKind::Spot) && !lk.spotExponentZero &&
+            !(g.lights[l].spotExponent <= kMaxFloatExponent))
+            return false;
+    }
+    const int sides = key.twoSided ? 2 : 1;
+    for (int s = 0; s < sides; ++s)
+        if (specular && !(g.shininess[s] <= kMaxFloatExponent)) return false;
+    return true;
+}
+
+}  // namespace
+
 bool PreparedLighting::prepare(const ReferenceInputs& in, bool hasColor, Precision p) {
     const bool usesColor = in.lighting->colorMaterialEnabled && !hasColor;
     if (cached_ && p == precision_ && hasColor == hasColor_ && *in.lighting == lighting_ &&
@@ -62,22 +86,22 @@ bool PreparedLighting::prepare(const ReferenceInputs& in, bool hasColor, Precisi
     modelview_ = in.modelview;
     currentColor_ = in.currentColor;
     valid_ = validate::deriveLighting(in, hasColor, p == Precision::Fast, exact_);
-    if (valid_ && p == Precision::Fast) {
+    floatLanes_ = false;
+    effective_ = Precision::Exact;
+    if (valid_) {
         // An infinite attenuation turns float underflow (x^e → 0 where double keeps a tiny value)
-        // into a saturated color: those keys take the exact kernel even in fast mode.
+        // into a saturated color: those keys take double lanes in either mode.
         // Without GL_NORMALIZE a normal of any length can push the terms far outside [0,1],
-        // where float cancellation between large terms breaks the 1e-3 bound: exact as well.
+        // where float cancellation between large terms breaks the bounds: double lanes as well.
         bool saturating = exact_.key.normalMode != static_cast<std::uint8_t>(validate::NormalMode::Normalize);
         for (int l = 0; l < exact_.key.lightCount; ++l) saturating = saturating || exact_.key.lights[l].attenuationMayBeInfinite;
         if (saturating) {
-            valid_ = validate::deriveLighting(in, hasColor, false, exact_);
-            effective_ = Precision::Exact;
+            if (p == Precision::Fast) valid_ = validate::deriveLighting(in, hasColor, false, exact_);
         } else {
             fast_ = validate::toFloat(exact_);
-            effective_ = Precision::Fast;
+            effective_ = p;
+            floatLanes_ = p == Precision::Exact && floatExactKey(exact_);
         }
-    } else {
-        effective_ = Precision::Exact;
     }
     keyHash_ = valid_ ? (exact_.key.hash() | 1u) : 0;
     return valid_;
@@ -116,17 +140,19 @@ SoaIo ioOf(const VertexBatch& b, const LitColors& out) {
 
 void PreparedLighting::light(const VertexBatch& batch, const LitColors& out, unsigned threads) const {
     const auto fn = HWY_DYNAMIC_DISPATCH(LightSoa);
-    const validate::DerivedLighting* ex = effective_ == Precision::Exact ? &exact_ : nullptr;
-    const validate::DerivedLightingT<float>* fa = effective_ == Precision::Fast ? &fast_ : nullptr;
+    const bool inFloat = effective_ == Precision::Fast || floatLanes_;
+    const validate::DerivedLighting* ex = inFloat ? nullptr : &exact_;
+    const validate::DerivedLightingT<float>* fa = inFloat ? &fast_ : nullptr;
+    const bool approximate = effective_ == Precision::Fast;
     const std::size_t n = batch.count;
     if (unitStrides(batch, out)) {
         const SoaIo io = ioOf(batch, out);
         if (threads > 1 && n >= kParallelVertices) {
             // Split on multiples of 64 so every vertex goes through the same vector code as on
             // one thread: the results are identical.
-            ThreadPool::instance().parallelFor(n, threads, 64, [&](std::size_t b, std::size_t e) { fn(ex, fa, &io, b, e); });
+            ThreadPool::instance().parallelFor(n, threads, 64, [&](std::size_t b, std::size_t e) { fn(ex, fa, approximate, &io, b, e); });
         } else {
-            fn(ex, fa, &io, 0, n);
+            fn(ex, fa, approximate, &io, 0, n);
         }
         return;
     }
@@ -146,7 +172,7 @@ void PreparedLighting::light(const VertexBatch& batch, const LitColors& out, uns
         const OutStream* groups[4] = {out.frontPrimary, out.frontSecondary, out.backPrimary, out.backSecondary};
         for (int s = 0; s < kOutStreams; ++s)
             io.out[s] = groups[s / 4][s % 4].data ? scratch.data() + static_cast<std::size_t>(kInStreams + s) * kBlock : nullptr;
-        fn(ex, fa, &io, 0, m);
+        fn(ex, fa, approximate, &io, 0, m);
         for (int s = 0; s < kOutStreams; ++s) {
             if (!io.out[s]) continue;
             const OutStream& o = groups[s / 4][s % 4];

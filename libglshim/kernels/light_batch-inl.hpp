@@ -343,9 +343,10 @@ HWY_NOINLINE void LightRange(D d, const validate::DerivedLightingT<hn::TFromD<D>
             for (std::size_t k = 0; k < n; ++k) io.out[s][i + k] = outBuf[s][k];
 }
 
-// The exported per-target entry: exact (double lanes) or fast (float lanes).
+// The exported per-target entry: double lanes (exact), or float lanes, exact arithmetic or
+// (approximate) the fast approximations.
 HWY_NOINLINE void LightSoa(const validate::DerivedLighting* exact, const validate::DerivedLightingT<float>* fast,
-                           const SoaIo* io, std::size_t begin, std::size_t end) {
+                           bool approximate, const SoaIo* io, std::size_t begin, std::size_t end) {
     if (exact) {
         const hn::ScalableTag<double> d;
         const bool cm = exact->key.colorMaterial[0] != 0 || exact->key.colorMaterial[1] != 0;
@@ -356,10 +357,17 @@ HWY_NOINLINE void LightSoa(const validate::DerivedLighting* exact, const validat
     } else {
         const hn::ScalableTag<float> d;
         const bool cm = fast->key.colorMaterial[0] != 0 || fast->key.colorMaterial[1] != 0;
-        if (cm)
-            LightRange<decltype(d), true, true>(d, *fast, *io, begin, end);
-        else
-            LightRange<decltype(d), false, true>(d, *fast, *io, begin, end);
+        if (approximate) {
+            if (cm)
+                LightRange<decltype(d), true, true>(d, *fast, *io, begin, end);
+            else
+                LightRange<decltype(d), false, true>(d, *fast, *io, begin, end);
+        } else {
+            if (cm)
+                LightRange<decltype(d), true, false>(d, *fast, *io, begin, end);
+            else
+                LightRange<decltype(d), false, false>(d, *fast, *io, begin, end);
+        }
     }
 }
 

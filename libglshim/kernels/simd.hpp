@@ -36,6 +36,9 @@ public:
     const validate::DerivedLighting& derived() const { return exact_; }
     bool valid() const { return valid_; }
     Precision effectivePrecision() const { return effective_; }
+    // Exact mode in float lanes (twice the lanes of double): keys whose worst error float
+    // arithmetic keeps within the exact bound (dispatch.cpp says which).
+    bool floatLanes() const { return floatLanes_; }
 
 private:
     bool valid_ = false;
@@ -49,6 +52,7 @@ private:
     glm::vec4 currentColor_{1.0f};
     validate::DerivedLighting exact_{};
     validate::DerivedLightingT<float> fast_{};
+    bool floatLanes_ = false;
     std::uint64_t keyHash_ = 0;
 };
 
