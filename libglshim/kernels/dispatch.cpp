@@ -59,6 +59,8 @@ bool floatExactKey(const validate::DerivedLighting& g) {
     for (int l = 0; l < key.lightCount; ++l) {
         const validate::LightKey& lk = key.lights[l];
         specular = specular || lk.specularActive;
+        // Float turns 1/denormal into ∞ where double does not (the fast criterion of derive.cpp).
+        if (!lk.attenuationTrivial && !(g.lights[l].k0 >= 1e-30)) return false;
         if (lk.kind == static_cast<std::uint8_t>(validate::LightKind::Spot) && !lk.spotExponentZero &&
             !(g.lights[l].spotExponent <= kMaxFloatExponent))
             return false;
