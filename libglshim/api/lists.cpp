@@ -28,12 +28,23 @@ void applyAttribs(Context& c, const geometry::VertexIn& v, unsigned mask) {
 // Executes a recorded Begin … End: vertices go to the pipeline in bulk, attributes the list set
 // take effect vertex by vertex, the rest are the current values now.
 void replayBlock(Context& c, const GeometryBlock& b) {
+    const bool begins = !c.insideBeginEnd;
     if (c.insideBeginEnd) {
         c.setError(GL_INVALID_OPERATION);  // the recorded glBegin fails; its vertices join the open one
     } else {
         c.insideBeginEnd = true;
         c.beginMode = b.mode;
         c.pipeline.begin(c, b.mode, true);
+    }
+    // A whole block (no glMaterial or other command inside, closed by its own glEnd) lights the
+    // same way every time its inputs are the same: the pipeline may reuse its lit colors.
+    const bool reusable = begins && b.markers.empty() && b.ended;
+    if (reusable) {
+        // The current normal and color matter only if the first vertex does not set them (later
+        // vertices inherit what the block set before them).
+        const unsigned first = b.explicitAttribs.empty() ? 0u : b.explicitAttribs[0];
+        c.pipeline.beginReuse(b.id, (first & kAttrNormal) ? nullptr : &c.current.normal,
+                              (first & kAttrColor) ? nullptr : &c.current.color);
     }
     std::size_t m = 0;
     const std::size_t n = b.vertices.size();
@@ -48,6 +59,7 @@ void replayBlock(Context& c, const GeometryBlock& b) {
     if (!b.ended) return;  // the primitive stays open for what follows the list
     if (c.insideBeginEnd) {
         c.pipeline.end(c);
+        c.pipeline.endReuse();
         c.insideBeginEnd = false;
     } else {
         c.setError(GL_INVALID_OPERATION);  // a marker ended it: the recorded glEnd fails

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstring>
 
 #include "kernels/reference.hpp"
 #include "kernels/simd.hpp"
@@ -32,7 +33,99 @@ AssemblyState Pipeline::assemblyState(const state::Context& c, GLenum mode, bool
     return s;
 }
 
+// Reused lit colors are bounded: past this many floats the cache starts again (64 MiB).
+constexpr std::size_t kMaxReuseFloats = std::size_t{16} << 20;
+// NOTE: the lighting state is compared through its object representation (bytes read, never
+// written back): padding that differs after a glPopAttrib only costs one relighting.
+
+void Pipeline::beginReuse(std::uint64_t tag, const glm::vec3* normal, const glm::vec4* color) {
+    reuseTag_ = tag;
+    reuseBatch_ = 0;
+    reuseNormal_ = normal ? *normal : glm::vec3(0.0f);
+    reuseColor_ = color ? *color : glm::vec4(0.0f);
+}
+
+void Pipeline::fillReuseInputs(const state::Context& c, ReuseEntry& e, std::size_t n) const {
+    std::memcpy(e.lighting, &c.lighting, sizeof e.lighting);
+    e.modelview = c.modelview.top();
+    e.normal = reuseNormal_;
+    // The vertex color is a lighting input only under color material.
+    e.color = c.lighting.colorMaterialEnabled ? reuseColor_ : glm::vec4(0.0f);
+    e.normalize = c.transform.normalizeEnabled;
+    e.rescale = c.transform.rescaleNormalEnabled;
+    e.precision = kernels::precisionFromEnvironment();
+    e.count = n;
+}
+
+bool Pipeline::reuseLit(const state::Context& c, const ReuseKey& key, std::size_t n) {
+    const auto it = reuse_.find(key);
+    if (it == reuse_.end()) return false;
+    const ReuseEntry& e = it->second;
+    ReuseEntry now;
+    fillReuseInputs(c, now, n);
+    // Bytewise, so that a sign of zero or a NaN payload that changed is a change.
+    if (std::memcmp(e.lighting, now.lighting, sizeof e.lighting) != 0 ||
+        std::memcmp(&e.modelview, &now.modelview, sizeof e.modelview) != 0 ||
+        std::memcmp(&e.normal, &now.normal, sizeof e.normal) != 0 ||
+        std::memcmp(&e.color, &now.color, sizeof e.color) != 0 || e.normalize != now.normalize ||
+        e.rescale != now.rescale || e.precision != now.precision || e.count != n)
+        return false;
+    lit_.frontPrimary = e.colors[0];
+    lit_.frontSecondary = e.colors[1];
+    lit_.backPrimary = e.colors[2];
+    lit_.backSecondary = e.colors[3];
+    return true;
+}
+
+void Pipeline::keepLit(const state::Context& c, const ReuseKey& key, std::size_t n) {
+    const Columns<4>* src[4] = {&lit_.frontPrimary, &lit_.frontSecondary, &lit_.backPrimary, &lit_.backSecondary};
+    std::size_t floats = 0;
+    for (const Columns<4>* col : src) floats += col->shared() ? 0 : 4 * n;
+    if (const auto old = reuse_.find(key); old != reuse_.end()) {
+        reuseFloats_ -= old->second.data.size();
+        reuse_.erase(old);
+    }
+    if (reuseFloats_ + floats > kMaxReuseFloats) {
+        reuse_.clear();
+        reuseFloats_ = 0;
+    }
+    ReuseEntry& e = reuse_[key];
+    fillReuseInputs(c, e, n);
+    e.data.resize(floats);
+    std::size_t at = 0;
+    for (int k = 0; k < 4; ++k) {
+        e.colors[k] = *src[k];
+        if (src[k]->shared()) continue;
+        for (int j = 0; j < 4; ++j) {
+            std::copy_n(src[k]->col[j], n, e.data.data() + at);
+            e.colors[k].col[j] = e.data.data() + at;
+            at += n;
+        }
+    }
+    reuseFloats_ += floats;
+    // lit_ now refers to the kept copy, so the next batch may overwrite out_.
+    lit_.frontPrimary = e.colors[0];
+    lit_.frontSecondary = e.colors[1];
+    lit_.backPrimary = e.colors[2];
+    lit_.backSecondary = e.colors[3];
+}
+
 void Pipeline::light(state::Context& c, const SoaView& in) {
+    if (reuseTag_ == 0 || !c.lighting.lightingEnabled) return lightFresh(c, in);
+    const ReuseKey key{reuseTag_, reuseBatch_++};
+    if (reuseLit(c, key, in.count)) {
+        lit_.count = in.count;
+        lit_.position = in.position;
+        lit_.texCoord = in.texCoord;
+        lit_.edge = in.edge;
+        lit_.edgeValue = in.edgeValue;
+        return;
+    }
+    lightFresh(c, in);
+    keepLit(c, key, in.count);
+}
+
+void Pipeline::lightFresh(state::Context& c, const SoaView& in) {
     const std::size_t n = in.count;
     lit_ = LitView{};
     lit_.count = n;

@@ -4,12 +4,15 @@
 #include <GL/gl.h>
 
 #include <cstdint>
+#include <map>
 #include <set>
+#include <utility>
 #include <vector>
 
 #include "geometry/assembler.hpp"
 #include "geometry/vertex.hpp"
 #include "kernels/simd.hpp"
+#include "state/lighting_state.hpp"
 
 namespace glshim::state {
 struct Context;
@@ -56,9 +59,35 @@ public:
         drawIndexed(c, mode, SoaView::of(unique), indices, count, fromList);
     }
 
+    // Display-list replay: between these calls the vertices submitted are those of the block
+    // `tag`, replayed from current normal `normal` and color `color` (null: the block sets them
+    // before its first vertex, so they are not inputs). Each lighting batch keeps
+    // its lit colors; the next replay with the same lighting state, modelview, normal flags and
+    // precision reuses them instead of lighting again (issue 6).
+    void beginReuse(std::uint64_t tag, const glm::vec3* normal, const glm::vec4* color);
+    void endReuse() { reuseTag_ = 0; }
+
     Stats stats;
 
 private:
+    // Lit colors of one lighting batch of a block, and the inputs they were lit from.
+    struct ReuseEntry {
+        unsigned char lighting[sizeof(state::LightingGroup)];  // a byte copy: -0 and NaN count as changes
+        glm::mat4 modelview{1.0f};
+        glm::vec3 normal{0.0f};
+        glm::vec4 color{0.0f};
+        bool normalize = false, rescale = false;
+        kernels::Precision precision = kernels::Precision::Exact;
+        std::size_t count = 0;
+        std::vector<float> data;  // the non-shared color columns
+        Columns<4> colors[4];     // front primary, front secondary, back primary, back secondary
+    };
+    using ReuseKey = std::pair<std::uint64_t, std::uint32_t>;  // block, batch index
+    void fillReuseInputs(const state::Context& c, ReuseEntry& e, std::size_t n) const;
+    bool reuseLit(const state::Context& c, const ReuseKey& key, std::size_t n);
+    void keepLit(const state::Context& c, const ReuseKey& key, std::size_t n);
+    void lightFresh(state::Context& c, const SoaView& in);
+
     // Lights vertices [0, in.count) into lit_, which refers to `in` and to out_ until the next call.
     void light(state::Context& c, const SoaView& in);
     // lit_ as one lit vertex shared by all of `in`, where the state makes them alike; false if not.
@@ -78,6 +107,12 @@ private:
     std::uint64_t primitivesAtBegin_ = 0;
     kernels::PreparedLighting prepared_;  // derived lighting, reused while the inputs are unchanged
     unsigned threads_ = 0;
+    std::uint64_t reuseTag_ = 0;  // 0: not replaying a block
+    std::uint32_t reuseBatch_ = 0;
+    glm::vec3 reuseNormal_{0.0f};
+    glm::vec4 reuseColor_{0.0f};
+    std::map<ReuseKey, ReuseEntry> reuse_;
+    std::size_t reuseFloats_ = 0;
 };
 
 }  // namespace glshim::geometry

@@ -3,6 +3,7 @@
 
 #include <GL/gl.h>
 
+#include <atomic>
 #include <cstdint>
 #include <functional>
 #include <map>
@@ -19,8 +20,15 @@ inline constexpr int kMaxListNesting = 64;
 // glGenLists hands out at most this many names at once (more: GL_OUT_OF_MEMORY).
 inline constexpr int kMaxGenListsRange = 1 << 20;
 
+// A process-wide unique id per geometry block (never reused, unlike addresses).
+inline std::uint64_t nextGeometryBlockId() {
+    static std::atomic<std::uint64_t> last{0};
+    return ++last;
+}
+
 // A glBegin … glEnd sequence (or a dereferenced draw call) stored as one SoA batch.
 struct GeometryBlock {
+    std::uint64_t id = nextGeometryBlockId();  // tags its lit colors for reuse (Pipeline::beginReuse)
     GLenum mode = GL_POINTS;
     geometry::SoaBatch vertices;
     // Per vertex: the attributes the list set since the previous vertex or command (api::kAttr*);
