@@ -62,6 +62,31 @@ int main(int argc, char** argv) {
         }
         std::printf("%s-immediate,%.2f\n", s.name, static_cast<double>(n) / best / 1e6);
     }
+    // A display list of the same glBegin … glEnd, replayed with the state unchanged (glshim
+    // reuses the lit colors of the previous replay). Lines "<scene>-list,<Mvertices/s>".
+    for (const auto& s : glshim::bench::benchScenes()) {
+        glshim::bench::applyBenchScene(s);
+        const GLuint list = glGenLists(1);
+        glNewList(list, GL_COMPILE);
+        glBegin(GL_POINTS);
+        for (std::size_t i = 0; i < n; ++i) {
+            glNormal3fv(&nrm[3 * i]);
+            glVertex3fv(&pos[4 * i]);
+        }
+        glEnd();
+        glEndList();
+        glCallList(list);  // warm-up (and the first lighting)
+        glFinish();
+        double best = 1e30;
+        for (int r = 0; r < reps; ++r) {
+            const auto t0 = std::chrono::steady_clock::now();
+            glCallList(list);
+            glFinish();
+            best = std::min(best, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+        }
+        glDeleteLists(list, 1);
+        std::printf("%s-list,%.2f\n", s.name, static_cast<double>(n) / best / 1e6);
+    }
     OSMesaDestroyContext(ctx);
     return 0;
 }

@@ -11,7 +11,7 @@ export LP_NUM_THREADS=0   # llvmpipe single-threaded, like glshim's one-thread f
 "$BIN/glshim_bench" --benchmark_min_time=0.2 --benchmark_format=json --benchmark_out="$OUT/kernels.json" \
   --benchmark_out_format=json >/dev/null
 "$BIN/glshim_mesa_bench" 1000000 5 >"$OUT/mesa.csv"
-"$BIN/glshim-run" "$BIN/glshim_mesa_bench" 1000000 3 >"$OUT/glshim_e2e.csv" 2>/dev/null || true
+GLSHIM_THREADS=1 "$BIN/glshim-run" "$BIN/glshim_mesa_bench" 1000000 3 >"$OUT/glshim_e2e.csv" 2>/dev/null || true
 python3 - "$OUT" <<'PY'
 import csv, json, sys
 out = sys.argv[1]
@@ -46,9 +46,18 @@ with open(f"{out}/summary.txt", "w") as f:
         if not s.endswith("-immediate"): continue
         g = e2e.get(s, "nan")
         f.write(f"{s[:-len('-immediate')]:5}  {float(v):12.2f}  {float(g):14.2f}  {float(g) / float(v):11.2f}\n")
-    imm = [dict(scene=s[:-len("-immediate")], mesa_mvps=v, glshim_mvps=e2e.get(s, "nan")) for s, v in mesa.items() if s.endswith("-immediate")]
+    f.write("\ndisplay list of the same Begin/End replayed, state unchanged, one thread:\n")
+    f.write("scene  Mesa_Mvert/s  glshim_Mvert/s  glshim/Mesa\n")
+    for s, v in mesa.items():
+        if not s.endswith("-list"): continue
+        g = e2e.get(s, "nan")
+        f.write(f"{s[:-len('-list')]:5}  {float(v):12.2f}  {float(g):14.2f}  {float(g) / float(v):11.2f}\n")
+imm = []
+for suffix, path in (("-immediate", "immediate"), ("-list", "list")):
+    imm += [dict(path=path, scene=s[:-len(suffix)], mesa_mvps=v, glshim_mvps=e2e.get(s, "nan"))
+            for s, v in mesa.items() if s.endswith(suffix)]
 with open(f"{out}/immediate.csv", "w", newline="") as f:
-    w = csv.DictWriter(f, fieldnames=["scene", "mesa_mvps", "glshim_mvps"])
+    w = csv.DictWriter(f, fieldnames=["path", "scene", "mesa_mvps", "glshim_mvps"])
     w.writeheader(); w.writerows(imm)
 # gnuplot data: one block per kernel (one thread), Mesa as its own block (error: Mesa not measured here, plotted at 1e-9)
 with open(f"{out}/plot.dat", "w") as f:
@@ -60,7 +69,7 @@ with open(f"{out}/plot.dat", "w") as f:
         f.write("\n\n")
     f.write("# mesa\n")
     for s, v in mesa.items():
-        if not s.endswith("-immediate"): f.write(f"{s} {v} 1e-9\n")
+        if "-" not in s: f.write(f"{s} {v} 1e-9\n")
 PY
 cat "$OUT/summary.txt"
 if command -v gnuplot >/dev/null; then
