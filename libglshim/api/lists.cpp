@@ -2,6 +2,7 @@
 // in order, errors raised at execution, geometry kept in batch form).
 #include "api/lists.hpp"
 
+#include <algorithm>
 #include <cstring>
 #include <new>
 
@@ -48,7 +49,26 @@ void replayBlock(Context& c, const GeometryBlock& b) {
     }
     std::size_t m = 0;
     const std::size_t n = b.vertices.size();
-    for (std::size_t i = 0; i < n; ++i) {
+    const unsigned mask = b.explicitAttribs.empty() ? 0u : b.explicitAttribs[0];
+    const bool bulk = reusable && n > 0 &&
+        std::all_of(b.explicitAttribs.begin(), b.explicitAttribs.end(), [mask](std::uint8_t a) { return a == mask; });
+    if (bulk) {
+        // Every vertex sets the same attributes, so the others keep their current values through
+        // the block: the block's columns go to the pipeline in bulk, as a draw call's would, and
+        // the current values end as the last vertex (and the attributes after it) left them.
+        geometry::SoaView v = geometry::SoaView::of(b.vertices);
+        if (!(mask & kAttrNormal)) v.normal = geometry::Columns<3>{{}, c.current.normal};
+        if (!(mask & kAttrColor)) v.color = geometry::Columns<4>{{}, c.current.color};
+        if (!(mask & kAttrSecondaryColor)) v.secondaryColor = geometry::Columns<4>{{}, c.current.secondaryColor};
+        if (!(mask & kAttrTexCoord)) v.texCoord = geometry::Columns<4>{{}, c.current.texCoord};
+        if (!(mask & kAttrEdgeFlag)) {
+            v.edge = nullptr;
+            v.edgeValue = c.current.edgeFlag;
+        }
+        c.pipeline.submit(c, v);
+        applyAttribs(c, b.vertices.at(n - 1), mask);
+    }
+    for (std::size_t i = bulk ? n : 0; i < n; ++i) {
         for (; m < b.markers.size() && b.markers[m].first == i; ++m) b.markers[m].second(c);
         const geometry::VertexIn v = b.vertices.at(i);
         applyAttribs(c, v, b.explicitAttribs[i]);

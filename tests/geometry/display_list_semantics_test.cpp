@@ -974,7 +974,11 @@ TEST_F(ListTest, ReplayLightsEachVertexOnce) {
     glNewList(1, GL_COMPILE);
     for (GLenum mode : kAllModes) {
         glBegin(mode);
-        for (int i = 0; i < 12; ++i) glVertex2f(static_cast<float>(i) * 0.1f, static_cast<float>(i % 2));
+        for (int i = 0; i < 12; ++i) {
+            // Per-vertex normals: with one shared normal the block would be lit once (issue 6).
+            glNormal3f(static_cast<float>(i) * 0.05f, 0.0f, 1.0f);
+            glVertex2f(static_cast<float>(i) * 0.1f, static_cast<float>(i % 2));
+        }
         glEnd();
     }
     glEndList();
