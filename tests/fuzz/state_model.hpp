@@ -353,7 +353,8 @@ public:
         std::uint64_t count = 0;
         GLuint base = m_.listBase;
         bool baseKnown = true;
-        return walk(name, m_.callDepth, budget, count, base, baseKnown);
+        bool inside = m_.inside;
+        return walk(name, m_.callDepth, budget, count, base, baseKnown, inside);
     }
 
     // A draw's outcome from the arrays as they are now    // A draw's outcome from the arrays as they are now (§2.8, §2.9 and glshim's guards): the
@@ -401,7 +402,8 @@ public:
     }
 
 private:
-    bool walk(GLuint name, int depth, std::uint64_t budget, std::uint64_t& count, GLuint& base, bool& baseKnown) const {
+    bool walk(GLuint name, int depth, std::uint64_t budget, std::uint64_t& count, GLuint& base, bool& baseKnown,
+              bool& inside) const {
         if (depth >= kMaxListNesting) return true;
         const auto it = m_.lists.find(name);
         if (it == m_.lists.end()) return true;
@@ -409,14 +411,21 @@ private:
             if (++count > budget) return false;
             switch (op.kind) {
                 case OpKind::CallList:
-                    if (!walk(op.u[0], depth + 1, budget, count, base, baseKnown)) return false;
+                    if (!walk(op.u[0], depth + 1, budget, count, base, baseKnown, inside)) return false;
                     break;
                 case OpKind::CallLists:
                     if (!baseKnown) return false;
                     for (std::uint32_t off : op.offsets)
-                        if (!walk(base + off, depth + 1, budget, count, base, baseKnown)) return false;
+                        if (!walk(base + off, depth + 1, budget, count, base, baseKnown, inside)) return false;
                     break;
-                case OpKind::ListBase: base = op.u[0]; break;
+                // glListBase between Begin and End is an INVALID_OPERATION and changes nothing.
+                case OpKind::ListBase:
+                    if (!inside) base = op.u[0];
+                    break;
+                case OpKind::Begin:  // a bad mode fails outside; a nested Begin fails, still inside
+                    if (op.e[0] <= GL_POLYGON) inside = true;
+                    break;
+                case OpKind::End: inside = false; break;   // an End outside fails, still outside
                 case OpKind::PopAttrib: baseKnown = false; break;  // may restore another base
                 default: break;
             }
