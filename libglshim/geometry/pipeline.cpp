@@ -70,17 +70,19 @@ bool Pipeline::reuseLit(const state::Context& c, const ReuseKey& key, std::size_
         std::memcmp(&e.color, &now.color, sizeof e.color) != 0 || e.normalize != now.normalize ||
         e.rescale != now.rescale || e.precision != now.precision || e.count != n)
         return false;
-    lit_.frontPrimary = e.colors[0];
-    lit_.frontSecondary = e.colors[1];
-    lit_.backPrimary = e.colors[2];
-    lit_.backSecondary = e.colors[3];
+    useLitColors(e.colors);
     return true;
 }
 
 void Pipeline::keepLit(const state::Context& c, const ReuseKey& key, std::size_t n) {
     const Columns<4>* src[4] = {&lit_.frontPrimary, &lit_.frontSecondary, &lit_.backPrimary, &lit_.backSecondary};
+    // The earlier column a column aliases (one-sided, the back colors are the front ones), or -1.
+    int alias[4] = {-1, -1, -1, -1};
+    for (int k = 0; k < 4; ++k)
+        for (int j = 0; j < k && alias[k] < 0; ++j)
+            if (!src[k]->shared() && src[k]->col[0] == src[j]->col[0]) alias[k] = j;
     std::size_t floats = 0;
-    for (const Columns<4>* col : src) floats += col->shared() ? 0 : 4 * n;
+    for (int k = 0; k < 4; ++k) floats += (src[k]->shared() || alias[k] >= 0) ? 0 : 4 * n;
     if (const auto old = reuse_.find(key); old != reuse_.end()) {
         reuseFloats_ -= old->second.data.size();
         reuse_.erase(old);
@@ -94,8 +96,8 @@ void Pipeline::keepLit(const state::Context& c, const ReuseKey& key, std::size_t
     e.data.resize(floats);
     std::size_t at = 0;
     for (int k = 0; k < 4; ++k) {
-        e.colors[k] = *src[k];
-        if (src[k]->shared()) continue;
+        e.colors[k] = alias[k] >= 0 ? e.colors[alias[k]] : *src[k];
+        if (src[k]->shared() || alias[k] >= 0) continue;
         for (int j = 0; j < 4; ++j) {
             std::copy_n(src[k]->col[j], n, e.data.data() + at);
             e.colors[k].col[j] = e.data.data() + at;
@@ -103,11 +105,7 @@ void Pipeline::keepLit(const state::Context& c, const ReuseKey& key, std::size_t
         }
     }
     reuseFloats_ += floats;
-    // lit_ now refers to the kept copy, so the next batch may overwrite out_.
-    lit_.frontPrimary = e.colors[0];
-    lit_.frontSecondary = e.colors[1];
-    lit_.backPrimary = e.colors[2];
-    lit_.backSecondary = e.colors[3];
+    useLitColors(e.colors);  // lit_ now refers to the kept copy, so the next batch may overwrite out_
 }
 
 void Pipeline::light(state::Context& c, const SoaView& in) {
@@ -206,12 +204,28 @@ void Pipeline::lightFresh(state::Context& c, const SoaView& in) {
     stats.lightingSeconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     stats.verticesLit += n;
     stats.lightingBatches += 1;
+    setLitColors(c, {streams(0), streams(4), streams(8), streams(12)});
+}
+
+// lit_'s four colors from the evaluator's front/back primary/secondary (in that order): only
+// those assembly can use; one-sided, the back ones are the front ones; single color, the
+// secondary is the constant (0,0,0,1).
+void Pipeline::setLitColors(const state::Context& c, const std::array<Columns<4>, 4>& computed) {
+    const bool twoSided = c.lighting.twoSide;
+    const bool separate = c.lighting.colorControl == GL_SEPARATE_SPECULAR_COLOR;
     Columns<4> noSecondary;
     noSecondary.value = {0.0f, 0.0f, 0.0f, 1.0f};
-    lit_.frontPrimary = streams(0);
-    lit_.frontSecondary = separate ? streams(4) : noSecondary;
-    lit_.backPrimary = twoSided ? streams(8) : lit_.frontPrimary;
-    lit_.backSecondary = twoSided ? (separate ? streams(12) : noSecondary) : lit_.frontSecondary;
+    lit_.frontPrimary = computed[0];
+    lit_.frontSecondary = separate ? computed[1] : noSecondary;
+    lit_.backPrimary = twoSided ? computed[2] : lit_.frontPrimary;
+    lit_.backSecondary = twoSided ? (separate ? computed[3] : noSecondary) : lit_.frontSecondary;
+}
+
+void Pipeline::useLitColors(const std::array<Columns<4>, 4>& colors) {
+    lit_.frontPrimary = colors[0];
+    lit_.frontSecondary = colors[1];
+    lit_.backPrimary = colors[2];
+    lit_.backSecondary = colors[3];
 }
 
 // A constant normal (no normal array) with lights that ignore the vertex position (directional,
@@ -247,19 +261,12 @@ bool Pipeline::lightOnce(state::Context& c, const SoaView& in) {
     stats.lightingSeconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     stats.verticesLit += 1;
     stats.lightingBatches += 1;
-    const bool twoSided = c.lighting.twoSide;
-    const bool separate = c.lighting.colorControl == GL_SEPARATE_SPECULAR_COLOR;
     auto shared = [&](std::size_t base) {
         Columns<4> r;
         r.value = {out[base], out[base + 1], out[base + 2], out[base + 3]};
         return r;
     };
-    Columns<4> noSecondary;
-    noSecondary.value = {0.0f, 0.0f, 0.0f, 1.0f};
-    lit_.frontPrimary = shared(0);
-    lit_.frontSecondary = separate ? shared(4) : noSecondary;
-    lit_.backPrimary = twoSided ? shared(8) : lit_.frontPrimary;
-    lit_.backSecondary = twoSided ? (separate ? shared(12) : noSecondary) : lit_.frontSecondary;
+    setLitColors(c, {shared(0), shared(4), shared(8), shared(12)});
     return true;
 }
 

@@ -3,6 +3,7 @@
 
 #include <GL/gl.h>
 
+#include <array>
 #include <cstdint>
 #include <map>
 #include <set>
@@ -80,13 +81,15 @@ private:
         kernels::Precision precision = kernels::Precision::Exact;
         std::size_t count = 0;
         std::vector<float> data;  // the non-shared color columns
-        Columns<4> colors[4];     // front primary, front secondary, back primary, back secondary
+        std::array<Columns<4>, 4> colors;  // front primary, front secondary, back primary, back secondary
     };
     using ReuseKey = std::pair<std::uint64_t, std::uint32_t>;  // block, batch index
     void fillReuseInputs(const state::Context& c, ReuseEntry& e, std::size_t n) const;
     bool reuseLit(const state::Context& c, const ReuseKey& key, std::size_t n);
     void keepLit(const state::Context& c, const ReuseKey& key, std::size_t n);
     void lightFresh(state::Context& c, const SoaView& in);
+    void setLitColors(const state::Context& c, const std::array<Columns<4>, 4>& computed);
+    void useLitColors(const std::array<Columns<4>, 4>& colors);
 
     // Lights vertices [0, in.count) into lit_, which refers to `in` and to out_ until the next call.
     void light(state::Context& c, const SoaView& in);

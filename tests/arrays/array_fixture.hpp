@@ -33,6 +33,24 @@ struct Draw {
     std::vector<GlshimCapturedVertex> vertices;
 };
 
+// The draws a capture context recorded, copied out of it.
+inline std::vector<Draw> capturedDraws(GlshimContext* ctx) {
+    std::vector<Draw> out;
+    const int n = glshimCaptureCount(ctx);
+    for (int i = 0; i < n; ++i) {
+        GlshimCapturedDraw d{};
+        if (!glshimCaptureGet(ctx, i, &d)) continue;
+        Draw o;
+        o.primitive = d.primitive;
+        o.sourceMode = d.source_mode;
+        o.flat = d.flat;
+        o.separateSpecular = d.separate_specular;
+        o.vertices.assign(d.vertices, d.vertices + d.vertex_count);
+        out.push_back(std::move(o));
+    }
+    return out;
+}
+
 // Which attributes a test feeds from arrays (the others stay current values).
 enum Attr : unsigned { kNormal = 1, kColor = 2, kSecondary = 4, kTex = 8, kEdge = 16 };
 constexpr unsigned kAllAttribs = kNormal | kColor | kSecondary | kTex | kEdge;
@@ -50,22 +68,7 @@ protected:
         glshimDestroyContext(ctx_);
     }
 
-    std::vector<Draw> captured() const {
-        std::vector<Draw> out;
-        const int n = glshimCaptureCount(ctx_);
-        for (int i = 0; i < n; ++i) {
-            GlshimCapturedDraw d{};
-            if (!glshimCaptureGet(ctx_, i, &d)) continue;
-            Draw o;
-            o.primitive = d.primitive;
-            o.sourceMode = d.source_mode;
-            o.flat = d.flat;
-            o.separateSpecular = d.separate_specular;
-            o.vertices.assign(d.vertices, d.vertices + d.vertex_count);
-            out.push_back(std::move(o));
-        }
-        return out;
-    }
+    std::vector<Draw> captured() const { return capturedDraws(ctx_); }
     // All captured vertices of all draws, in order; then clears the record.
     std::vector<Draw> take() {
         std::vector<Draw> d = captured();

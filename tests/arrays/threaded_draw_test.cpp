@@ -17,18 +17,7 @@ std::vector<Draw> drawWithThreads(const char* threads, const Columns& cols, GLsi
     glEnable(GL_COLOR_MATERIAL);  // per-vertex colors too
     cols.bind(kNormal | kColor);
     glDrawArrays(GL_TRIANGLES, 0, n);
-    std::vector<Draw> out;
-    for (int i = 0; i < glshimCaptureCount(ctx); ++i) {
-        GlshimCapturedDraw d{};
-        if (!glshimCaptureGet(ctx, i, &d)) continue;
-        Draw o;
-        o.primitive = d.primitive;
-        o.sourceMode = d.source_mode;
-        o.flat = d.flat;
-        o.separateSpecular = d.separate_specular;
-        o.vertices.assign(d.vertices, d.vertices + d.vertex_count);
-        out.push_back(std::move(o));
-    }
+    std::vector<Draw> out = capturedDraws(ctx);
     EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_NO_ERROR));
     glshimMakeCurrent(nullptr);
     glshimDestroyContext(ctx);
