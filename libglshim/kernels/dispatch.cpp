@@ -73,6 +73,13 @@ bool floatExactKey(const validate::DerivedLighting& g) {
 
 }  // namespace
 
+KernelShape kernelShape(const validate::LightingKey& key) {
+    if (key.twoSided) return KernelShape::TwoSidedLights;
+    if (key.lightCount != 1) return KernelShape::OneSidedLights;
+    return key.lights[0].kind == static_cast<std::uint8_t>(validate::LightKind::Directional) ? KernelShape::OneDirectional
+                                                                                            : KernelShape::OnePositional;
+}
+
 bool PreparedLighting::prepare(const ReferenceInputs& in, bool hasColor, Precision p) {
     const bool usesColor = in.lighting->colorMaterialEnabled && !hasColor;
     if (cached_ && p == precision_ && hasColor == hasColor_ && *in.lighting == lighting_ &&
@@ -105,6 +112,7 @@ bool PreparedLighting::prepare(const ReferenceInputs& in, bool hasColor, Precisi
             floatLanes_ = p == Precision::Exact && floatExactKey(exact_);
         }
     }
+    shape_ = kernelShape(exact_.key);
     keyHash_ = valid_ ? (exact_.key.hash() | 1u) : 0;
     return valid_;
 }
@@ -152,9 +160,9 @@ void PreparedLighting::light(const VertexBatch& batch, const LitColors& out, uns
         if (threads > 1 && n >= kParallelVertices) {
             // Split on multiples of 64 so every vertex goes through the same vector code as on
             // one thread: the results are identical.
-            ThreadPool::instance().parallelFor(n, threads, 64, [&](std::size_t b, std::size_t e) { fn(ex, fa, approximate, &io, b, e); });
+            ThreadPool::instance().parallelFor(n, threads, 64, [&](std::size_t b, std::size_t e) { fn(ex, fa, approximate, shape_, &io, b, e); });
         } else {
-            fn(ex, fa, approximate, &io, 0, n);
+            fn(ex, fa, approximate, shape_, &io, 0, n);
         }
         return;
     }
@@ -174,7 +182,7 @@ void PreparedLighting::light(const VertexBatch& batch, const LitColors& out, uns
         const OutStream* groups[4] = {out.frontPrimary, out.frontSecondary, out.backPrimary, out.backSecondary};
         for (int s = 0; s < kOutStreams; ++s)
             io.out[s] = groups[s / 4][s % 4].data ? scratch.data() + static_cast<std::size_t>(kInStreams + s) * kBlock : nullptr;
-        fn(ex, fa, approximate, &io, 0, m);
+        fn(ex, fa, approximate, shape_, &io, 0, m);
         for (int s = 0; s < kOutStreams; ++s) {
             if (!io.out[s]) continue;
             const OutStream& o = groups[s / 4][s % 4];

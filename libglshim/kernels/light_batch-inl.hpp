@@ -76,6 +76,36 @@ HWY_INLINE hn::Vec<D> PowPositive(D d, hn::Vec<D> x, hn::TFromD<D> e) {
     return hn::IfThenElseZero(hn::Gt(x, hn::Zero(d)), r);
 }
 
+// x^e for an integer e in [1, 128] (the usual shininess and spot exponents): repeated squaring,
+// at most 14 products instead of a log and an exp, and no less accurate (error ≤ (e−1)·ε
+// relative). Same edge behaviour as PowPositive: 0 at x = 0 or NaN, saturating at the largest
+// finite value instead of ∞.
+template <class D>
+HWY_INLINE hn::Vec<D> PowInteger(D d, hn::Vec<D> x, unsigned e) {
+    using T = hn::TFromD<D>;
+    auto b = x;
+    while (!(e & 1u)) {
+        b = hn::Mul(b, b);
+        e >>= 1;
+    }
+    auto r = b;
+    while (e >>= 1) {
+        b = hn::Mul(b, b);
+        if (e & 1u) r = hn::Mul(r, b);
+    }
+    r = hn::Min(r, hn::Set(d, hwy::HighestValue<T>()));
+    return hn::IfThenElseZero(hn::Gt(x, hn::Zero(d)), r);
+}
+
+// x^e for x ≥ 0 and e > 0 (GL's exponents lie in [0, 128]).
+template <class D>
+HWY_INLINE hn::Vec<D> Pow(D d, hn::Vec<D> x, hn::TFromD<D> e) {
+    using T = hn::TFromD<D>;
+    const unsigned ie = static_cast<unsigned>(e);
+    if (e >= T(1) && e <= T(128) && static_cast<T>(ie) == e) return PowInteger(d, x, ie);
+    return PowPositive(d, x, e);
+}
+
 template <class D>
 HWY_INLINE hn::Vec<D> Clamp01(D d, hn::Vec<D> v) {
     using T = hn::TFromD<D>;
@@ -124,15 +154,20 @@ HWY_INLINE hn::Vec<D> MulSat(D d, hn::Vec<D> a, hn::Vec<D> x) {
     return hn::IfThenZeroElse(hn::Eq(x, hn::Zero(d)), hn::Mul(a, x));
 }
 
+// The compile-time shape of a key (architecture: principle 1), beside kCM and kFast: the number
+// of lit sides, and whether the key has exactly one light (its own path, no loop) and of which
+// kind. The rest of the key stays run-time branches that are the same for every vector.
+enum class Single { Any = 0, Directional = 1, Positional = 2 };
+
 // Lights the N vertices at offset i of io.
-template <class D, bool kCM, bool kFast>
+template <class D, bool kCM, bool kFast, int kSides, Single kSingle>
 HWY_INLINE void LightVector(D d, const validate::DerivedLightingT<hn::TFromD<D>>& g, const SoaIo& io, std::size_t i) {
     using T = hn::TFromD<D>;
     using V = hn::Vec<D>;
     const validate::LightingKey& key = g.key;
     const V zero = hn::Zero(d), one = hn::Set(d, T(1));
     auto bc = [d](T x) { return hn::Set(d, x); };
-    const int sides = key.twoSided ? 2 : 1;
+    constexpr int sides = kSides;
 
     // The eye-space normal (§2.11.3): rescale is folded into the matrix.
     const V nox = LoadStream(d, io.in[kNx] + i), noy = LoadStream(d, io.in[kNy] + i), noz = LoadStream(d, io.in[kNz] + i);
@@ -206,10 +241,11 @@ HWY_INLINE void LightVector(D d, const validate::DerivedLightingT<hn::TFromD<D>>
         for (int k = 0; k < 3; ++k) sec[s][k] = zero;
     }
 
-    for (int l = 0; l < key.lightCount; ++l) {
+    const int count = kSingle == Single::Any ? key.lightCount : 1;
+    for (int l = 0; l < count; ++l) {
         const validate::LightKey lk = key.lights[l];
         const validate::DerivedLightT<T>& L = g.lights[l];
-        const auto kind = static_cast<validate::LightKind>(lk.kind);
+        const auto kind = kSingle == Single::Directional ? validate::LightKind::Directional : static_cast<validate::LightKind>(lk.kind);
         V px, py, pz;  // VP
         V attSpot = one;
         bool scaled = false;
@@ -232,8 +268,11 @@ HWY_INLINE void LightVector(D d, const validate::DerivedLightingT<hn::TFromD<D>>
             if (kind == validate::LightKind::Spot) {
                 const V sd = hn::Neg(Dot3<D>(px, py, pz, bc(L.spotDirection[0]), bc(L.spotDirection[1]), bc(L.spotDirection[2])));
                 const auto inside = hn::Ge(sd, bc(L.cosCutoff));  // unclamped, inclusive (§10)
-                const V sp = lk.spotExponentZero ? one : PowPositive(d, hn::Max(sd, zero), L.spotExponent);
-                const V spot = hn::IfThenElseZero(inside, sp);
+                V spot = zero;
+                if (!hn::AllFalse(d, inside)) {  // no vertex of the vector in the cone: no power
+                    const V sp = lk.spotExponentZero ? one : Pow(d, hn::Max(sd, zero), L.spotExponent);
+                    spot = hn::IfThenElseZero(inside, sp);
+                }
                 attSpot = scaled ? (lk.attenuationMayBeInfinite ? MulSat(d, attSpot, spot) : hn::Mul(attSpot, spot)) : spot;
                 scaled = true;
             }
@@ -251,23 +290,37 @@ HWY_INLINE void LightVector(D d, const validate::DerivedLightingT<hn::TFromD<D>>
                 nh = hn::Mul(Dot3<D>(nx, ny, nz, hx, hy, hz), inv);
             }
         }
+        // Which side each vertex lights (eq. 2.2; the back side uses −n, §1.6), and the specular
+        // powers: a vertex has n·VP > 0 for the front or < 0 for the back, never both, so with one
+        // shininess a single power per vertex serves both sides. A vector whose vertices all face
+        // away needs none (its specular is 0 whatever the power).
+        hn::Mask<D> facing[2];
+        bool sideSpec[2] = {false, false};
+        V spec[2] = {zero, zero};
+        for (int s = 0; s < sides; ++s) {
+            facing[s] = hn::Gt(s == 0 ? nl : hn::Neg(nl), zero);
+            sideSpec[s] = lk.specularActive &&
+                          (kCM || L.specular[s][0] != T(0) || L.specular[s][1] != T(0) || L.specular[s][2] != T(0));
+        }
+        if (sides == 2 && sideSpec[0] && sideSpec[1] && g.shininess[0] == g.shininess[1]) {
+            const T srm = g.shininess[0];
+            if (!hn::AllFalse(d, hn::Or(facing[0], facing[1]))) {
+                const V p = srm == T(0) ? one : Pow(d, hn::Max(hn::IfThenElse(facing[0], nh, hn::Neg(nh)), zero), srm);  // 0^0 = 1
+                spec[0] = hn::IfThenElseZero(facing[0], p);
+                spec[1] = hn::IfThenElseZero(facing[1], p);
+            }
+        } else {
+            for (int s = 0; s < sides; ++s) {
+                if (!sideSpec[s] || hn::AllFalse(d, facing[s])) continue;
+                const T srm = g.shininess[s];
+                const V p = srm == T(0) ? one : Pow(d, hn::Max(s == 0 ? nh : hn::Neg(nh), zero), srm);  // 0^0 = 1
+                spec[s] = hn::IfThenElseZero(facing[s], p);
+            }
+        }
         for (int s = 0; s < sides; ++s) {
             const int su = s;
-            const V nls = s == 0 ? nl : hn::Neg(nl);  // the back side uses −n (§1.6)
-            const auto f = hn::Gt(nls, zero);          // eq. 2.2
-            const V diff = hn::IfThenElseZero(f, nls);
-            V spec = zero;
-            bool hasSpec = false;
-            const bool sideSpec = lk.specularActive && (kCM ? true
-                                                            : (L.specular[su][0] != T(0) || L.specular[su][1] != T(0) ||
-                                                               L.specular[su][2] != T(0)));
-            if (sideSpec) {
-                const T srm = g.shininess[su];
-                const V nhs = s == 0 ? nh : hn::Neg(nh);
-                const V p = srm == T(0) ? one : PowPositive(d, hn::Max(nhs, zero), srm);  // 0^0 = 1
-                spec = hn::IfThenElseZero(f, p);
-                hasSpec = true;
-            }
+            const V diff = hn::IfThenElseZero(facing[s], s == 0 ? nl : hn::Neg(nl));
+            const bool hasSpec = sideSpec[s];
             V cols[3] = {cr, cg, cb};
             for (int k = 0; k < 3; ++k) {
                 V amb = L.ambientFolded ? zero : bc(L.ambient[su][k]);
@@ -281,7 +334,7 @@ HWY_INLINE void LightVector(D d, const validate::DerivedLightingT<hn::TFromD<D>>
                     if (tracks(s, ColorMaterialMode::Specular, ColorMaterialMode::Specular)) spc = hn::Mul(spc, cols[k]);
                 }
                 const V ad = hn::MulAdd(diff, dif, amb);
-                const V sp = hasSpec ? hn::Mul(spec, spc) : zero;
+                const V sp = hasSpec ? hn::Mul(spec[s], spc) : zero;
                 if (key.separateSpecular) {
                     if (scaled) {
                         pri[s][k] = hn::Add(pri[s][k], lk.attenuationMayBeInfinite ? MulSat(d, attSpot, ad) : hn::Mul(attSpot, ad));
@@ -318,12 +371,12 @@ HWY_INLINE void LightVector(D d, const validate::DerivedLightingT<hn::TFromD<D>>
     }
 }
 
-template <class D, bool kCM, bool kFast>
+template <class D, bool kCM, bool kFast, int kSides, Single kSingle>
 HWY_NOINLINE void LightRange(D d, const validate::DerivedLightingT<hn::TFromD<D>>& g, const SoaIo& io, std::size_t begin,
                              std::size_t end) {
     const std::size_t N = hn::Lanes(d);
     std::size_t i = begin;
-    for (; i + N <= end; i += N) LightVector<D, kCM, kFast>(d, g, io, i);
+    for (; i + N <= end; i += N) LightVector<D, kCM, kFast, kSides, kSingle>(d, g, io, i);
     if (i == end) return;
     // The tail goes through the same code on a padded copy (architecture: principle 5).
     constexpr std::size_t kMax = 64;
@@ -337,36 +390,47 @@ HWY_NOINLINE void LightRange(D d, const validate::DerivedLightingT<hn::TFromD<D>
         tail.in[s] = inBuf[s];
     }
     for (int s = 0; s < kOutStreams; ++s) tail.out[s] = io.out[s] ? outBuf[s] : nullptr;
-    LightVector<D, kCM, kFast>(d, g, tail, 0);
+    LightVector<D, kCM, kFast, kSides, kSingle>(d, g, tail, 0);
     for (int s = 0; s < kOutStreams; ++s)
         if (io.out[s])
             for (std::size_t k = 0; k < n; ++k) io.out[s][i + k] = outBuf[s][k];
 }
 
+template <class D, bool kCM, bool kFast>
+HWY_INLINE void LightRangeForShape(D d, const validate::DerivedLightingT<hn::TFromD<D>>& g, KernelShape shape, const SoaIo& io,
+                                   std::size_t begin, std::size_t end) {
+    switch (shape) {
+        case KernelShape::OneDirectional: return LightRange<D, kCM, kFast, 1, Single::Directional>(d, g, io, begin, end);
+        case KernelShape::OnePositional: return LightRange<D, kCM, kFast, 1, Single::Positional>(d, g, io, begin, end);
+        case KernelShape::OneSidedLights: return LightRange<D, kCM, kFast, 1, Single::Any>(d, g, io, begin, end);
+        case KernelShape::TwoSidedLights: return LightRange<D, kCM, kFast, 2, Single::Any>(d, g, io, begin, end);
+    }
+}
+
 // The exported per-target entry: double lanes (exact), or float lanes, exact arithmetic or
 // (approximate) the fast approximations.
 HWY_NOINLINE void LightSoa(const validate::DerivedLighting* exact, const validate::DerivedLightingT<float>* fast,
-                           bool approximate, const SoaIo* io, std::size_t begin, std::size_t end) {
+                           bool approximate, KernelShape shape, const SoaIo* io, std::size_t begin, std::size_t end) {
     if (exact) {
         const hn::ScalableTag<double> d;
         const bool cm = exact->key.colorMaterial[0] != 0 || exact->key.colorMaterial[1] != 0;
         if (cm)
-            LightRange<decltype(d), true, false>(d, *exact, *io, begin, end);
+            LightRangeForShape<decltype(d), true, false>(d, *exact, shape, *io, begin, end);
         else
-            LightRange<decltype(d), false, false>(d, *exact, *io, begin, end);
+            LightRangeForShape<decltype(d), false, false>(d, *exact, shape, *io, begin, end);
     } else {
         const hn::ScalableTag<float> d;
         const bool cm = fast->key.colorMaterial[0] != 0 || fast->key.colorMaterial[1] != 0;
         if (approximate) {
             if (cm)
-                LightRange<decltype(d), true, true>(d, *fast, *io, begin, end);
+                LightRangeForShape<decltype(d), true, true>(d, *fast, shape, *io, begin, end);
             else
-                LightRange<decltype(d), false, true>(d, *fast, *io, begin, end);
+                LightRangeForShape<decltype(d), false, true>(d, *fast, shape, *io, begin, end);
         } else {
             if (cm)
-                LightRange<decltype(d), true, false>(d, *fast, *io, begin, end);
+                LightRangeForShape<decltype(d), true, false>(d, *fast, shape, *io, begin, end);
             else
-                LightRange<decltype(d), false, false>(d, *fast, *io, begin, end);
+                LightRangeForShape<decltype(d), false, false>(d, *fast, shape, *io, begin, end);
         }
     }
 }

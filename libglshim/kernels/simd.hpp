@@ -5,6 +5,7 @@
 #include <memory>
 
 #include "kernels/reference.hpp"
+#include "kernels/soa_io.hpp"
 #include "validate/derived_lighting.hpp"
 
 namespace glshim::kernels {
@@ -39,6 +40,8 @@ public:
     // Exact mode in float lanes (twice the lanes of double): keys whose worst error float
     // arithmetic keeps within the exact bound (dispatch.cpp says which).
     bool floatLanes() const { return floatLanes_; }
+    // The compiled code the key takes (one light has its own path).
+    KernelShape shape() const { return shape_; }
 
 private:
     bool valid_ = false;
@@ -53,8 +56,11 @@ private:
     validate::DerivedLighting exact_{};
     validate::DerivedLightingT<float> fast_{};
     bool floatLanes_ = false;
+    KernelShape shape_ = KernelShape::OneSidedLights;
     std::uint64_t keyHash_ = 0;
 };
+
+KernelShape kernelShape(const validate::LightingKey& key);
 
 // One-shot: lights with the SIMD kernel when the state allows it, else with the reference.
 // Returns the key hash of the kernel used (0 for the reference).

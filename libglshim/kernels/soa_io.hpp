@@ -8,6 +8,11 @@ inline constexpr int kPx = 0, kPy = 1, kPz = 2, kPw = 3, kNx = 4, kNy = 5, kNz =
 // Output streams: four RGBA groups.
 inline constexpr int kFrontPrimary = 0, kFrontSecondary = 4, kBackPrimary = 8, kBackSecondary = 12, kOutStreams = 16;
 
+// The compiled code a key takes (architecture: principle 1): a one-sided key with exactly one light
+// has its own code per kind of light, with no loop; other keys loop over their lights, with the
+// number of sides fixed at compile time.
+enum class KernelShape : unsigned char { OneDirectional, OnePositional, OneSidedLights, TwoSidedLights };
+
 // Unit-stride float streams; a null output is not written.
 struct SoaIo {
     const float* in[kInStreams] = {};

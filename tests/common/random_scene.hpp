@@ -94,6 +94,10 @@ struct Options {
     // When false: only w = 1 vertices, no zero normals, no light at a vertex, no zero attenuation
     // denominators, no singular modelview, eye-space vertices inside [-8,8]^3 (in fact [-6,6]^3).
     bool allowEdgeCases = true;
+    // When true: the exponents drawn from [0, 128] become the integers 0..42 instead (the same
+    // draws, so the rest of the scene is unchanged), around the kernels' integer-power path and
+    // their float-lane limit of 32. The fixed exponents 0 and 128 stay.
+    bool integerExponents = false;
 };
 
 namespace detail {
@@ -350,6 +354,9 @@ inline Scene randomScene(uint32_t seed, const Options& opt = {}) {
     s.seed = seed;
     const bool edge = opt.allowEdgeCases;
     const int nv = opt.vertices > 0 ? opt.vertices : 0;
+    auto drawnExponent = [&opt](double x) {
+        return opt.integerExponents ? static_cast<float>(std::floor(x / 3.0)) : static_cast<float>(x);
+    };
 
     // Scene-level decisions first, so the rest can honour them.
     const bool exact = edge && r.chance(0.3);
@@ -493,7 +500,7 @@ inline Scene randomScene(uint32_t seed, const Options& opt = {}) {
             L.spotCutoff = 90.0f;
         }
         const int ek = r.below(10);
-        L.spotExponent = ek < 3 ? 0.0f : (ek < 8 ? static_cast<float>(r.range(0.0, 128.0)) : 128.0f);
+        L.spotExponent = ek < 3 ? 0.0f : (ek < 8 ? drawnExponent(r.range(0.0, 128.0)) : 128.0f);
 
         if (lightW[static_cast<size_t>(li)] == 0.0 || r.chance(0.4)) {
             if (lightW[static_cast<size_t>(li)] == 0.0 && r.chance(0.5)) {
@@ -646,7 +653,7 @@ inline Scene randomScene(uint32_t seed, const Options& opt = {}) {
         randomColor(r, m.specular, 0.9, cs, false);
         randomColor(r, m.emission, r.chance(0.6) ? 0.05 : 0.3, cs, false);
         const int k = r.below(20);
-        m.shininess = k < 4 ? 0.0f : (k < 7 ? 128.0f : static_cast<float>(r.range(0.0, 128.0)));
+        m.shininess = k < 4 ? 0.0f : (k < 7 ? 128.0f : drawnExponent(r.range(0.0, 128.0)));
     };
     randomMaterial(s.front);
     if (s.twoSide && r.chance(0.9)) {

@@ -99,6 +99,29 @@ TEST_P(SimdAccuracy, EveryTargetWithinBoundOnRandomScenes) {
     EXPECT_GE(tested, 2) << "expected at least a SIMD target and the scalar fallback";
 }
 
+// The same with integer exponents 0..42 (and the fixed 0 and 128): the kernels raise integers by
+// repeated squaring, and keep float lanes in exact mode up to 32.
+TEST_P(SimdAccuracy, EveryTargetWithinBoundWithIntegerExponents) {
+    const Case c = GetParam();
+    const std::int64_t targets = kernels::compiledTargets();
+    int tested = 0;
+    for (std::int64_t t = targets; t; t &= t - 1) {
+        const std::int64_t bit = t & -t;
+        kernels::forceTargets(bit);
+        Errors edge, plain;
+        scene::Options edgeOptions{24, true}, plainOptions{24, false};
+        edgeOptions.integerExponents = plainOptions.integerExponents = true;
+        for (uint32_t seed = 1; seed <= 1500; ++seed) runScene(scene::randomScene(seed, edgeOptions), c.precision, edge);
+        for (uint32_t seed = 60001; seed <= 61000; ++seed) runScene(scene::randomScene(seed, plainOptions), c.precision, plain);
+        std::printf("%-8s %-6s integer exponents, edge-case scenes %ld: worst %.3g | plain scenes %ld: worst %.3g\n",
+                    hwy::TargetName(bit), c.precision, edge.scenes, edge.worst, plain.scenes, plain.worst);
+        EXPECT_LE(edge.worst, c.bound) << hwy::TargetName(bit) << " at " << edge.where;
+        EXPECT_LE(plain.worst, c.bound) << hwy::TargetName(bit) << " at " << plain.where;
+        ++tested;
+    }
+    EXPECT_GE(tested, 2);
+}
+
 INSTANTIATE_TEST_SUITE_P(Precision, SimdAccuracy,
                          ::testing::Values(Case{"exact", kExactBound}, Case{"fast", kFastBound}),
                          [](const ::testing::TestParamInfo<Case>& i) { return std::string(i.param.precision); });

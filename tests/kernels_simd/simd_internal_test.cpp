@@ -132,6 +132,83 @@ TEST(SimdKernel, MatchesTheReferenceWithAndWithoutColorMaterial) {
         }
 }
 
+state::LightingGroup oneLight(bool positional, bool spot, bool twoSided) {
+    state::LightingGroup g;
+    g.lightingEnabled = true;
+    g.lightEnabled[3] = true;
+    g.lights[3].diffuse = {0.7f, 0.6f, 0.5f, 1.0f};
+    g.lights[3].ambient = {0.1f, 0.1f, 0.1f, 1.0f};
+    g.lights[3].specular = {1.0f, 0.9f, 0.8f, 1.0f};
+    g.lights[3].position = positional ? glm::vec4(0.5f, 1.0f, 1.5f, 1.0f) : glm::vec4(0.3f, 0.5f, 1.0f, 0.0f);
+    if (positional) g.lights[3].quadraticAttenuation = 0.05f;
+    if (spot) {
+        g.lights[3].spotDirection = {-0.2f, -0.3f, -1.0f};
+        g.lights[3].spotCutoff = 60.0f;
+        g.lights[3].spotExponent = 5.0f;
+    }
+    g.material[0].specular = {0.6f, 0.6f, 0.6f, 1.0f};
+    g.material[0].shininess = 20.0f;
+    g.material[1] = g.material[0];
+    g.twoSide = twoSided;
+    return g;
+}
+
+// Each kind of key takes its own compiled code: one-sided keys with one light have a path per
+// kind, with no loop over lights; the others loop, with the sides fixed at compile time.
+TEST(KernelShape, OneLightHasItsOwnPath) {
+    using kernels::KernelShape;
+    struct Want {
+        state::LightingGroup g;
+        KernelShape shape;
+    };
+    state::LightingGroup dark = oneLight(false, false, false);
+    dark.lights[3].ambient = dark.lights[3].diffuse = dark.lights[3].specular = {0, 0, 0, 1};
+    const Want cases[] = {{oneLight(false, false, false), KernelShape::OneDirectional},
+                          {oneLight(true, false, false), KernelShape::OnePositional},
+                          {oneLight(true, true, false), KernelShape::OnePositional},
+                          {oneLight(true, true, true), KernelShape::TwoSidedLights},
+                          {fourLights(), KernelShape::TwoSidedLights},
+                          {dark, KernelShape::OneSidedLights}};
+    for (const Want& w : cases) {
+        kernels::PreparedLighting prep;
+        ASSERT_TRUE(prep.prepare(inputs(w.g), false, Precision::Exact));
+        EXPECT_EQ(prep.shape(), w.shape) << "lights " << int(prep.key().lightCount);
+    }
+    state::LightingGroup two = fourLights();
+    two.twoSide = false;
+    kernels::PreparedLighting prep;
+    ASSERT_TRUE(prep.prepare(inputs(two), false, Precision::Exact));
+    EXPECT_EQ(prep.shape(), KernelShape::OneSidedLights);
+}
+
+// Every shape, with and without color material, at integer exponents (repeated squaring, up to
+// and past the float-lane limit of 32) and at non-integer ones, against the scalar reference. Two
+// sides with one shininess share one power per vertex; with two shininesses each side has its own.
+TEST(SimdKernel, EveryShapeAndExponentMatchesTheReference) {
+    const float exponents[] = {1.0f, 2.0f, 3.0f, 7.0f, 16.0f, 31.0f, 32.0f, 33.0f, 64.0f, 127.0f, 128.0f, 0.5f, 12.25f};
+    for (int kind = 0; kind < 4; ++kind)
+        for (float e : exponents)
+            for (bool cm : {false, true})
+                for (Precision p : {Precision::Exact, Precision::Fast}) {
+                    state::LightingGroup g = kind < 3 ? oneLight(kind >= 1, kind == 2, false) : fourLights();
+                    for (auto& m : g.material) m.shininess = e;
+                    for (auto& L : g.lights)
+                        if (L.spotCutoff != 180.0f) L.spotExponent = e;
+                    for (bool twoSided : {false, true}) {
+                        g.twoSide = twoSided;
+                        for (bool sameShininess : {true, false}) {
+                            if (!sameShininess && !twoSided) continue;
+                            g.material[1].shininess = sameShininess ? e : std::fmin(128.0f, e * 2.0f + 1.0f);
+                            std::vector<float> k[4], r[4];
+                            lightBoth(g, cm, 1001, p, 1, k, r);
+                            EXPECT_LE(worst(k, r), p == Precision::Exact ? 1e-5 : 1e-3)
+                                << "kind " << kind << " exponent " << e << " color material " << cm << " two-sided "
+                                << twoSided << " same shininess " << sameShininess;
+                        }
+                    }
+                }
+}
+
 // Unit-stride (SoA) batches of ≥ 64k vertices split across the pool; each vertex goes through
 // the same vector code, so the output is bitwise that of one thread.
 TEST(SimdKernel, ThreadsGiveIdenticalResults) {
