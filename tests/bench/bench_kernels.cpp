@@ -92,7 +92,14 @@ struct Fixture {
         }
         return c;
     }
-    double bytesPerVertex() const { return 12.0 + 16.0 + (scene.twoSide ? 32.0 : 16.0); }
+    // The bytes the SIMD kernel moves per vertex: the normal, the position (only its w when no
+    // light is positional and the viewer is at infinity: the modelview is affine), and the front
+    // (and back) primary color written.
+    double bytesPerVertex() const {
+        bool eyePosition = scene.localViewer;
+        for (const bench::BenchLight& L : scene.lights) eyePosition = eyePosition || L.position[3] != 0.0f;
+        return 12.0 + (eyePosition ? 16.0 : 4.0) + (scene.twoSide ? 32.0 : 16.0);
+    }
 };
 
 std::vector<std::unique_ptr<Fixture>>& fixtures() {
@@ -162,9 +169,12 @@ void BM_Light(benchmark::State& st) {
                 kernels::activeTargetName());
 }
 
-// Triad a = b + s·c over 3 × 64 MB: the memory bandwidth of one core, measured in the same run.
+// Triad a = b + s·c (12 bytes per element, the STREAM count) over a working set of range(0)
+// bytes: the bandwidth of one core for data resident where the kernels' data is, measured in the
+// same run. Three sizes: inside the 2 MiB L2, the bench's own footprint (1M vertices: about
+// 44-60 MB, which this machine's large L3 may hold), and far beyond any cache.
 void BM_Triad(benchmark::State& st) {
-    const std::size_t n = std::max<std::size_t>(vertexCount() * 16, 1024);
+    const std::size_t n = std::max<std::size_t>(static_cast<std::size_t>(st.range(0)) / 12, 1024);
     std::vector<float> a(n), b(n, 1.0f), c(n, 2.0f);
     for (auto _ : st) {
         for (std::size_t i = 0; i < n; ++i) a[i] = b[i] + 0.5f * c[i];
@@ -172,10 +182,17 @@ void BM_Triad(benchmark::State& st) {
         benchmark::ClobberMemory();
     }
     st.SetBytesProcessed(static_cast<std::int64_t>(st.iterations()) * static_cast<std::int64_t>(n * 12));
+    st.SetLabel(st.range(1) == 0 ? "l2" : st.range(1) == 1 ? "working-set" : "beyond-cache");
 }
 
 void registerAll() {
-    benchmark::RegisterBenchmark("triad", BM_Triad)->Unit(benchmark::kMillisecond)->UseRealTime();
+    const auto footprint = static_cast<std::int64_t>(vertexCount() * 44);  // S1: 44 bytes per vertex
+    benchmark::RegisterBenchmark("triad", BM_Triad)->Args({3 << 19, 0})->Unit(benchmark::kMillisecond)->UseRealTime();
+    benchmark::RegisterBenchmark("triad", BM_Triad)->Args({footprint, 1})->Unit(benchmark::kMillisecond)->UseRealTime();
+    benchmark::RegisterBenchmark("triad", BM_Triad)
+        ->Args({std::max<std::int64_t>(footprint * 16, 3 << 20), 2})
+        ->Unit(benchmark::kMillisecond)
+        ->UseRealTime();
     for (int s = 0; s < 5; ++s)
         for (int k = 0; k < 3; ++k)
             for (int t = 0; t < 2; ++t)

@@ -8,38 +8,55 @@ OUT="$ROOT/out/bench"
 mkdir -p "$OUT"
 BIN="$BUILD/bin"
 export LP_NUM_THREADS=0   # llvmpipe single-threaded, like glshim's one-thread figures
-"$BIN/glshim_bench" --benchmark_min_time=0.2 --benchmark_format=json --benchmark_out="$OUT/kernels.json" \
-  --benchmark_out_format=json >/dev/null
+# Every figure is the best of several runs, on both sides: glshim's kernels 5 repetitions, Mesa
+# and glshim end to end 5 timed passes each (the machine's speed drifts from minute to minute).
+"$BIN/glshim_bench" --benchmark_min_time=0.2 --benchmark_repetitions=5 --benchmark_format=json \
+  --benchmark_out="$OUT/kernels.json" --benchmark_out_format=json >/dev/null
 "$BIN/glshim_mesa_bench" 1000000 5 >"$OUT/mesa.csv"
-GLSHIM_THREADS=1 "$BIN/glshim-run" "$BIN/glshim_mesa_bench" 1000000 3 >"$OUT/glshim_e2e.csv" 2>/dev/null || true
+GLSHIM_THREADS=1 "$BIN/glshim-run" "$BIN/glshim_mesa_bench" 1000000 5 >"$OUT/glshim_e2e.csv" 2>/dev/null || true
 python3 - "$OUT" <<'PY'
 import csv, json, sys
 out = sys.argv[1]
 k = json.load(open(f"{out}/kernels.json"))
 mesa = dict(l.strip().split(",") for l in open(f"{out}/mesa.csv") if "," in l)
 e2e = dict(l.strip().split(",") for l in open(f"{out}/glshim_e2e.csv") if "," in l)
-bw = next(b["bytes_per_second"] for b in k["benchmarks"] if b["name"].startswith("triad"))
-rows = []
+# Best repetition per benchmark (highest rate), in the order of the first run.
+best = {}
+rate = lambda b: b.get("items_per_second", b.get("bytes_per_second", 0))
 for b in k["benchmarks"]:
-    if not b["name"].startswith("light") or "label" not in b: continue
-    scene, kernel, threads, target = b["label"].split("/")
+    if b.get("run_type") == "aggregate" or "label" not in b: continue
+    key = (b["name"], b["label"])
+    if key not in best or rate(b) > rate(best[key]): best[key] = b
+triad = {label: b["bytes_per_second"] for (name, label), b in best.items() if name.startswith("triad")}
+bw, bw_ws, bw_mem = triad["l2"], triad["working-set"], triad["beyond-cache"]
+rows = []
+for (name, label), b in best.items():
+    if not name.startswith("light"): continue
+    scene, kernel, threads, target = label.split("/")
     mvps = b["items_per_second"] / 1e6
     roof = bw / b["bytes_per_vertex"] / 1e6
+    roof_ws = bw_ws / b["bytes_per_vertex"] / 1e6
     m = float(mesa.get(scene, "nan"))
     rows.append(dict(scene=scene, kernel=kernel, threads=threads, target=target, mvps=f"{mvps:.2f}",
                      worst_err=f"{b['worst_err']:.3g}", mean_err=f"{b['mean_err']:.3g}", mesa_mvps=f"{m:.2f}",
-                     ratio_to_mesa=f"{mvps / m:.2f}", roofline_mvps=f"{roof:.1f}", fraction_of_roofline=f"{mvps / roof:.2f}",
+                     ratio_to_mesa=f"{mvps / m:.2f}", bytes_per_vertex=f"{b['bytes_per_vertex']:.0f}",
+                     roofline_mvps=f"{roof:.1f}", fraction_of_roofline=f"{mvps / roof:.2f}",
+                     roofline_working_set_mvps=f"{roof_ws:.1f}", fraction_of_working_set_roofline=f"{mvps / roof_ws:.2f}",
                      glshim_e2e_mvps=e2e.get(scene, "nan")))
 with open(f"{out}/results.csv", "w", newline="") as f:
     w = csv.DictWriter(f, fieldnames=list(rows[0].keys()))
     w.writeheader(); w.writerows(rows)
 with open(f"{out}/summary.txt", "w") as f:
-    f.write(f"triad bandwidth (one core, this run): {bw / 1e9:.2f} GB/s\n")
-    f.write("scene  kernel     threads  Mvert/s  worst_err  mean_err  Mesa  ratio  roofline  e2e_glshim  e2e/Mesa\n")
+    f.write(f"triad bandwidth, one core, this run (12 bytes per element): {bw / 1e9:.2f} GB/s with the data in L2 (1.5 MiB), "
+            f"{bw_ws / 1e9:.2f} GB/s at the bench's footprint (44 bytes × the vertex count), {bw_mem / 1e9:.2f} GB/s far beyond the caches\n")
+    f.write("roofline = the L2 triad / the bytes the kernel moves per vertex; ws = the same at the bench's footprint\n")
+    f.write("scene  kernel     threads  Mvert/s  worst_err  mean_err    Mesa  ratio  B/vert  roofline  of_roof  ws_roof  of_ws  e2e_glshim  e2e/Mesa\n")
     for r in rows:
         e = r["glshim_e2e_mvps"]; er = (float(e) / float(r["mesa_mvps"])) if e != "nan" else float("nan")
         f.write(f"{r['scene']:5}  {r['kernel']:9}  {r['threads']:7}  {r['mvps']:>7}  {r['worst_err']:>9}  {r['mean_err']:>8}  "
-                f"{r['mesa_mvps']:>5}  {r['ratio_to_mesa']:>5}  {r['roofline_mvps']:>8}  {e:>10}  {er:8.2f}\n")
+                f"{r['mesa_mvps']:>6}  {r['ratio_to_mesa']:>5}  {r['bytes_per_vertex']:>6}  {r['roofline_mvps']:>8}  "
+                f"{r['fraction_of_roofline']:>7}  {r['roofline_working_set_mvps']:>7}  {r['fraction_of_working_set_roofline']:>5}  "
+                f"{e:>10}  {er:8.2f}\n")
     f.write("\nimmediate mode (glBegin(GL_POINTS), glNormal3fv + glVertex3fv per vertex), one thread:\n")
     f.write("scene  Mesa_Mvert/s  glshim_Mvert/s  glshim/Mesa\n")
     for s, v in mesa.items():
