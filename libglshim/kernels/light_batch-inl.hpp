@@ -1,8 +1,10 @@
 // The SIMD batch lighting kernel, compiled once per Highway target (GL 2.1 §2.14.1 on SoA batches, spec notes §10).
 //
-// One vector of vertices at a time, every light of the LightingKey in turn. Lane type double
-// (GLSHIM_PRECISION=exact: within 1e-5 of the reference, pow as exp(e·log x)) or float (fast:
-// approximate reciprocal square roots, float pow).
+// One vector of vertices at a time, every light of the LightingKey in turn, compiled per shape of
+// the key (KernelShape). Lane type double (GLSHIM_PRECISION=exact, keys float cannot keep within
+// 1e-5) or float (exact keys it can, dispatch.cpp; and fast). Integer powers by repeated squaring,
+// others as exp(e·log x); float lanes use the hardware estimates of 1/√x and 1/x with a Newton step
+// (fast: 1/x without the step).
 // NOTE: no include guard on purpose: foreach_target.h re-includes this file per target.
 #if defined(GLSHIM_KERNELS_LIGHT_BATCH_INL_H_) == defined(HWY_TARGET_TOGGLE)
 #ifdef GLSHIM_KERNELS_LIGHT_BATCH_INL_H_
@@ -44,19 +46,55 @@ HWY_INLINE void StoreStream(D d, hn::Vec<D> v, float* p) {
     }
 }
 
-// 1/√x for x > 0, 0 for x = 0 (so unit(0) = 0, §10). Fast: the hardware estimate and one Newton step.
-template <class D, bool kFast>
+// Float lanes on x86 targets, whose estimates of 1/x and 1/√x carry at least 12 bits (one Newton
+// step then gives float precision). The scalar targets' bit trick and NEON's 8-bit estimates are
+// too coarse: those divide.
+template <class D>
+inline constexpr bool kEstimates = std::is_same_v<hn::TFromD<D>, float> && HWY_ARCH_X86 && HWY_TARGET != HWY_SCALAR &&
+                                   HWY_TARGET != HWY_EMU128;
+
+// Where x is a normal float (the estimates' domain).
+template <class D>
+HWY_INLINE hn::Mask<D> NormalFloat(D d, hn::Vec<D> x) {
+    using T = hn::TFromD<D>;
+    return hn::And(hn::Ge(x, hn::Set(d, T(1.17549435e-38f))), hn::Le(x, hn::Set(d, T(1.7e38f))));
+}
+
+// 1/√x for x > 0; 0 for x ≤ 0, NaN (so unit(0) = 0, §10) and +∞. Float lanes: the hardware
+// estimate and one Newton step (within a few ulp) where x is a normal float; other lanes, and
+// double lanes, divide by the square root. Each lane's result depends on that lane alone.
+template <class D>
 HWY_INLINE hn::Vec<D> RsqrtOrZero(D d, hn::Vec<D> x) {
     using T = hn::TFromD<D>;
-    hn::Vec<D> r;
-    // The scalar targets' estimate is a bit trick too coarse for one Newton step: divide there.
-    if constexpr (kFast && std::is_same_v<T, float> && HWY_TARGET != HWY_SCALAR && HWY_TARGET != HWY_EMU128) {
+    const auto exact = [d, x] { return hn::IfThenElseZero(hn::Gt(x, hn::Zero(d)), hn::Div(hn::Set(d, T(1)), hn::Sqrt(x))); };
+    if constexpr (kEstimates<D>) {
         const auto e = hn::ApproximateReciprocalSqrt(x);
-        r = hn::Mul(e, hn::NegMulAdd(hn::Mul(hn::Set(d, T(0.5)), x), hn::Mul(e, e), hn::Set(d, T(1.5))));
+        auto r = hn::Mul(e, hn::NegMulAdd(hn::Mul(hn::Set(d, T(0.5)), x), hn::Mul(e, e), hn::Set(d, T(1.5))));
+        const auto normal = NormalFloat(d, x);
+        if (HWY_UNLIKELY(!hn::AllTrue(d, normal))) r = hn::IfThenElse(normal, r, exact());
+        return r;
     } else {
-        r = hn::Div(hn::Set(d, T(1)), hn::Sqrt(x));
+        return exact();
     }
-    return hn::IfThenElseZero(hn::Gt(x, hn::Zero(d)), r);
+}
+
+// 1/x for an attenuation denominator x ≥ 0 (0 → +∞, the §10 saturation; NaN stays NaN). Float
+// lanes: the hardware estimate where x is a normal float, refined by one Newton step, except in
+// fast mode (the estimate alone: within 2^-11 relative, §3's fast bound); other lanes and double
+// lanes divide.
+template <class D, bool kFast>
+HWY_INLINE hn::Vec<D> Reciprocal(D d, hn::Vec<D> x) {
+    using T = hn::TFromD<D>;
+    const auto one = hn::Set(d, T(1));
+    if constexpr (kEstimates<D>) {
+        auto r = hn::ApproximateReciprocal(x);
+        if constexpr (!kFast) r = hn::Mul(r, hn::NegMulAdd(x, r, hn::Set(d, T(2))));
+        const auto normal = NormalFloat(d, x);
+        if (HWY_UNLIKELY(!hn::AllTrue(d, normal))) r = hn::IfThenElse(normal, r, hn::Div(one, x));
+        return r;
+    } else {
+        return hn::Div(one, x);
+    }
 }
 
 // x^e for x ≥ 0 and e > 0 (the caller handles e = 0 → 1, §2.1.1): exp(e·ln x), 0 at x = 0.
@@ -122,7 +160,7 @@ HWY_INLINE hn::Vec<D> Dot3(hn::Vec<D> ax, hn::Vec<D> ay, hn::Vec<D> az, hn::Vec<
 // distance) would underflow or overflow; those lanes are first divided by their largest
 // component (spec notes §7). Returns the length of the vector as given, for callers that need
 // the distance.
-template <class D, bool kFast>
+template <class D>
 HWY_INLINE hn::Vec<D> NormalizeInPlace(D d, hn::Vec<D>& x, hn::Vec<D>& y, hn::Vec<D>& z) {
     using T = hn::TFromD<D>;
     const auto len2 = Dot3<D>(x, y, z, x, y, z);
@@ -141,11 +179,16 @@ HWY_INLINE hn::Vec<D> NormalizeInPlace(D d, hn::Vec<D>& x, hn::Vec<D>& y, hn::Ve
             n2 = Dot3<D>(x, y, z, x, y, z);
         }
     }
-    const auto inv = RsqrtOrZero<D, kFast>(d, n2);
+    const auto inv = RsqrtOrZero(d, n2);
     x = hn::Mul(x, inv);
     y = hn::Mul(y, inv);
     z = hn::Mul(z, inv);
-    return hn::Mul(hn::Sqrt(n2), scale);
+    if constexpr (kEstimates<D>) {
+        // √n2 = n2 · (1/√n2), without a second trip through the divider; +∞ stays +∞.
+        return hn::Mul(hn::IfThenElse(hn::Eq(n2, hn::Inf(d)), n2, hn::Mul(n2, inv)), scale);
+    } else {
+        return hn::Mul(hn::Sqrt(n2), scale);
+    }
 }
 
 // a·x with 0·∞ = 0 (§10), for lights whose attenuation may be infinite.
@@ -176,7 +219,7 @@ HWY_INLINE void LightVector(D d, const validate::DerivedLightingT<hn::TFromD<D>>
     V ny = hn::MulAdd(bc(nm[5]), noz, hn::MulAdd(bc(nm[4]), noy, hn::Mul(bc(nm[3]), nox)));
     V nz = hn::MulAdd(bc(nm[8]), noz, hn::MulAdd(bc(nm[7]), noy, hn::Mul(bc(nm[6]), nox)));
     if (key.normalMode == static_cast<std::uint8_t>(validate::NormalMode::Normalize)) {
-        NormalizeInPlace<D, kFast>(d, nx, ny, nz);  // zero stays zero (§10)
+        NormalizeInPlace(d, nx, ny, nz);  // zero stays zero (§10)
     }
 
     // Eye-space vertex: eye w = 0 gives the unlit result (§10).
@@ -198,7 +241,7 @@ HWY_INLINE void LightVector(D d, const validate::DerivedLightingT<hn::TFromD<D>>
             ex = hn::Neg(vx);
             ey = hn::Neg(vy);
             ez = hn::Neg(vz);
-            NormalizeInPlace<D, kFast>(d, ex, ey, ez);
+            NormalizeInPlace(d, ex, ey, ez);
         }
     }
 
@@ -216,7 +259,19 @@ HWY_INLINE void LightVector(D d, const validate::DerivedLightingT<hn::TFromD<D>>
         return mode == a || mode == b;
     };
 
-    V pri[2][3], sec[2][3], alpha[2], unlit[2][3];
+    // The unlit color (eye w = 0, §10): emission + ambient material × scene ambient.
+    auto unlitOf = [&](int s, int k) -> V {
+        if constexpr (kCM) {
+            const V c[3] = {cr, cg, cb};
+            const V e = tracks(s, ColorMaterialMode::Emission, ColorMaterialMode::Emission) ? c[k] : bc(g.emission[s][k]);
+            const V a = tracks(s, ColorMaterialMode::Ambient, ColorMaterialMode::AmbientAndDiffuse) ? c[k] : bc(g.ambient[s][k]);
+            return hn::MulAdd(a, bc(g.sceneAmbient[k]), e);
+        } else {
+            return bc(g.unlitBase[s][k]);
+        }
+    };
+    V pri[2][3], sec[2][3], alpha[2];
+    _Pragma("GCC unroll 2")
     for (int s = 0; s < sides; ++s) {
         const int su = static_cast<int>(s);
         if constexpr (kCM) {
@@ -224,20 +279,19 @@ HWY_INLINE void LightVector(D d, const validate::DerivedLightingT<hn::TFromD<D>>
             const bool tA = tracks(s, ColorMaterialMode::Ambient, ColorMaterialMode::AmbientAndDiffuse);
             const bool tD = tracks(s, ColorMaterialMode::Diffuse, ColorMaterialMode::AmbientAndDiffuse);
             const V c[3] = {cr, cg, cb};
+            _Pragma("GCC unroll 3")
             for (int k = 0; k < 3; ++k) {
                 const V e = tE ? c[k] : bc(g.emission[su][k]);
                 const V a = tA ? c[k] : bc(g.ambient[su][k]);
-                unlit[s][k] = hn::MulAdd(a, bc(g.sceneAmbient[k]), e);
-                pri[s][k] = unlit[s][k];
+                pri[s][k] = hn::MulAdd(a, bc(g.sceneAmbient[k]), e);
             }
             alpha[s] = tD ? ca : bc(g.alpha[su]);
         } else {
-            for (int k = 0; k < 3; ++k) {
-                pri[s][k] = bc(g.base[su][k]);
-                unlit[s][k] = bc(g.unlitBase[su][k]);
-            }
+            _Pragma("GCC unroll 3")
+            for (int k = 0; k < 3; ++k) pri[s][k] = bc(g.base[su][k]);
             alpha[s] = bc(g.alpha[su]);
         }
+        _Pragma("GCC unroll 3")
         for (int k = 0; k < 3; ++k) sec[s][k] = zero;
     }
 
@@ -259,20 +313,19 @@ HWY_INLINE void LightVector(D d, const validate::DerivedLightingT<hn::TFromD<D>>
             px = dx;
             py = dy;
             pz = dz;
-            const V dist = NormalizeInPlace<D, kFast>(d, px, py, pz);  // light at the vertex: VP = 0 (§10)
+            const V dist = NormalizeInPlace(d, px, py, pz);  // light at the vertex: VP = 0 (§10)
             if (!lk.attenuationTrivial) {
                 const V denom = hn::MulAdd(hn::MulAdd(bc(L.k2), dist, bc(L.k1)), dist, bc(L.k0));
-                attSpot = hn::Div(one, denom);  // denominator 0 → +∞ (§10 saturation)
+                attSpot = Reciprocal<D, kFast>(d, denom);  // denominator 0 → +∞ (§10 saturation)
                 scaled = true;
             }
             if (kind == validate::LightKind::Spot) {
                 const V sd = hn::Neg(Dot3<D>(px, py, pz, bc(L.spotDirection[0]), bc(L.spotDirection[1]), bc(L.spotDirection[2])));
                 const auto inside = hn::Ge(sd, bc(L.cosCutoff));  // unclamped, inclusive (§10)
-                V spot = zero;
-                if (!hn::AllFalse(d, inside)) {  // no vertex of the vector in the cone: no power
-                    const V sp = lk.spotExponentZero ? one : Pow(d, hn::Max(sd, zero), L.spotExponent);
-                    spot = hn::IfThenElseZero(inside, sp);
-                }
+                // NOTE: no skip when no vertex of the vector is in the cone: on mixed data the
+                // branch mispredicts and costs more than the power (S4: 49 against 44 M/s).
+                const V sp = lk.spotExponentZero ? one : Pow(d, hn::Max(sd, zero), L.spotExponent);
+                const V spot = hn::IfThenElseZero(inside, sp);
                 attSpot = scaled ? (lk.attenuationMayBeInfinite ? MulSat(d, attSpot, spot) : hn::Mul(attSpot, spot)) : spot;
                 scaled = true;
             }
@@ -286,7 +339,7 @@ HWY_INLINE void LightVector(D d, const validate::DerivedLightingT<hn::TFromD<D>>
                 const V hx = hn::Add(px, key.localViewer ? ex : zero);
                 const V hy = hn::Add(py, key.localViewer ? ey : zero);
                 const V hz = hn::Add(pz, key.localViewer ? ez : one);
-                const V inv = RsqrtOrZero<D, kFast>(d, Dot3<D>(hx, hy, hz, hx, hy, hz));
+                const V inv = RsqrtOrZero(d, Dot3<D>(hx, hy, hz, hx, hy, hz));
                 nh = hn::Mul(Dot3<D>(nx, ny, nz, hx, hy, hz), inv);
             }
         }
@@ -297,6 +350,7 @@ HWY_INLINE void LightVector(D d, const validate::DerivedLightingT<hn::TFromD<D>>
         hn::Mask<D> facing[2];
         bool sideSpec[2] = {false, false};
         V spec[2] = {zero, zero};
+        _Pragma("GCC unroll 2")
         for (int s = 0; s < sides; ++s) {
             facing[s] = hn::Gt(s == 0 ? nl : hn::Neg(nl), zero);
             sideSpec[s] = lk.specularActive &&
@@ -310,6 +364,7 @@ HWY_INLINE void LightVector(D d, const validate::DerivedLightingT<hn::TFromD<D>>
                 spec[1] = hn::IfThenElseZero(facing[1], p);
             }
         } else {
+            _Pragma("GCC unroll 2")
             for (int s = 0; s < sides; ++s) {
                 if (!sideSpec[s] || hn::AllFalse(d, facing[s])) continue;
                 const T srm = g.shininess[s];
@@ -317,11 +372,18 @@ HWY_INLINE void LightVector(D d, const validate::DerivedLightingT<hn::TFromD<D>>
                 spec[s] = hn::IfThenElseZero(facing[s], p);
             }
         }
+        _Pragma("GCC unroll 2")
         for (int s = 0; s < sides; ++s) {
             const int su = s;
             const V diff = hn::IfThenElseZero(facing[s], s == 0 ? nl : hn::Neg(nl));
             const bool hasSpec = sideSpec[s];
+            // Without infinite attenuation, the attenuation and spot factor scale the per-vertex
+            // diffuse and specular factors once, not each channel's sum.
+            const bool saturating = lk.attenuationMayBeInfinite;
+            const V dA = scaled && !saturating ? hn::Mul(attSpot, diff) : diff;
+            const V sA = scaled && !saturating ? hn::Mul(attSpot, spec[s]) : spec[s];
             V cols[3] = {cr, cg, cb};
+            _Pragma("GCC unroll 3")
             for (int k = 0; k < 3; ++k) {
                 V amb = L.ambientFolded ? zero : bc(L.ambient[su][k]);
                 V dif = bc(L.diffuse[su][k]);
@@ -333,35 +395,42 @@ HWY_INLINE void LightVector(D d, const validate::DerivedLightingT<hn::TFromD<D>>
                         dif = hn::Mul(dif, cols[k]);
                     if (tracks(s, ColorMaterialMode::Specular, ColorMaterialMode::Specular)) spc = hn::Mul(spc, cols[k]);
                 }
-                const V ad = hn::MulAdd(diff, dif, amb);
-                const V sp = hasSpec ? hn::Mul(spec[s], spc) : zero;
-                if (key.separateSpecular) {
-                    if (scaled) {
-                        pri[s][k] = hn::Add(pri[s][k], lk.attenuationMayBeInfinite ? MulSat(d, attSpot, ad) : hn::Mul(attSpot, ad));
-                        if (hasSpec)
-                            sec[s][k] = hn::Add(sec[s][k], lk.attenuationMayBeInfinite ? MulSat(d, attSpot, sp) : hn::Mul(attSpot, sp));
+                if (saturating) {
+                    // 0·∞ = 0 (§10): the factor multiplies each term's sum, saturating.
+                    const V ad = hn::MulAdd(diff, dif, amb);
+                    const V sp = hasSpec ? hn::Mul(spec[s], spc) : zero;
+                    if (key.separateSpecular) {
+                        pri[s][k] = hn::Add(pri[s][k], scaled ? MulSat(d, attSpot, ad) : ad);
+                        if (hasSpec) sec[s][k] = hn::Add(sec[s][k], scaled ? MulSat(d, attSpot, sp) : sp);
                     } else {
-                        pri[s][k] = hn::Add(pri[s][k], ad);
-                        if (hasSpec) sec[s][k] = hn::Add(sec[s][k], sp);
+                        const V t = hasSpec ? hn::Add(ad, sp) : ad;
+                        pri[s][k] = hn::Add(pri[s][k], scaled ? MulSat(d, attSpot, t) : t);
                     }
-                } else {
-                    const V t = hasSpec ? hn::Add(ad, sp) : ad;
-                    if (scaled)
-                        pri[s][k] = hn::Add(pri[s][k], lk.attenuationMayBeInfinite ? MulSat(d, attSpot, t) : hn::Mul(attSpot, t));
-                    else
-                        pri[s][k] = hn::Add(pri[s][k], t);
+                    continue;
                 }
+                V acc = pri[s][k];
+                if (!L.ambientFolded) acc = scaled ? hn::MulAdd(attSpot, amb, acc) : hn::Add(acc, amb);
+                acc = hn::MulAdd(dA, dif, acc);
+                if (hasSpec) {
+                    if (key.separateSpecular)
+                        sec[s][k] = hn::MulAdd(sA, spc, sec[s][k]);
+                    else
+                        acc = hn::MulAdd(sA, spc, acc);
+                }
+                pri[s][k] = acc;
             }
         }
     }
 
     // Clamp (NaN → 0) and store; one-sided lighting stores the front colors as the back ones.
+    _Pragma("GCC unroll 2")
     for (int o = 0; o < 2; ++o) {
         const int s = key.twoSided ? o : 0;
         float* const* prim = io.out + (o == 0 ? kFrontPrimary : kBackPrimary);
         float* const* secd = io.out + (o == 0 ? kFrontSecondary : kBackSecondary);
+        _Pragma("GCC unroll 3")
         for (int k = 0; k < 3; ++k) {
-            const V p = hn::IfThenElse(wZero, unlit[s][k], pri[s][k]);
+            const V p = hn::IfThenElse(wZero, unlitOf(s, k), pri[s][k]);
             StoreStream(d, Clamp01(d, p), prim[k] ? prim[k] + i : nullptr);
             const V q = hn::IfThenZeroElse(wZero, sec[s][k]);
             StoreStream(d, Clamp01(d, q), secd[k] ? secd[k] + i : nullptr);
