@@ -249,11 +249,11 @@ void drawElements(Context& c, GLenum mode, GLsizei count, GLenum type, const voi
 
 // The attributes of `mask` from v become current, as glNormal/glColor/… would set them.
 void applyAttribs(Context& c, const geometry::VertexIn& v, unsigned mask) {
-    if (mask & kAttrNormal) c.current.normal = v.normal;
+    if (mask & kAttrNormal) c.writeNormal(v.normal);
     if (mask & kAttrColor) setCurrentColor(c, v.color);  // color material follows (§2.14.3)
-    if (mask & kAttrSecondaryColor) c.current.secondaryColor = v.secondaryColor;
-    if (mask & kAttrTexCoord) c.current.texCoord = v.texCoord;
-    if (mask & kAttrEdgeFlag) c.current.edgeFlag = v.edgeFlag;
+    if (mask & kAttrSecondaryColor) c.writeSecondaryColor(v.secondaryColor);
+    if (mask & kAttrTexCoord) c.writeTexCoord(v.texCoord);
+    if (mask & kAttrEdgeFlag) c.writeEdgeFlag(v.edgeFlag);
 }
 
 void arrayElement(Context& c, GLint i) {

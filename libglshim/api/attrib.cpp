@@ -79,7 +79,7 @@ GLSHIM_EXPORT void glPopAttrib(void) {
         // GL_TRANSFORM_BIT holds NORMALIZE/RESCALE_NORMAL too; restore the whole group.
         c->transform = e.transform;
     }
-    if (e.mask & GL_CURRENT_BIT) c->current = e.current;
+    if (e.mask & GL_CURRENT_BIT) c->writeCurrent(e.current);
     if (e.mask & GL_VIEWPORT_BIT) c->viewport = e.viewport;
     if (e.mask & GL_POLYGON_BIT) {
         c->polygon = e.polygon;

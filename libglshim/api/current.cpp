@@ -3,10 +3,12 @@
 #include "api/convert.hpp"
 #include "api/lists.hpp"
 
+#include <type_traits>
+
 namespace glshim::api {
 
 void setCurrentColor(Context& c, const glm::vec4& v) {
-    c.current.color = v;
+    c.writeColor(v);
     // NOTE: while tracking, the selected material properties follow the current color (§2.14.3).
     if (c.lighting.colorMaterialEnabled) applyColorMaterial(c);
 }
@@ -15,8 +17,14 @@ namespace {
 
 // Component conversion of Table 2.9: conv() of api/convert.hpp.
 
+// NOTE: a float attribute outside a list being compiled is only copied: no arithmetic, so no FP
+// exception can arise and the FP guard is not needed. The other types convert, and lists record,
+// under the guard, in *Converted (out of line, so the copy needs no stack frame).
+template <typename T>
+constexpr bool kCopiedAsIs = std::is_same_v<T, GLfloat>;
+
 template <int N, typename T>
-void colorv(const T* v) {
+[[gnu::noinline]] void colorvConverted(const T* v) {
     const state::NonStopFloatingPoint nonStop;  // no FP trap inside glshim (state/fp_env.hpp)
     Context* c = ctx();
     if (!c) return;
@@ -27,8 +35,18 @@ void colorv(const T* v) {
     setCurrentColor(*c, a.color);
 }
 
+template <int N, typename T>
+void colorv(const T* v) {
+    if constexpr (kCopiedAsIs<T>) {
+        Context* c = ctx();
+        if (c && v && !compiling(*c))
+            return setCurrentColor(*c, glm::vec4(v[0], v[1], v[2], N == 4 ? v[N - 1] : 1.0f));
+    }
+    colorvConverted<N, T>(v);
+}
+
 template <typename T>
-void secondaryColorv(const T* v) {
+[[gnu::noinline]] void secondaryColorvConverted(const T* v) {
     const state::NonStopFloatingPoint nonStop;
     Context* c = ctx();
     if (!c) return;
@@ -37,11 +55,20 @@ void secondaryColorv(const T* v) {
     a.secondaryColor = glm::vec4(conv(v[0]), conv(v[1]), conv(v[2]), 1.0f);
     if (recordAttrib(*c, kAttrSecondaryColor, a, [a](Context&) { glSecondaryColor3fv(&a.secondaryColor[0]); }))
         return;
-    c->current.secondaryColor = a.secondaryColor;
+    c->writeSecondaryColor(a.secondaryColor);
 }
 
 template <typename T>
-void normalv(const T* v) {
+void secondaryColorv(const T* v) {
+    if constexpr (kCopiedAsIs<T>) {
+        Context* c = ctx();
+        if (c && v && !compiling(*c)) return c->writeSecondaryColor(glm::vec4(v[0], v[1], v[2], 1.0f));
+    }
+    secondaryColorvConverted<T>(v);
+}
+
+template <typename T>
+[[gnu::noinline]] void normalvConverted(const T* v) {
     const state::NonStopFloatingPoint nonStop;
     Context* c = ctx();
     if (!c) return;
@@ -49,7 +76,16 @@ void normalv(const T* v) {
     geometry::VertexIn a;
     a.normal = glm::vec3(conv(v[0]), conv(v[1]), conv(v[2]));
     if (recordAttrib(*c, kAttrNormal, a, [a](Context&) { glNormal3fv(&a.normal[0]); })) return;
-    c->current.normal = a.normal;
+    c->writeNormal(a.normal);
+}
+
+template <typename T>
+void normalv(const T* v) {
+    if constexpr (kCopiedAsIs<T>) {
+        Context* c = ctx();
+        if (c && v && !compiling(*c)) return c->writeNormal(glm::vec3(v[0], v[1], v[2]));
+    }
+    normalvConverted<T>(v);
 }
 
 }  // namespace
@@ -100,7 +136,7 @@ GLSHIM_NORMAL_ENTRY_POINTS(d, GLdouble)
 namespace glshim::api {
 namespace {
 template <int N, typename T>
-void texCoordv(const T* v) {
+[[gnu::noinline]] void texCoordvConverted(const T* v) {
     const state::NonStopFloatingPoint nonStop;
     Context* c = ctx();
     if (!c) return;
@@ -110,7 +146,20 @@ void texCoordv(const T* v) {
     geometry::VertexIn a;
     a.texCoord = t;
     if (recordAttrib(*c, kAttrTexCoord, a, [a](Context&) { glTexCoord4fv(&a.texCoord[0]); })) return;
-    c->current.texCoord = t;
+    c->writeTexCoord(t);
+}
+
+template <int N, typename T>
+void texCoordv(const T* v) {
+    if constexpr (std::is_same_v<T, GLfloat>) {  // copied as is, as in colorv
+        Context* c = ctx();
+        if (c && v && !compiling(*c)) {
+            glm::vec4 t(0.0f, 0.0f, 0.0f, 1.0f);
+            for (int k = 0; k < N; ++k) t[k] = v[k];
+            return c->writeTexCoord(t);
+        }
+    }
+    texCoordvConverted<N, T>(v);
 }
 }  // namespace
 }  // namespace glshim::api
@@ -145,7 +194,7 @@ void edgeFlag(Context& c, bool flag) {
     geometry::VertexIn a;
     a.edgeFlag = flag;
     if (recordAttrib(c, kAttrEdgeFlag, a, [flag](Context&) { glEdgeFlag(flag ? GL_TRUE : GL_FALSE); })) return;
-    c.current.edgeFlag = flag;
+    c.writeEdgeFlag(flag);
 }
 }  // namespace
 }  // namespace glshim::api

@@ -1,25 +1,19 @@
 // Immediate mode: glBegin / glEnd and glVertex*, GL 2.1 §2.6 (Begin/End), §2.7 (vertex specification).
 #include "api/common.hpp"
 #include "api/lists.hpp"
+#include "geometry/pipeline_vertex.hpp"
+
+#include <type_traits>
 
 namespace glshim::api {
 
 // The vertex that a glVertex call specifies now: current values sampled (§2.7).
-void submitVertex(Context& c, const glm::vec4& position) {
-    geometry::VertexIn v;
-    v.position = position;
-    v.normal = c.current.normal;
-    v.color = c.current.color;
-    v.secondaryColor = c.current.secondaryColor;
-    v.texCoord = c.current.texCoord;
-    v.edgeFlag = c.current.edgeFlag;
-    c.pipeline.vertex(c, v);
-}
+void submitVertex(Context& c, const glm::vec4& position) { c.pipeline.vertex(c, position); }
 
 namespace {
 
 template <int N, typename T>
-void vertexv(const T* v) {
+[[gnu::noinline]] void vertexvConverted(const T* v) {
     Context* c = ctx();
     if (!c) return;
     const state::NonStopFloatingPoint nonStop;  // no FP trap inside glshim (state/fp_env.hpp)
@@ -30,6 +24,24 @@ void vertexv(const T* v) {
     // NOTE: outside Begin/End a vertex has no effect on GL state (§2.6.3 leaves it undefined).
     if (!c->insideBeginEnd) return;
     submitVertex(*c, p);
+}
+
+template <int N, typename T>
+void vertexv(const T* v) {
+    if constexpr (std::is_same_v<T, GLfloat>) {
+        // NOTE: a float vertex outside a list being compiled is only copied: no FP arithmetic,
+        // so no FP guard (the pipeline takes it when the batch fills). The other types convert,
+        // and lists record, under the guard in vertexvConverted (out of line, so that the copy
+        // needs no stack frame).
+        Context* c = ctx();
+        if (c && v && !compiling(*c)) {
+            if (!c->insideBeginEnd) return;  // as in vertexvConverted
+            glm::vec4 p(0.0f, 0.0f, 0.0f, 1.0f);
+            for (int k = 0; k < N; ++k) p[k] = v[k];
+            return c->pipeline.vertex(*c, p);
+        }
+    }
+    vertexvConverted<N, T>(v);
 }
 
 }  // namespace

@@ -19,11 +19,11 @@ state::DisplayLists& L(Context& c) { return c.lists; }
 // Applies the attributes in `mask` of v to the current values, as the glNormal/glColor/… calls
 // the list recorded would.
 void applyAttribs(Context& c, const geometry::VertexIn& v, unsigned mask) {
-    if (mask & kAttrNormal) c.current.normal = v.normal;
+    if (mask & kAttrNormal) c.writeNormal(v.normal);
     if (mask & kAttrColor) setCurrentColor(c, v.color);
-    if (mask & kAttrSecondaryColor) c.current.secondaryColor = v.secondaryColor;
-    if (mask & kAttrTexCoord) c.current.texCoord = v.texCoord;
-    if (mask & kAttrEdgeFlag) c.current.edgeFlag = v.edgeFlag;
+    if (mask & kAttrSecondaryColor) c.writeSecondaryColor(v.secondaryColor);
+    if (mask & kAttrTexCoord) c.writeTexCoord(v.texCoord);
+    if (mask & kAttrEdgeFlag) c.writeEdgeFlag(v.edgeFlag);
 }
 
 // Executes a recorded Begin … End: vertices go to the pipeline in bulk, attributes the list set
@@ -156,8 +156,6 @@ void callLists(Context& c, GLsizei n, GLenum type, const void* data) {
 }
 
 }  // namespace
-
-bool compiling(const Context& c) { return c.lists.compiling != nullptr && c.lists.callDepth == 0; }
 
 bool recordCommand(Context& c, std::function<void(Context&)> replay) {
     auto& lists = L(c);

@@ -12,13 +12,7 @@ namespace glshim::api {
 
 // Per-vertex attributes a recorded geometry block specifies itself; the others are taken from the
 // current values when the list is executed (as glArrayElement / glBegin…glEnd in a list do).
-enum VertexAttribBits : unsigned {
-    kAttrNormal = 1u << 0,
-    kAttrColor = 1u << 1,
-    kAttrSecondaryColor = 1u << 2,
-    kAttrTexCoord = 1u << 3,
-    kAttrEdgeFlag = 1u << 4,
-};
+using enum geometry::VertexAttribBits;
 
 // While a list is being compiled, appends `replay` to it. Returns true when the command must
 // not also execute now (GL_COMPILE); false when it executes too (GL_COMPILE_AND_EXECUTE) or
@@ -36,7 +30,8 @@ bool recordIndexedGeometry(Context& c, GLenum mode, const geometry::SoaBatch& un
                            const std::vector<std::uint32_t>& indices, unsigned explicitAttribs);
 
 // True while compiling (glNewList … glEndList), except while a called list executes.
-bool compiling(const Context& c);
+// Inline: every immediate-mode call asks.
+inline bool compiling(const Context& c) { return c.lists.compiling != nullptr && c.lists.callDepth == 0; }
 
 // Immediate-mode recording: glBegin/glEnd open and close a geometry block; attributes and
 // vertices inside it are stored in batch form. Outside a block they record `replay`.

@@ -8,6 +8,7 @@
 #include "kernels/reference.hpp"
 #include "kernels/simd.hpp"
 #include "state/context.hpp"
+#include "state/fp_env.hpp"
 
 namespace glshim::geometry {
 
@@ -293,23 +294,75 @@ unsigned Pipeline::threads() {
 void Pipeline::begin(state::Context& c, GLenum mode, bool fromList) {
     active_ = true;
     if (c.backendImpl && c.backendImpl->forwards()) c.backendImpl->sync(state::driverSync(c, false));
-    pending_.clear();
+    pending_.count = 0;
     assembler_.begin(assemblyState(c, mode, fromList), c.backendImpl.get());
     primitivesAtBegin_ = assembler_.primitivesEmitted();
     stats.draws += 1;
 }
 
-void Pipeline::vertex(state::Context& c, const VertexIn& v) {
-    pending_.push(v);
-    stats.verticesSubmitted += 1;
-    if (pending_.size() >= kBatchVertices) flushLighting(c);
+void Pipeline::startPending(state::Context& c) {
+    Pending& b = pending_;
+    const state::CurrentGroup& cur = c.current;
+    // NOTE: the normal is stored per vertex even when it does not change: a shared normal would
+    // let Pipeline::lightOnce light the batch once, which immediate mode never did (its
+    // vertices_lit counts every vertex, as GLSHIM_STATS and the tests expect).
+    b.perVertex = kAttrNormal;
+    b.shared.normal = cur.normal;
+    b.shared.color = cur.color;
+    b.shared.secondaryColor = cur.secondaryColor;
+    b.shared.texCoord = cur.texCoord;
+    b.shared.edgeFlag = cur.edgeFlag;
+    c.currentWritten = 0;
+}
+
+void Pipeline::addColumns(unsigned bits) {
+    Pending& b = pending_;
+    const std::size_t n = b.count;
+    auto fill = [&](int base, int components, const float* value) {
+        for (int k = 0; k < components; ++k) std::fill_n(b.column(base + k), n, value[k]);
+    };
+    if (bits & kAttrNormal) fill(Pending::kNormal, 3, &b.shared.normal[0]);
+    if (bits & kAttrColor) fill(Pending::kColor, 4, &b.shared.color[0]);
+    if (bits & kAttrSecondaryColor) fill(Pending::kSecondaryColor, 4, &b.shared.secondaryColor[0]);
+    if (bits & kAttrTexCoord) fill(Pending::kTexCoord, 4, &b.shared.texCoord[0]);
+    if (bits & kAttrEdgeFlag) std::fill_n(b.edge.data(), n, b.shared.edgeFlag ? 1 : 0);
+    b.perVertex |= bits;
+}
+
+SoaView Pipeline::Pending::view() const {
+    SoaView v;
+    v.count = count;
+    auto columns = [&](auto& dst, int base, unsigned bit, const auto& value) {
+        if (bit && !(perVertex & bit)) {
+            dst.value = value;
+            return;
+        }
+        for (std::size_t k = 0; k < std::size(dst.col); ++k) dst.col[k] = column(base + static_cast<int>(k));
+    };
+    columns(v.position, kPosition, 0u, glm::vec4(0.0f));
+    columns(v.normal, kNormal, kAttrNormal, shared.normal);
+    columns(v.color, kColor, kAttrColor, shared.color);
+    columns(v.secondaryColor, kSecondaryColor, kAttrSecondaryColor, shared.secondaryColor);
+    columns(v.texCoord, kTexCoord, kAttrTexCoord, shared.texCoord);
+    if (perVertex & kAttrEdgeFlag) {
+        v.edge = edge.data();
+    } else {
+        v.edge = nullptr;
+        v.edgeValue = shared.edgeFlag;
+    }
+    return v;
+}
+
+void Pipeline::flushFull(state::Context& c) {
+    const state::NonStopFloatingPoint nonStop;  // no FP trap inside glshim (state/fp_env.hpp)
+    flushLighting(c);
 }
 
 void Pipeline::flushLighting(state::Context& c) {
-    if (pending_.empty()) return;
-    light(c, SoaView::of(pending_));
+    if (pending_.count == 0) return;
+    light(c, pending_.view());
     assembler_.push(lit_);
-    pending_.clear();
+    pending_.count = 0;
 }
 
 void Pipeline::end(state::Context& c) {

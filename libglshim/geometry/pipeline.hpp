@@ -38,7 +38,9 @@ public:
 
     // A sequence of vertices forming primitives of `mode` (glBegin … glEnd, or a draw call).
     void begin(state::Context& c, GLenum mode, bool fromList = false);
-    void vertex(state::Context& c, const VertexIn& v);
+    // One vertex of the open sequence at `position`, with the current values of c (§2.7).
+    // Inline, for the immediate-mode entry points: geometry/pipeline_vertex.hpp.
+    [[gnu::always_inline]] inline void vertex(state::Context& c, const glm::vec4& position);
     // Lights what is pending now, before a state change that must not reach those vertices
     // (glMaterial between Begin and End).
     void flushLighting(state::Context& c);
@@ -101,8 +103,32 @@ private:
     unsigned threads();
     AssemblyState assemblyState(const state::Context& c, GLenum mode, bool fromList) const;
 
+    // The vertices of the open sequence not lit yet. Positions and normals have columns; another
+    // attribute has one only once its current value was written after the batch's first vertex:
+    // until then every pending vertex has the value sampled at the first one (immediate mode
+    // sets most attributes once per primitive, if at all), and a vertex costs a few stores.
+    struct Pending {
+        // Columns: position x y z w, normal x y z, color, secondary color, texture coordinates.
+        static constexpr int kPosition = 0, kNormal = 4, kColor = 7, kSecondaryColor = 11, kTexCoord = 15,
+                             kColumns = 19;
+        std::size_t count = 0;
+        unsigned perVertex = 0;  // VertexAttribBits that have columns
+        VertexIn shared;         // the other attributes' values, common to the pending vertices
+        std::vector<float> storage = std::vector<float>(kColumns * kBatchVertices);
+        std::vector<std::uint8_t> edge = std::vector<std::uint8_t>(kBatchVertices);
+        float* column(int k) { return storage.data() + static_cast<std::size_t>(k) * kBatchVertices; }
+        const float* column(int k) const { return storage.data() + static_cast<std::size_t>(k) * kBatchVertices; }
+        SoaView view() const;
+    };
+    // Pending::shared from the current values, at a batch's first vertex.
+    void startPending(state::Context& c);
+    // Columns for the attributes `bits`, filled with their shared values up to the count.
+    void addColumns(unsigned bits);
+    // flushLighting for a full batch, under the FP guard (an entry point may not hold it).
+    void flushFull(state::Context& c);
+
     bool active_ = false;
-    SoaBatch pending_;
+    Pending pending_;
     LitView lit_;
     std::vector<float> out_;      // SoA lit colors: 16 streams of the batch's length
     std::vector<float> scratch_;  // columns for a shared normal or color the evaluator reads per vertex

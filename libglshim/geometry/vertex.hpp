@@ -9,6 +9,18 @@
 
 namespace glshim::geometry {
 
+// The attributes besides the position a vertex takes from the current values (§2.7), as bits:
+// which ones a recorded vertex or an array sets, and which current values were written since the
+// pipeline last sampled them.
+enum VertexAttribBits : unsigned {
+    kAttrNormal = 1u << 0,
+    kAttrColor = 1u << 1,
+    kAttrSecondaryColor = 1u << 2,
+    kAttrTexCoord = 1u << 3,
+    kAttrEdgeFlag = 1u << 4,
+};
+inline constexpr unsigned kAllVertexAttribs = kAttrNormal | kAttrColor | kAttrSecondaryColor | kAttrTexCoord | kAttrEdgeFlag;
+
 // The attributes a vertex takes when it is specified (§2.7: current values are sampled).
 struct VertexIn {
     glm::vec4 position{0, 0, 0, 1};

@@ -3,8 +3,8 @@
 
 namespace glshim::state {
 
-namespace {
-thread_local Context* tCurrent = nullptr;
+namespace detail {
+__thread Context* tCurrentContext __attribute__((tls_model("initial-exec"))) = nullptr;
 }
 
 Context::Context(GlshimBackend b) : backend(b) {
@@ -21,7 +21,6 @@ MatrixStack& Context::currentStack() {
     }
 }
 
-Context* current() { return tCurrent; }
-void setCurrent(Context* ctx) { tCurrent = ctx; }
+void setCurrent(Context* ctx) { detail::tCurrentContext = ctx; }
 
 }  // namespace glshim::state

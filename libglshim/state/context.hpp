@@ -36,6 +36,8 @@ struct MatrixStack {
 };
 
 // GL_CURRENT_BIT (the parts glshim owns): Table 6.5.
+// NOTE: written only through Context::write* (or api::setCurrentColor), which note the write for
+// the pipeline: an open immediate-mode batch keeps one shared value of an attribute until then.
 struct CurrentGroup {
     glm::vec4 color{1.0f, 1.0f, 1.0f, 1.0f};
     glm::vec4 secondaryColor{0.0f, 0.0f, 0.0f, 1.0f};
@@ -119,6 +121,35 @@ struct Context {
     bool insideBeginEnd = false;
     GLenum beginMode = 0;
 
+    // The current values written since the pipeline last sampled them (geometry::VertexAttribBits;
+    // geometry::Pipeline::vertex clears it).
+    unsigned currentWritten = 0;
+    void writeNormal(const glm::vec3& v) {
+        current.normal = v;
+        currentWritten |= geometry::kAttrNormal;
+    }
+    // The color alone; api::setCurrentColor also applies color material (§2.14.3).
+    void writeColor(const glm::vec4& v) {
+        current.color = v;
+        currentWritten |= geometry::kAttrColor;
+    }
+    void writeSecondaryColor(const glm::vec4& v) {
+        current.secondaryColor = v;
+        currentWritten |= geometry::kAttrSecondaryColor;
+    }
+    void writeTexCoord(const glm::vec4& v) {
+        current.texCoord = v;
+        currentWritten |= geometry::kAttrTexCoord;
+    }
+    void writeEdgeFlag(bool v) {
+        current.edgeFlag = v;
+        currentWritten |= geometry::kAttrEdgeFlag;
+    }
+    void writeCurrent(const CurrentGroup& g) {
+        current = g;
+        currentWritten |= geometry::kAllVertexAttribs;
+    }
+
     // Records err if no error is pending (GL 2.1 §2.5: the first error sticks).
     void setError(GLenum err) {
         if (error == GL_NO_ERROR) error = err;
@@ -130,8 +161,17 @@ struct Context {
 // `litColor` the color is lit as a raster position at the object-space origin would be.
 backends::DriverSync driverSync(const Context& c, bool litColor);
 
+namespace detail {
+// NOTE: initial-exec TLS: every entry point reads it, and the default model for a shared library
+// (general dynamic) makes each read a call to __tls_get_addr. The 8 bytes come from the static
+// TLS block, which glibc keeps room in for libraries loaded later too (Mesa's libGL does the same
+// for its dispatch pointer). __thread rather than thread_local: a pointer needs no dynamic
+// initialisation, and an extern thread_local is read through an initialisation check.
+extern __thread Context* tCurrentContext __attribute__((tls_model("initial-exec"), visibility("hidden")));
+}  // namespace detail
+
 // The calling thread's current context (thread-local), or nullptr.
-Context* current();
+inline Context* current() { return detail::tCurrentContext; }
 void setCurrent(Context* ctx);
 
 }  // namespace glshim::state
