@@ -63,13 +63,20 @@ HWY_INLINE hn::Mask<D> NormalFloat(D d, hn::Vec<D> x) {
 // 1/√x for x > 0; 0 for x ≤ 0, NaN (so unit(0) = 0, §10) and +∞. Float lanes: the hardware
 // estimate and one Newton step (within a few ulp) where x is a normal float; other lanes, and
 // double lanes, divide by the square root. Each lane's result depends on that lane alone.
+// The estimate of 1/√x refined by one Newton step, for normal floats x (kEstimates targets).
+template <class D>
+HWY_INLINE hn::Vec<D> RsqrtRefined(D d, hn::Vec<D> x) {
+    using T = hn::TFromD<D>;
+    const auto e = hn::ApproximateReciprocalSqrt(x);
+    return hn::Mul(e, hn::NegMulAdd(hn::Mul(hn::Set(d, T(0.5)), x), hn::Mul(e, e), hn::Set(d, T(1.5))));
+}
+
 template <class D>
 HWY_INLINE hn::Vec<D> RsqrtOrZero(D d, hn::Vec<D> x) {
     using T = hn::TFromD<D>;
     const auto exact = [d, x] { return hn::IfThenElseZero(hn::Gt(x, hn::Zero(d)), hn::Div(hn::Set(d, T(1)), hn::Sqrt(x))); };
     if constexpr (kEstimates<D>) {
-        const auto e = hn::ApproximateReciprocalSqrt(x);
-        auto r = hn::Mul(e, hn::NegMulAdd(hn::Mul(hn::Set(d, T(0.5)), x), hn::Mul(e, e), hn::Set(d, T(1.5))));
+        auto r = RsqrtRefined(d, x);
         const auto normal = NormalFloat(d, x);
         if (HWY_UNLIKELY(!hn::AllTrue(d, normal))) r = hn::IfThenElse(normal, r, exact());
         return r;
@@ -135,13 +142,17 @@ HWY_INLINE hn::Vec<D> PowInteger(D d, hn::Vec<D> x, unsigned e) {
     return hn::IfThenElseZero(hn::Gt(x, hn::Zero(d)), r);
 }
 
-// x^e for x ≥ 0 and e > 0 (GL's exponents lie in [0, 128]).
+// e as an integer in [1, 128] for PowInteger, or 0 (GL's exponents lie in [0, 128]).
+template <typename T>
+inline unsigned IntegerExponent(T e) {
+    const unsigned ie = e >= T(1) && e <= T(128) ? static_cast<unsigned>(e) : 0u;
+    return static_cast<T>(ie) == e ? ie : 0u;
+}
+
+// x^e for x ≥ 0 and e > 0; ie = IntegerExponent(e).
 template <class D>
-HWY_INLINE hn::Vec<D> Pow(D d, hn::Vec<D> x, hn::TFromD<D> e) {
-    using T = hn::TFromD<D>;
-    const unsigned ie = static_cast<unsigned>(e);
-    if (e >= T(1) && e <= T(128) && static_cast<T>(ie) == e) return PowInteger(d, x, ie);
-    return PowPositive(d, x, e);
+HWY_INLINE hn::Vec<D> Pow(D d, hn::Vec<D> x, hn::TFromD<D> e, unsigned ie) {
+    return ie ? PowInteger(d, x, ie) : PowPositive(d, x, e);
 }
 
 template <class D>
@@ -168,6 +179,17 @@ HWY_INLINE hn::Vec<D> NormalizeInPlace(D d, hn::Vec<D>& x, hn::Vec<D>& y, hn::Ve
     auto scale = hn::Set(d, T(1));
     if constexpr (sizeof(T) == 4) {
         const auto inRange = hn::And(hn::Ge(len2, hn::Set(d, T(1e-36f))), hn::Le(len2, hn::Set(d, T(1e36f))));
+        if constexpr (kEstimates<D>) {
+            // The common case: every lane's squared length is a normal float, so the estimate
+            // needs no edge checks (the same value RsqrtOrZero gives such a lane).
+            if (HWY_LIKELY(hn::AllTrue(d, inRange))) {
+                const auto inv = RsqrtRefined(d, len2);
+                x = hn::Mul(x, inv);
+                y = hn::Mul(y, inv);
+                z = hn::Mul(z, inv);
+                return hn::Mul(len2, inv);
+            }
+        }
         if (HWY_UNLIKELY(!hn::AllTrue(d, inRange))) {
             const auto m = hn::Max(hn::Abs(x), hn::Max(hn::Abs(y), hn::Abs(z)));
             // A NaN or an infinite component has no direction to save; 0 stays 0.
@@ -202,9 +224,39 @@ HWY_INLINE hn::Vec<D> MulSat(D d, hn::Vec<D> a, hn::Vec<D> x) {
 // kind. The rest of the key stays run-time branches that are the same for every vector.
 enum class Single { Any = 0, Directional = 1, Positional = 2 };
 
+// What each light of a key needs, decided once per call instead of once per vector: which sides
+// have a specular term, whether two sides share one power, and the exponents as integers.
+struct LightPlan {
+    bool spec[2] = {false, false};
+    bool sharedPower = false;  // two sides with specular and one shininess
+    unsigned spotInt = 0;      // IntegerExponent of the spot exponent
+};
+struct KernelPlan {
+    unsigned shininessInt[2] = {0, 0};
+    LightPlan lights[8];
+};
+
+template <typename T, bool kCM>
+KernelPlan PlanKernel(const validate::DerivedLightingT<T>& g) {
+    KernelPlan p;
+    for (int s = 0; s < 2; ++s) p.shininessInt[s] = IntegerExponent(g.shininess[s]);
+    for (int l = 0; l < g.key.lightCount; ++l) {
+        const validate::LightKey& lk = g.key.lights[l];
+        const validate::DerivedLightT<T>& L = g.lights[l];
+        LightPlan& lp = p.lights[l];
+        for (int s = 0; s < 2; ++s)
+            lp.spec[s] = lk.specularActive &&
+                         (kCM || L.specular[s][0] != T(0) || L.specular[s][1] != T(0) || L.specular[s][2] != T(0));
+        lp.sharedPower = g.key.twoSided && lp.spec[0] && lp.spec[1] && g.shininess[0] == g.shininess[1];
+        lp.spotInt = IntegerExponent(L.spotExponent);
+    }
+    return p;
+}
+
 // Lights the N vertices at offset i of io.
 template <class D, bool kCM, bool kFast, int kSides, Single kSingle>
-HWY_INLINE void LightVector(D d, const validate::DerivedLightingT<hn::TFromD<D>>& g, const SoaIo& io, std::size_t i) {
+HWY_INLINE void LightVector(D d, const validate::DerivedLightingT<hn::TFromD<D>>& g, const KernelPlan& plan, const SoaIo& io,
+                            std::size_t i) {
     using T = hn::TFromD<D>;
     using V = hn::Vec<D>;
     const validate::LightingKey& key = g.key;
@@ -299,6 +351,7 @@ HWY_INLINE void LightVector(D d, const validate::DerivedLightingT<hn::TFromD<D>>
     for (int l = 0; l < count; ++l) {
         const validate::LightKey lk = key.lights[l];
         const validate::DerivedLightT<T>& L = g.lights[l];
+        const LightPlan& lp = plan.lights[l];
         const auto kind = kSingle == Single::Directional ? validate::LightKind::Directional : static_cast<validate::LightKind>(lk.kind);
         V px, py, pz;  // VP
         V attSpot = one;
@@ -324,7 +377,7 @@ HWY_INLINE void LightVector(D d, const validate::DerivedLightingT<hn::TFromD<D>>
                 const auto inside = hn::Ge(sd, bc(L.cosCutoff));  // unclamped, inclusive (§10)
                 // NOTE: no skip when no vertex of the vector is in the cone: on mixed data the
                 // branch mispredicts and costs more than the power (S4: 49 against 44 M/s).
-                const V sp = lk.spotExponentZero ? one : Pow(d, hn::Max(sd, zero), L.spotExponent);
+                const V sp = lk.spotExponentZero ? one : Pow(d, hn::Max(sd, zero), L.spotExponent, lp.spotInt);
                 const V spot = hn::IfThenElseZero(inside, sp);
                 attSpot = scaled ? (lk.attenuationMayBeInfinite ? MulSat(d, attSpot, spot) : hn::Mul(attSpot, spot)) : spot;
                 scaled = true;
@@ -348,18 +401,16 @@ HWY_INLINE void LightVector(D d, const validate::DerivedLightingT<hn::TFromD<D>>
         // shininess a single power per vertex serves both sides. A vector whose vertices all face
         // away needs none (its specular is 0 whatever the power).
         hn::Mask<D> facing[2];
-        bool sideSpec[2] = {false, false};
+        const bool* sideSpec = lp.spec;
         V spec[2] = {zero, zero};
         _Pragma("GCC unroll 2")
         for (int s = 0; s < sides; ++s) {
             facing[s] = hn::Gt(s == 0 ? nl : hn::Neg(nl), zero);
-            sideSpec[s] = lk.specularActive &&
-                          (kCM || L.specular[s][0] != T(0) || L.specular[s][1] != T(0) || L.specular[s][2] != T(0));
         }
-        if (sides == 2 && sideSpec[0] && sideSpec[1] && g.shininess[0] == g.shininess[1]) {
+        if (sides == 2 && lp.sharedPower) {
             const T srm = g.shininess[0];
             if (!hn::AllFalse(d, hn::Or(facing[0], facing[1]))) {
-                const V p = srm == T(0) ? one : Pow(d, hn::Max(hn::IfThenElse(facing[0], nh, hn::Neg(nh)), zero), srm);  // 0^0 = 1
+                const V p = srm == T(0) ? one : Pow(d, hn::Max(hn::IfThenElse(facing[0], nh, hn::Neg(nh)), zero), srm, plan.shininessInt[0]);  // 0^0 = 1
                 spec[0] = hn::IfThenElseZero(facing[0], p);
                 spec[1] = hn::IfThenElseZero(facing[1], p);
             }
@@ -368,7 +419,7 @@ HWY_INLINE void LightVector(D d, const validate::DerivedLightingT<hn::TFromD<D>>
             for (int s = 0; s < sides; ++s) {
                 if (!sideSpec[s] || hn::AllFalse(d, facing[s])) continue;
                 const T srm = g.shininess[s];
-                const V p = srm == T(0) ? one : Pow(d, hn::Max(s == 0 ? nh : hn::Neg(nh), zero), srm);  // 0^0 = 1
+                const V p = srm == T(0) ? one : Pow(d, hn::Max(s == 0 ? nh : hn::Neg(nh), zero), srm, plan.shininessInt[s]);  // 0^0 = 1
                 spec[s] = hn::IfThenElseZero(facing[s], p);
             }
         }
@@ -444,8 +495,9 @@ template <class D, bool kCM, bool kFast, int kSides, Single kSingle>
 HWY_NOINLINE void LightRange(D d, const validate::DerivedLightingT<hn::TFromD<D>>& g, const SoaIo& io, std::size_t begin,
                              std::size_t end) {
     const std::size_t N = hn::Lanes(d);
+    const KernelPlan plan = PlanKernel<hn::TFromD<D>, kCM>(g);
     std::size_t i = begin;
-    for (; i + N <= end; i += N) LightVector<D, kCM, kFast, kSides, kSingle>(d, g, io, i);
+    for (; i + N <= end; i += N) LightVector<D, kCM, kFast, kSides, kSingle>(d, g, plan, io, i);
     if (i == end) return;
     // The tail goes through the same code on a padded copy (architecture: principle 5).
     constexpr std::size_t kMax = 64;
@@ -459,7 +511,7 @@ HWY_NOINLINE void LightRange(D d, const validate::DerivedLightingT<hn::TFromD<D>
         tail.in[s] = inBuf[s];
     }
     for (int s = 0; s < kOutStreams; ++s) tail.out[s] = io.out[s] ? outBuf[s] : nullptr;
-    LightVector<D, kCM, kFast, kSides, kSingle>(d, g, tail, 0);
+    LightVector<D, kCM, kFast, kSides, kSingle>(d, g, plan, tail, 0);
     for (int s = 0; s < kOutStreams; ++s)
         if (io.out[s])
             for (std::size_t k = 0; k < n; ++k) io.out[s][i + k] = outBuf[s][k];
