@@ -9,6 +9,7 @@
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <string>
 #include <vector>
 
 #include "scenes.hpp"
@@ -16,6 +17,10 @@
 int main(int argc, char** argv) {
     const std::size_t n = argc > 1 ? static_cast<std::size_t>(std::atol(argv[1])) : 1000000;
     const int reps = argc > 2 ? std::atoi(argv[2]) : 5;
+    // Optional: one part only ("arrays", "immediate" or "list") and one scene ("S1"…), for profiling.
+    const std::string part = argc > 3 ? argv[3] : "all";
+    const std::string only = argc > 4 ? argv[4] : "";
+    auto runs = [&](const char* p, const char* scene) { return (part == "all" || part == p) && (only.empty() || only == scene); };
     OSMesaContext ctx = OSMesaCreateContextExt(OSMESA_RGBA, 16, 0, 0, nullptr);
     if (!ctx) return 1;
     std::vector<unsigned char> fb(64 * 64 * 4);
@@ -28,6 +33,7 @@ int main(int argc, char** argv) {
     glNormalPointer(GL_FLOAT, 0, nrm.data());
     glEnable(GL_RASTERIZER_DISCARD);
     for (const auto& s : glshim::bench::benchScenes()) {
+        if (!runs("arrays", s.name)) continue;
         glshim::bench::applyBenchScene(s);
         glDrawArrays(GL_POINTS, 0, static_cast<GLsizei>(n));  // warm-up (program compile)
         glFinish();
@@ -43,6 +49,7 @@ int main(int argc, char** argv) {
     // Immediate mode, the same scenes and vertices: one glNormal3fv and one glVertex3fv per
     // vertex between glBegin(GL_POINTS) and glEnd. Lines "<scene>-immediate,<Mvertices/s>".
     for (const auto& s : glshim::bench::benchScenes()) {
+        if (!runs("immediate", s.name)) continue;
         glshim::bench::applyBenchScene(s);
         auto immediate = [&] {
             glBegin(GL_POINTS);
@@ -65,6 +72,7 @@ int main(int argc, char** argv) {
     // A display list of the same glBegin … glEnd, replayed with the state unchanged (glshim
     // reuses the lit colors of the previous replay). Lines "<scene>-list,<Mvertices/s>".
     for (const auto& s : glshim::bench::benchScenes()) {
+        if (!runs("list", s.name)) continue;
         glshim::bench::applyBenchScene(s);
         const GLuint list = glGenLists(1);
         glNewList(list, GL_COMPILE);
@@ -86,6 +94,27 @@ int main(int argc, char** argv) {
         }
         glDeleteLists(list, 1);
         std::printf("%s-list,%.2f\n", s.name, static_cast<double>(n) / best / 1e6);
+    }
+    // The floor under glshim end to end: the same draw with lighting off and one RGBA color per
+    // vertex from an array, which is what glshim's forward backend hands llvmpipe (positions and
+    // lit colors). One line "unlit-colors,<Mvertices/s>".
+    if (runs("unlit", "S1")) {
+        std::vector<float> col(4 * n, 0.5f);
+        glDisable(GL_LIGHTING);
+        glDisableClientState(GL_NORMAL_ARRAY);
+        glEnableClientState(GL_COLOR_ARRAY);
+        glColorPointer(4, GL_FLOAT, 0, col.data());
+        glDrawArrays(GL_POINTS, 0, static_cast<GLsizei>(n));
+        glFinish();
+        double best = 1e30;
+        for (int r = 0; r < reps; ++r) {
+            const auto t0 = std::chrono::steady_clock::now();
+            glDrawArrays(GL_POINTS, 0, static_cast<GLsizei>(n));
+            glFinish();
+            best = std::min(best, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+        }
+        glDisableClientState(GL_COLOR_ARRAY);
+        std::printf("unlit-colors,%.2f\n", static_cast<double>(n) / best / 1e6);
     }
     OSMesaDestroyContext(ctx);
     return 0;

@@ -57,6 +57,11 @@ with open(f"{out}/summary.txt", "w") as f:
                 f"{r['mesa_mvps']:>6}  {r['ratio_to_mesa']:>5}  {r['bytes_per_vertex']:>6}  {r['roofline_mvps']:>8}  "
                 f"{r['fraction_of_roofline']:>7}  {r['roofline_working_set_mvps']:>7}  {r['fraction_of_working_set_roofline']:>5}  "
                 f"{e:>10}  {er:8.2f}\n")
+    if "unlit-colors" in mesa:
+        u = float(mesa["unlit-colors"])
+        f.write(f"\nllvmpipe's own pass with lighting off and a color array (what glshim hands it): {u:.2f} Mvert/s; "
+                f"glshim end to end is at most 1 / (1/{u:.0f} + 1/kernel rate), as both run on one thread "
+                f"(glshim with lighting off: {e2e.get('unlit-colors', 'nan')} Mvert/s)\n")
     f.write("\nimmediate mode (glBegin(GL_POINTS), glNormal3fv + glVertex3fv per vertex), one thread:\n")
     f.write("scene  Mesa_Mvert/s  glshim_Mvert/s  glshim/Mesa\n")
     for s, v in mesa.items():
