@@ -65,3 +65,10 @@ file(RELATIVE_PATH GLSHIM_RUN_LIBRARY ${CMAKE_INSTALL_FULL_BINDIR}
      ${CMAKE_INSTALL_FULL_LIBDIR}/libglshim.so.${PROJECT_VERSION_MAJOR})
 configure_file(glshim-run.in ${CMAKE_CURRENT_BINARY_DIR}/glshim-run.installed @ONLY)
 install(PROGRAMS ${CMAKE_CURRENT_BINARY_DIR}/glshim-run.installed DESTINATION ${CMAKE_INSTALL_BINDIR} RENAME glshim-run)
+
+# dispatch.cpp instantiates the kernel for every Highway target and key shape: GCC's variable
+# tracking for -g gives up on functions of that size and compiles them a second time without it.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/kernels/dispatch.cpp PROPERTIES
+    COMPILE_OPTIONS "-fno-var-tracking-assignments")
+endif()

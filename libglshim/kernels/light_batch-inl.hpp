@@ -89,13 +89,13 @@ HWY_INLINE hn::Vec<D> RsqrtOrZero(D d, hn::Vec<D> x) {
 // lanes: the hardware estimate where x is a normal float, refined by one Newton step, except in
 // fast mode (the estimate alone: within 2^-11 relative, §3's fast bound); other lanes and double
 // lanes divide.
-template <class D, bool kFast>
-HWY_INLINE hn::Vec<D> Reciprocal(D d, hn::Vec<D> x) {
+template <class D>
+HWY_INLINE hn::Vec<D> Reciprocal(D d, hn::Vec<D> x, bool approximate) {
     using T = hn::TFromD<D>;
     const auto one = hn::Set(d, T(1));
     if constexpr (kEstimates<D>) {
         auto r = hn::ApproximateReciprocal(x);
-        if constexpr (!kFast) r = hn::Mul(r, hn::NegMulAdd(x, r, hn::Set(d, T(2))));
+        if (!approximate) r = hn::Mul(r, hn::NegMulAdd(x, r, hn::Set(d, T(2))));
         const auto normal = NormalFloat(d, x);
         if (HWY_UNLIKELY(!hn::AllTrue(d, normal))) r = hn::IfThenElse(normal, r, hn::Div(one, x));
         return r;
@@ -219,7 +219,7 @@ HWY_INLINE hn::Vec<D> MulSat(D d, hn::Vec<D> a, hn::Vec<D> x) {
     return hn::IfThenZeroElse(hn::Eq(x, hn::Zero(d)), hn::Mul(a, x));
 }
 
-// The compile-time shape of a key (architecture: principle 1), beside kCM and kFast: the number
+// The compile-time shape of a key (architecture: principle 1), beside kCM: the number
 // of lit sides, and whether the key has exactly one light (its own path, no loop) and of which
 // kind. The rest of the key stays run-time branches that are the same for every vector.
 enum class Single { Any = 0, Directional = 1, Positional = 2 };
@@ -254,9 +254,10 @@ KernelPlan PlanKernel(const validate::DerivedLightingT<T>& g) {
 }
 
 // Lights the N vertices at offset i of io.
-template <class D, bool kCM, bool kFast, int kSides, Single kSingle>
-HWY_INLINE void LightVector(D d, const validate::DerivedLightingT<hn::TFromD<D>>& g, const KernelPlan& plan, const SoaIo& io,
-                            std::size_t i) {
+// approximate: GLSHIM_PRECISION=fast in float lanes (a run-time flag: it changes one product).
+template <class D, bool kCM, int kSides, Single kSingle>
+HWY_INLINE void LightVector(D d, const validate::DerivedLightingT<hn::TFromD<D>>& g, const KernelPlan& plan, bool approximate,
+                            const SoaIo& io, std::size_t i) {
     using T = hn::TFromD<D>;
     using V = hn::Vec<D>;
     const validate::LightingKey& key = g.key;
@@ -369,7 +370,7 @@ HWY_INLINE void LightVector(D d, const validate::DerivedLightingT<hn::TFromD<D>>
             const V dist = NormalizeInPlace(d, px, py, pz);  // light at the vertex: VP = 0 (§10)
             if (!lk.attenuationTrivial) {
                 const V denom = hn::MulAdd(hn::MulAdd(bc(L.k2), dist, bc(L.k1)), dist, bc(L.k0));
-                attSpot = Reciprocal<D, kFast>(d, denom);  // denominator 0 → +∞ (§10 saturation)
+                attSpot = Reciprocal(d, denom, approximate);  // denominator 0 → +∞ (§10 saturation)
                 scaled = true;
             }
             if (kind == validate::LightKind::Spot) {
@@ -491,13 +492,13 @@ HWY_INLINE void LightVector(D d, const validate::DerivedLightingT<hn::TFromD<D>>
     }
 }
 
-template <class D, bool kCM, bool kFast, int kSides, Single kSingle>
-HWY_NOINLINE void LightRange(D d, const validate::DerivedLightingT<hn::TFromD<D>>& g, const SoaIo& io, std::size_t begin,
-                             std::size_t end) {
+template <class D, bool kCM, int kSides, Single kSingle>
+HWY_NOINLINE void LightRange(D d, const validate::DerivedLightingT<hn::TFromD<D>>& g, bool approximate, const SoaIo& io,
+                             std::size_t begin, std::size_t end) {
     const std::size_t N = hn::Lanes(d);
     const KernelPlan plan = PlanKernel<hn::TFromD<D>, kCM>(g);
     std::size_t i = begin;
-    for (; i + N <= end; i += N) LightVector<D, kCM, kFast, kSides, kSingle>(d, g, plan, io, i);
+    for (; i + N <= end; i += N) LightVector<D, kCM, kSides, kSingle>(d, g, plan, approximate, io, i);
     if (i == end) return;
     // The tail goes through the same code on a padded copy (architecture: principle 5).
     constexpr std::size_t kMax = 64;
@@ -511,21 +512,25 @@ HWY_NOINLINE void LightRange(D d, const validate::DerivedLightingT<hn::TFromD<D>
         tail.in[s] = inBuf[s];
     }
     for (int s = 0; s < kOutStreams; ++s) tail.out[s] = io.out[s] ? outBuf[s] : nullptr;
-    LightVector<D, kCM, kFast, kSides, kSingle>(d, g, plan, tail, 0);
+    LightVector<D, kCM, kSides, kSingle>(d, g, plan, approximate, tail, 0);
     for (int s = 0; s < kOutStreams; ++s)
         if (io.out[s])
             for (std::size_t k = 0; k < n; ++k) io.out[s][i + k] = outBuf[s][k];
 }
 
-template <class D, bool kCM, bool kFast>
-HWY_INLINE void LightRangeForShape(D d, const validate::DerivedLightingT<hn::TFromD<D>>& g, KernelShape shape, const SoaIo& io,
-                                   std::size_t begin, std::size_t end) {
-    switch (shape) {
-        case KernelShape::OneDirectional: return LightRange<D, kCM, kFast, 1, Single::Directional>(d, g, io, begin, end);
-        case KernelShape::OnePositional: return LightRange<D, kCM, kFast, 1, Single::Positional>(d, g, io, begin, end);
-        case KernelShape::OneSidedLights: return LightRange<D, kCM, kFast, 1, Single::Any>(d, g, io, begin, end);
-        case KernelShape::TwoSidedLights: return LightRange<D, kCM, kFast, 2, Single::Any>(d, g, io, begin, end);
+// Double lanes (the rarer keys float cannot keep within the exact bound) take the loop over
+// lights for one light too: half the code to compile, for the same results.
+template <class D, bool kCM>
+HWY_INLINE void LightRangeForShape(D d, const validate::DerivedLightingT<hn::TFromD<D>>& g, KernelShape shape, bool approximate,
+                                   const SoaIo& io, std::size_t begin, std::size_t end) {
+    if constexpr (sizeof(hn::TFromD<D>) == 4) {
+        if (shape == KernelShape::OneDirectional)
+            return LightRange<D, kCM, 1, Single::Directional>(d, g, approximate, io, begin, end);
+        if (shape == KernelShape::OnePositional)
+            return LightRange<D, kCM, 1, Single::Positional>(d, g, approximate, io, begin, end);
     }
+    if (shape == KernelShape::TwoSidedLights) return LightRange<D, kCM, 2, Single::Any>(d, g, approximate, io, begin, end);
+    LightRange<D, kCM, 1, Single::Any>(d, g, approximate, io, begin, end);
 }
 
 // The exported per-target entry: double lanes (exact), or float lanes, exact arithmetic or
@@ -536,23 +541,16 @@ HWY_NOINLINE void LightSoa(const validate::DerivedLighting* exact, const validat
         const hn::ScalableTag<double> d;
         const bool cm = exact->key.colorMaterial[0] != 0 || exact->key.colorMaterial[1] != 0;
         if (cm)
-            LightRangeForShape<decltype(d), true, false>(d, *exact, shape, *io, begin, end);
+            LightRangeForShape<decltype(d), true>(d, *exact, shape, false, *io, begin, end);
         else
-            LightRangeForShape<decltype(d), false, false>(d, *exact, shape, *io, begin, end);
+            LightRangeForShape<decltype(d), false>(d, *exact, shape, false, *io, begin, end);
     } else {
         const hn::ScalableTag<float> d;
         const bool cm = fast->key.colorMaterial[0] != 0 || fast->key.colorMaterial[1] != 0;
-        if (approximate) {
-            if (cm)
-                LightRangeForShape<decltype(d), true, true>(d, *fast, shape, *io, begin, end);
-            else
-                LightRangeForShape<decltype(d), false, true>(d, *fast, shape, *io, begin, end);
-        } else {
-            if (cm)
-                LightRangeForShape<decltype(d), true, false>(d, *fast, shape, *io, begin, end);
-            else
-                LightRangeForShape<decltype(d), false, false>(d, *fast, shape, *io, begin, end);
-        }
+        if (cm)
+            LightRangeForShape<decltype(d), true>(d, *fast, shape, approximate, *io, begin, end);
+        else
+            LightRangeForShape<decltype(d), false>(d, *fast, shape, approximate, *io, begin, end);
     }
 }
 
