@@ -32,19 +32,26 @@ int main(int argc, char** argv) {
     glVertexPointer(4, GL_FLOAT, 0, pos.data());
     glNormalPointer(GL_FLOAT, 0, nrm.data());
     glEnable(GL_RASTERIZER_DISCARD);
-    for (const auto& s : glshim::bench::benchScenes()) {
-        if (!runs("arrays", s.name)) continue;
-        glshim::bench::applyBenchScene(s);
-        glDrawArrays(GL_POINTS, 0, static_cast<GLsizei>(n));  // warm-up (program compile)
-        glFinish();
+    // M vertices/s of the best of reps passes of one glDrawArrays(GL_POINTS), after a warm-up
+    // pass (program compile).
+    auto drawArraysRate = [&] {
+        auto draw = [n] {
+            glDrawArrays(GL_POINTS, 0, static_cast<GLsizei>(n));
+            glFinish();
+        };
+        draw();
         double best = 1e30;
         for (int r = 0; r < reps; ++r) {
             const auto t0 = std::chrono::steady_clock::now();
-            glDrawArrays(GL_POINTS, 0, static_cast<GLsizei>(n));
-            glFinish();
+            draw();
             best = std::min(best, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
         }
-        std::printf("%s,%.2f\n", s.name, static_cast<double>(n) / best / 1e6);
+        return static_cast<double>(n) / best / 1e6;
+    };
+    for (const auto& s : glshim::bench::benchScenes()) {
+        if (!runs("arrays", s.name)) continue;
+        glshim::bench::applyBenchScene(s);
+        std::printf("%s,%.2f\n", s.name, drawArraysRate());
     }
     // Immediate mode, the same scenes and vertices: one glNormal3fv and one glVertex3fv per
     // vertex between glBegin(GL_POINTS) and glEnd. Lines "<scene>-immediate,<Mvertices/s>".
@@ -104,17 +111,9 @@ int main(int argc, char** argv) {
         glDisableClientState(GL_NORMAL_ARRAY);
         glEnableClientState(GL_COLOR_ARRAY);
         glColorPointer(4, GL_FLOAT, 0, col.data());
-        glDrawArrays(GL_POINTS, 0, static_cast<GLsizei>(n));
-        glFinish();
-        double best = 1e30;
-        for (int r = 0; r < reps; ++r) {
-            const auto t0 = std::chrono::steady_clock::now();
-            glDrawArrays(GL_POINTS, 0, static_cast<GLsizei>(n));
-            glFinish();
-            best = std::min(best, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
-        }
+        const double rate = drawArraysRate();
         glDisableClientState(GL_COLOR_ARRAY);
-        std::printf("unlit-colors,%.2f\n", static_cast<double>(n) / best / 1e6);
+        std::printf("unlit-colors,%.2f\n", rate);
     }
     OSMesaDestroyContext(ctx);
     return 0;

@@ -78,20 +78,22 @@ protected:
     }
 };
 
-TEST_P(SimdAccuracy, EveryTargetWithinBoundOnRandomScenes) {
-    const Case c = GetParam();
-    const std::int64_t targets = kernels::compiledTargets();
+// Every compiled target in turn: edge-case scenes with seeds [1, edgeScenes] and plain ones from
+// plainSeed on (1000 of them), each within the precision's bound.
+void everyTargetWithinBound(const Case& c, bool integerExponents, uint32_t edgeScenes, uint32_t plainSeed) {
     int tested = 0;
-    for (std::int64_t t = targets; t; t &= t - 1) {
+    for (std::int64_t t = kernels::compiledTargets(); t; t &= t - 1) {
         const std::int64_t bit = t & -t;
         kernels::forceTargets(bit);
         Errors edge, plain;
-        for (uint32_t seed = 1; seed <= 3000; ++seed) runScene(scene::randomScene(seed, {24, true}), c.precision, edge);
-        for (uint32_t seed = 50001; seed <= 51000; ++seed)
-            runScene(scene::randomScene(seed, {24, false}), c.precision, plain);
-        std::printf("%-8s %-6s edge-case scenes %ld: worst %.3g mean %.3g | plain scenes %ld: worst %.3g mean %.3g\n",
-                    hwy::TargetName(bit), c.precision, edge.scenes, edge.worst, edge.sum / double(edge.count),
-                    plain.scenes, plain.worst, plain.sum / double(plain.count));
+        scene::Options edgeOptions{24, true}, plainOptions{24, false};
+        edgeOptions.integerExponents = plainOptions.integerExponents = integerExponents;
+        for (uint32_t seed = 1; seed <= edgeScenes; ++seed) runScene(scene::randomScene(seed, edgeOptions), c.precision, edge);
+        for (uint32_t seed = plainSeed; seed < plainSeed + 1000; ++seed)
+            runScene(scene::randomScene(seed, plainOptions), c.precision, plain);
+        std::printf("%-8s %-6s %sedge-case scenes %ld: worst %.3g mean %.3g | plain scenes %ld: worst %.3g mean %.3g\n",
+                    hwy::TargetName(bit), c.precision, integerExponents ? "integer exponents, " : "", edge.scenes, edge.worst,
+                    edge.sum / double(edge.count), plain.scenes, plain.worst, plain.sum / double(plain.count));
         EXPECT_LE(edge.worst, c.bound) << hwy::TargetName(bit) << " at " << edge.where;
         EXPECT_LE(plain.worst, c.bound) << hwy::TargetName(bit) << " at " << plain.where;
         ++tested;
@@ -99,28 +101,11 @@ TEST_P(SimdAccuracy, EveryTargetWithinBoundOnRandomScenes) {
     EXPECT_GE(tested, 2) << "expected at least a SIMD target and the scalar fallback";
 }
 
+TEST_P(SimdAccuracy, EveryTargetWithinBoundOnRandomScenes) { everyTargetWithinBound(GetParam(), false, 3000, 50001); }
+
 // The same with integer exponents 0..42 (and the fixed 0 and 128): the kernels raise integers by
 // repeated squaring, and keep float lanes in exact mode up to 32.
-TEST_P(SimdAccuracy, EveryTargetWithinBoundWithIntegerExponents) {
-    const Case c = GetParam();
-    const std::int64_t targets = kernels::compiledTargets();
-    int tested = 0;
-    for (std::int64_t t = targets; t; t &= t - 1) {
-        const std::int64_t bit = t & -t;
-        kernels::forceTargets(bit);
-        Errors edge, plain;
-        scene::Options edgeOptions{24, true}, plainOptions{24, false};
-        edgeOptions.integerExponents = plainOptions.integerExponents = true;
-        for (uint32_t seed = 1; seed <= 1500; ++seed) runScene(scene::randomScene(seed, edgeOptions), c.precision, edge);
-        for (uint32_t seed = 60001; seed <= 61000; ++seed) runScene(scene::randomScene(seed, plainOptions), c.precision, plain);
-        std::printf("%-8s %-6s integer exponents, edge-case scenes %ld: worst %.3g | plain scenes %ld: worst %.3g\n",
-                    hwy::TargetName(bit), c.precision, edge.scenes, edge.worst, plain.scenes, plain.worst);
-        EXPECT_LE(edge.worst, c.bound) << hwy::TargetName(bit) << " at " << edge.where;
-        EXPECT_LE(plain.worst, c.bound) << hwy::TargetName(bit) << " at " << plain.where;
-        ++tested;
-    }
-    EXPECT_GE(tested, 2);
-}
+TEST_P(SimdAccuracy, EveryTargetWithinBoundWithIntegerExponents) { everyTargetWithinBound(GetParam(), true, 1500, 60001); }
 
 INSTANTIATE_TEST_SUITE_P(Precision, SimdAccuracy,
                          ::testing::Values(Case{"exact", kExactBound}, Case{"fast", kFastBound}),
