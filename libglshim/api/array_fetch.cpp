@@ -262,14 +262,27 @@ geometry::Columns<N> sharedValue(const float (&v)[N]) {
 }  // namespace
 
 geometry::SoaView gatherColumns(const Context& c, const DrawSources& s, const std::uint32_t* idx, std::uint64_t first,
-                                std::size_t n, geometry::SoaBatch& out) {
+                                std::size_t n, geometry::SoaBatch& out, bool positionXyz) {
     const state::CurrentGroup& cur = c.current;
     geometry::SoaView v;
     v.count = n;
     const float none[4] = {0.0f, 0.0f, 0.0f, 1.0f};
     {
         std::vector<float>* const cols[4] = {&out.px, &out.py, &out.pz, &out.pw};
-        if (s.vertex) {
+        if (s.vertex && !positionXyz) {
+            if (out.pw.size() < n) out.pw.resize(n);
+            float* w = out.pw.data();
+            if (s.position.size < 4) {
+                std::fill_n(w, n, 1.0f);
+            } else {
+                // The w component alone, as a one-component array at the same stride.
+                ResolvedArray a = s.position;
+                a.base += 3 * typeSize(a.type);
+                a.size = 1;
+                gather<false>(a, idx, first, n, &w);
+            }
+            v.position.col[3] = w;
+        } else if (s.vertex) {
             v.position = columnsOf<4, false>(s.position, idx, first, n, cols, none);
         } else {
             // Positions are always columns (the pipeline reads them per vertex).

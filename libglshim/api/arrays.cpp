@@ -200,6 +200,31 @@ void drawArrays(Context& c, GLenum mode, GLint first, GLsizei count) {
     }
     // Columns of the enabled arrays only, reused from draw to draw (bounded: one chunk).
     thread_local geometry::SoaBatch columns;
+    if (c.pipeline.drawsDirect(c, mode, n)) {
+        // The driver reads the program's own arrays; glshim only lights (backends::DirectDraw).
+        auto client = [&](const ResolvedArray& a) {
+            backends::ClientArray r;
+            r.pointer = a.base + base * a.stride;
+            r.size = a.size;
+            r.type = a.type;
+            r.stride = static_cast<GLsizei>(a.stride);
+            return r;
+        };
+        backends::DirectDraw d;
+        d.mode = mode;
+        d.count = n;
+        d.position = client(s.position);
+        if (s.attribs & kAttrTexCoord) d.texCoord = client(s.texCoord);
+        d.currentTexCoord = c.current.texCoord;
+        if (s.attribs & kAttrEdgeFlag) {
+            d.edgeFlag = reinterpret_cast<const GLboolean*>(s.edgeFlag.base + base * s.edgeFlag.stride);
+            d.edgeFlagStride = static_cast<GLsizei>(s.edgeFlag.stride);
+        }
+        d.currentEdgeFlag = d.programEdgeFlag = c.current.edgeFlag;
+        return c.pipeline.drawDirect(c, d, [&](std::size_t at, std::size_t m, bool xyz) {
+            return gatherColumns(c, s, nullptr, base + at, m, columns, xyz);
+        });
+    }
     if (n <= kStreamVertices) return c.pipeline.drawBatch(c, mode, gatherColumns(c, s, nullptr, base, n, columns));
     // Long draws stream through one bounded chunk; the pipeline still sees one primitive sequence.
     c.pipeline.begin(c, mode);

@@ -80,6 +80,36 @@ struct PrimitiveBatch {
     }
 };
 
+// One client array as the program gave it (GL 2.1 §2.8), for a driver to read in place.
+struct ClientArray {
+    const void* pointer = nullptr;  // the draw's first element; null: the array is not used
+    GLint size = 4;
+    GLenum type = GL_FLOAT;
+    GLsizei stride = 0;
+};
+
+// A draw a driver rasterizes itself, in the program's own mode, from the program's position,
+// texture coordinate and edge flag arrays and glshim's lit colors (one RGBA float vector per
+// vertex). Only where that is what glshim's assembly would give: points (front colors), or
+// smooth shading without two-sided lighting (every vertex of a primitive keeps its own colors).
+struct DirectDraw {
+    GLenum mode = GL_POINTS;  // the draw's own mode, GL_POINTS … GL_POLYGON
+    std::size_t count = 0;
+    ClientArray position;
+    ClientArray texCoord;           // null pointer: every vertex has currentTexCoord
+    glm::vec4 currentTexCoord{0, 0, 0, 1};
+    const GLboolean* edgeFlag = nullptr;  // the edge flag array (null: every vertex has currentEdgeFlag)
+    GLsizei edgeFlagStride = 0;
+    bool currentEdgeFlag = true;
+    bool programEdgeFlag = true;  // the program's current edge flag, the driver's after the draw
+    const float* color = nullptr;            // count RGBA vectors
+    const float* secondaryColor = nullptr;   // count RGBA vectors, or null: every vertex has sharedSecondary
+    glm::vec4 sharedSecondary{0, 0, 0, 1};
+    bool separateSpecular = false;  // color sum on (lit with separate specular, or COLOR_SUM)
+    glm::mat4 modelview{1.0f};
+    glm::mat4 projection{1.0f};
+};
+
 // The state a driver below glshim needs to match the program's view of GL: what glshim owns but
 // the driver's own commands (clip planes, texgen, raster position, culling) depend on.
 struct DriverSync {
@@ -95,6 +125,9 @@ class Backend {
 public:
     virtual ~Backend() = default;
     virtual void drawPrimitives(const PrimitiveBatch& batch) = 0;
+    // Backends over a driver may take DirectDraws (drawDirect), which skip glshim's assembly.
+    virtual bool drawsDirect() const { return false; }
+    virtual void drawDirect(const DirectDraw&) {}
 
     // Backends over a driver (forward) see every command glshim does not own; others drop them.
     virtual bool forwards() const { return false; }

@@ -5,9 +5,6 @@
 #include <algorithm>
 #include <array>
 
-#if defined(__SSE__)
-#include <xmmintrin.h>
-#endif
 
 namespace glshim::geometry {
 
@@ -127,27 +124,14 @@ void writeColumns(glm::vec4* out, const Columns<4>& a, std::size_t m, Index inde
         std::fill_n(out, m, a.value);
         return;
     }
-    const float *x = a.col[0], *y = a.col[1], *z = a.col[2], *w = a.col[3];
-    std::size_t i = 0;
-#if defined(__SSE__)
     if constexpr (Sequential) {
-        // Four vertices at a time: a 4×4 transpose of the columns into RGBA / XYZW vectors.
-        const std::size_t j0 = index(0);
-        for (; i + 4 <= m; i += 4) {
-            __m128 r0 = _mm_loadu_ps(x + j0 + i), r1 = _mm_loadu_ps(y + j0 + i);
-            __m128 r2 = _mm_loadu_ps(z + j0 + i), r3 = _mm_loadu_ps(w + j0 + i);
-            _MM_TRANSPOSE4_PS(r0, r1, r2, r3);
-            float* o = &out[i][0];
-            _mm_storeu_ps(o, r0);
-            _mm_storeu_ps(o + 4, r1);
-            _mm_storeu_ps(o + 8, r2);
-            _mm_storeu_ps(o + 12, r3);
+        writeVec4s(&out[0][0], a.offset(index(0)), m);
+    } else {
+        const float *x = a.col[0], *y = a.col[1], *z = a.col[2], *w = a.col[3];
+        for (std::size_t i = 0; i < m; ++i) {
+            const std::size_t j = index(i);
+            out[i] = glm::vec4(x[j], y[j], z[j], w[j]);
         }
-    }
-#endif
-    for (; i < m; ++i) {
-        const std::size_t j = index(i);
-        out[i] = glm::vec4(x[j], y[j], z[j], w[j]);
     }
 }
 

@@ -14,6 +14,16 @@ namespace glshim::geometry {
 
 namespace {
 
+// The lighting evaluators' inputs from the context (the vertex data aside).
+kernels::ReferenceInputs lightingInputs(const state::Context& c) {
+    kernels::ReferenceInputs ri;
+    ri.lighting = &c.lighting;
+    ri.normalizeEnabled = c.transform.normalizeEnabled;
+    ri.rescaleNormalEnabled = c.transform.rescaleNormalEnabled;
+    ri.modelview = c.modelview.top();
+    return ri;
+}
+
 float clamp01(float v) { return v > 0.0f ? (v < 1.0f ? v : 1.0f) : 0.0f; }  // NaN → 0
 glm::vec4 clamp01(const glm::vec4& v) { return {clamp01(v.x), clamp01(v.y), clamp01(v.z), clamp01(v.w)}; }
 
@@ -156,11 +166,7 @@ void Pipeline::lightFresh(state::Context& c, const SoaView& in) {
         lit_.frontSecondary = lit_.backSecondary = clamped(in.secondaryColor, 4);
         return;
     }
-    kernels::ReferenceInputs ri;
-    ri.lighting = &c.lighting;
-    ri.normalizeEnabled = c.transform.normalizeEnabled;
-    ri.rescaleNormalEnabled = c.transform.rescaleNormalEnabled;
-    ri.modelview = c.modelview.top();
+    const kernels::ReferenceInputs ri = lightingInputs(c);
     const bool simd = prepared_.prepare(ri, true, kernels::precisionFromEnvironment());
     if (simd && n > 1 && lightOnce(c, in)) return;
     // The evaluators read a normal and (with color material) a color per vertex: a shared value
@@ -384,6 +390,139 @@ void Pipeline::drawBatch(state::Context& c, GLenum mode, const SoaView& vertices
     end(c);
 }
 
+namespace {
+
+// Direct draws of one mode in chunks of this many vertices; 0: the whole draw at once.
+std::size_t directChunk(GLenum mode) {
+    switch (mode) {
+        case GL_POINTS:
+        case GL_LINES:
+        case GL_QUADS: return kernels::kParallelVertices;  // a multiple of 2 and of 4
+        case GL_TRIANGLES: return kernels::kParallelVertices - 1;  // a multiple of 3
+        default: return 0;  // strips, loops, fans and polygons are one sequence
+    }
+}
+
+// Modes whose vertices' edge flags mark boundary edges (§2.6.2); strips and fans ignore them.
+bool usesEdgeFlags(GLenum mode) { return mode == GL_TRIANGLES || mode == GL_QUADS || mode == GL_POLYGON; }
+
+// A draw of a mode that cannot be cut takes one color buffer for all of it: up to this many vertices (64 MiB).
+constexpr std::size_t kDirectWholeVertices = std::size_t{1} << 22;
+
+// The primitives assembly counts for n vertices of `mode` (Assembler: one per point, line or triangle).
+std::uint64_t primitivesOf(GLenum mode, std::uint64_t n) {
+    switch (mode) {
+        case GL_POINTS: return n;
+        case GL_LINES: return n / 2;
+        case GL_LINE_STRIP: return n >= 2 ? n - 1 : 0;
+        case GL_LINE_LOOP: return n >= 2 ? n : 0;
+        case GL_TRIANGLES: return n / 3;
+        case GL_TRIANGLE_STRIP:
+        case GL_TRIANGLE_FAN:
+        case GL_POLYGON: return n >= 3 ? n - 2 : 0;
+        case GL_QUADS: return 2 * (n / 4);
+        case GL_QUAD_STRIP: return n >= 4 ? 2 * ((n - 2) / 2) : 0;
+        default: return 0;
+    }
+}
+
+backends::ClientArray advanced(backends::ClientArray a, std::size_t first) {
+    if (a.pointer) a.pointer = static_cast<const std::uint8_t*>(a.pointer) + first * static_cast<std::size_t>(a.stride);
+    return a;
+}
+
+}  // namespace
+
+bool Pipeline::drawsDirect(const state::Context& c, GLenum mode, std::size_t count) const {
+    if (active_ || reuseTag_ != 0 || !c.backendImpl || !c.backendImpl->drawsDirect()) return false;
+    if (directChunk(mode) == 0 && count > kDirectWholeVertices) return false;
+    // A point is its own provoking vertex and takes its front colors (§2.14.1); lines take the
+    // front colors too. Triangles keep per-vertex colors only when smooth and one-sided.
+    const bool smooth = c.lighting.shadeModel == GL_SMOOTH;
+    switch (mode) {
+        case GL_POINTS: return true;
+        case GL_LINES:
+        case GL_LINE_STRIP:
+        case GL_LINE_LOOP: return smooth;
+        // NOTE: Mesa outlines a quad strip under GL_LINE polygon mode unlike its assembly as
+        // separate quads (DirectDraw.EveryModeDrawsWhatAssemblyDraws): glshim assembles them.
+        case GL_QUAD_STRIP: return false;
+        default: return smooth && !(c.lighting.lightingEnabled && c.lighting.twoSide);
+    }
+}
+
+void Pipeline::drawDirect(state::Context& c, const backends::DirectDraw& arrays, const DirectGather& gather) {
+    backends::Backend* backend = c.backendImpl.get();
+    backend->sync(state::driverSync(c, false));
+    stats.draws += 1;
+    backends::DirectDraw d = arrays;
+    if (!usesEdgeFlags(d.mode)) {
+        // NOTE: Mesa applies edge flags to strips and fans under GL_LINE polygon mode; the spec
+        // does not (§2.6.2): every edge of theirs is a boundary edge.
+        d.edgeFlag = nullptr;
+        d.currentEdgeFlag = true;
+    }
+    d.separateSpecular = c.lighting.lightingEnabled ? c.lighting.colorControl == GL_SEPARATE_SPECULAR_COLOR
+                                                    : c.other.colorSumEnabled;
+    d.modelview = c.modelview.top();
+    d.projection = c.projection.top();
+    const std::size_t n = arrays.count;
+    const std::size_t chunk = directChunk(arrays.mode) != 0 ? directChunk(arrays.mode) : n;
+    // The driver reads the positions itself: glshim's columns hold only what lighting reads. The
+    // SIMD kernels read x, y and z only for positional lights, a local viewer or a projective
+    // modelview; unlit colors read none.
+    bool xyz = false;
+    if (c.lighting.lightingEnabled) {
+        xyz = !prepared_.prepare(lightingInputs(c), true, kernels::precisionFromEnvironment()) || prepared_.key().needEyePosition ||
+              !prepared_.key().affineModelview;
+    }
+    for (std::size_t done = 0; done < n;) {
+        const std::size_t m = std::min(chunk, n - done);
+        const SoaView in = gather(done, m, xyz);
+        if (directColor_.size() < 4 * m) directColor_.resize(4 * m);
+        // The secondary colors go as one value while every batch has the same shared one.
+        bool secondaryShared = true;
+        glm::vec4 secondaryValue{0, 0, 0, 1};
+        auto take = [&](std::size_t first) {  // lit_ holds vertices [first, first + lit_.count)
+            writeVec4s(directColor_.data() + 4 * first, lit_.frontPrimary, lit_.count);
+            const Columns<4>& sec = lit_.frontSecondary;
+            if (secondaryShared && sec.shared() && (first == 0 || sec.value == secondaryValue)) {
+                secondaryValue = sec.value;
+                return;
+            }
+            if (directSecondary_.size() < 4 * m) directSecondary_.resize(4 * m);
+            if (secondaryShared) {
+                Columns<4> earlier;
+                earlier.value = secondaryValue;
+                writeVec4s(directSecondary_.data(), earlier, first);
+                secondaryShared = false;
+            }
+            writeVec4s(directSecondary_.data() + 4 * first, sec, lit_.count);
+        };
+        if (m >= kernels::kParallelVertices && threads() > 1) {
+            light(c, in);  // at once, split across the thread pool
+            take(0);
+        } else {
+            for (std::size_t first = 0; first < m; first += kBatchVertices) {
+                light(c, in.range(first, std::min(kBatchVertices, m - first)));
+                take(first);
+            }
+        }
+        backends::DirectDraw part = d;
+        part.count = m;
+        part.position = advanced(d.position, done);
+        part.texCoord = advanced(d.texCoord, done);
+        if (d.edgeFlag) part.edgeFlag = d.edgeFlag + done * static_cast<std::size_t>(d.edgeFlagStride);
+        part.color = directColor_.data();
+        part.secondaryColor = secondaryShared ? nullptr : directSecondary_.data();
+        part.sharedSecondary = secondaryValue;
+        backend->drawDirect(part);
+        done += m;
+    }
+    stats.verticesSubmitted += n;
+    stats.primitives += primitivesOf(arrays.mode, n);
+}
+
 void Pipeline::drawIndexed(state::Context& c, GLenum mode, const SoaView& unique, const std::uint32_t* indices,
                            std::size_t count, bool fromList) {
     light(c, unique);  // each referenced vertex once; lit_ stays valid through begin()
@@ -410,11 +549,7 @@ backends::DriverSync driverSync(const Context& c, bool litColor) {
     if (litColor && c.lighting.lightingEnabled) {
         // NOTE: the raster position is lit like a vertex (§2.13); glshim lights it at the
         // object-space origin with the current normal, since the position is the driver's.
-        kernels::ReferenceInputs ri;
-        ri.lighting = &c.lighting;
-        ri.normalizeEnabled = c.transform.normalizeEnabled;
-        ri.rescaleNormalEnabled = c.transform.rescaleNormalEnabled;
-        ri.modelview = c.modelview.top();
+        kernels::ReferenceInputs ri = geometry::lightingInputs(c);
         ri.currentColor = c.current.color;
         const float pos[4] = {0, 0, 0, 1};
         const float* n = &c.current.normal[0];

@@ -5,6 +5,7 @@
 
 #include <array>
 #include <cstdint>
+#include <functional>
 #include <map>
 #include <set>
 #include <utility>
@@ -61,6 +62,16 @@ public:
                      std::size_t count, bool fromList = false) {
         drawIndexed(c, mode, SoaView::of(unique), indices, count, fromList);
     }
+
+    // A DrawArrays the backend may rasterize itself (backends::DirectDraw): the backend takes
+    // direct draws, and its primitives from the program's own arrays are what assembly would give.
+    bool drawsDirect(const state::Context& c, GLenum mode, std::size_t count) const;
+    // Such a draw of `arrays.count` vertices. `arrays` holds the program's position, texture
+    // coordinate and edge flag arrays at the draw's first vertex (strides in bytes, never 0);
+    // gather(first, m, xyz) gives the columns of vertices [first, first + m) of the draw; without
+    // xyz, positions need only their w column.
+    using DirectGather = std::function<SoaView(std::size_t first, std::size_t m, bool xyz)>;
+    void drawDirect(state::Context& c, const backends::DirectDraw& arrays, const DirectGather& gather);
 
     // Display-list replay: between these calls the vertices submitted are those of the block
     // `tag`, replayed from current normal `normal` and color `color` (null: the block sets them
@@ -132,6 +143,7 @@ private:
     LitView lit_;
     std::vector<float> out_;      // SoA lit colors: 16 streams of the batch's length
     std::vector<float> scratch_;  // columns for a shared normal or color the evaluator reads per vertex
+    std::vector<float> directColor_, directSecondary_;  // a direct draw's lit colors, 4 floats per vertex
     Assembler assembler_;
     std::uint64_t primitivesAtBegin_ = 0;
     kernels::PreparedLighting prepared_;  // derived lighting, reused while the inputs are unchanged

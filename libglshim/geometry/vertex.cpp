@@ -1,7 +1,41 @@
 // SoA vertex storage of the geometry layer (architecture: batches, not vertices).
 #include "geometry/vertex.hpp"
 
+#include <algorithm>
+
+#if defined(__SSE__)
+#include <xmmintrin.h>
+#endif
+
 namespace glshim::geometry {
+
+void writeVec4s(float* out, const Columns<4>& a, std::size_t n) {
+    if (a.shared()) {
+        for (std::size_t i = 0; i < n; ++i) std::copy_n(&a.value[0], 4, out + 4 * i);
+        return;
+    }
+    const float *x = a.col[0], *y = a.col[1], *z = a.col[2], *w = a.col[3];
+    std::size_t i = 0;
+#if defined(__SSE__)
+    // Four vertices at a time: a 4×4 transpose of the columns into XYZW / RGBA vectors.
+    for (; i + 4 <= n; i += 4) {
+        __m128 r0 = _mm_loadu_ps(x + i), r1 = _mm_loadu_ps(y + i);
+        __m128 r2 = _mm_loadu_ps(z + i), r3 = _mm_loadu_ps(w + i);
+        _MM_TRANSPOSE4_PS(r0, r1, r2, r3);
+        float* o = out + 4 * i;
+        _mm_storeu_ps(o, r0);
+        _mm_storeu_ps(o + 4, r1);
+        _mm_storeu_ps(o + 8, r2);
+        _mm_storeu_ps(o + 12, r3);
+    }
+#endif
+    for (; i < n; ++i) {
+        out[4 * i] = x[i];
+        out[4 * i + 1] = y[i];
+        out[4 * i + 2] = z[i];
+        out[4 * i + 3] = w[i];
+    }
+}
 
 void SoaBatch::reserve(std::size_t n) {
     for (auto* v : {&px, &py, &pz, &pw, &nx, &ny, &nz, &cr, &cg, &cb, &ca, &sr, &sg, &sb, &sa, &ts, &tt, &tr, &tq})

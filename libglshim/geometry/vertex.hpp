@@ -89,6 +89,9 @@ struct SoaView {
     VertexIn at(std::size_t i) const;
 };
 
+// Vertices [0, n) of `a` as n packed 4-float vectors at `out` (a shared value is repeated).
+void writeVec4s(float* out, const Columns<4>& a, std::size_t n);
+
 // Lit vertices [0, count): columns of positions and carried attributes, and the four lit colors
 // (streams of the evaluator's output, or shared values).
 struct LitView {

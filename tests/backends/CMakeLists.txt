@@ -31,5 +31,6 @@ endif()
 # xvfb-run serialises on its display lock only with -a; keep the Xvfb test alone.
 set_tests_properties(dropin_glx_xvfb PROPERTIES RUN_SERIAL TRUE)
 
-glshim_add_gtest(glshim_backend_tests contexts_test.cpp driver_state_test.cpp list_order_test.cpp selection_test.cpp)
+glshim_add_gtest(glshim_backend_tests contexts_test.cpp direct_draw_test.cpp driver_state_test.cpp list_order_test.cpp
+  selection_test.cpp)
 target_link_libraries(glshim_backend_tests PRIVATE PNG::PNG ${CMAKE_DL_LIBS})

@@ -110,4 +110,59 @@ TEST(ForwardBackend, DriverStateIsUnchangedByLitDraws) {
     glshimDestroyContext(c);
 }
 
+// The same for draws the driver rasterizes from the program's own arrays (smooth, one-sided):
+// glshim's client arrays, color sum, current texture coordinate and edge flag go back as found.
+TEST(ForwardBackend, DriverStateIsUnchangedByDirectDraws) {
+    GlshimContextDesc desc{GLSHIM_BACKEND_FORWARD, 32, 32};
+    GlshimContext* c = glshimCreateContext(&desc);
+    ASSERT_NE(c, nullptr);
+    glshimMakeCurrent(c);
+    const Driver d = driver();
+    ASSERT_NE(d.isEnabled, nullptr) << "OSMesa's own entry points";
+    static const GLfloat normals[12] = {};
+    d.enableClientState(GL_NORMAL_ARRAY);
+    d.normalPointer(GL_FLOAT, 12, normals);
+    glColor4f(0.25f, 0.5f, 0.75f, 1.0f);
+    glSecondaryColor3f(0.1f, 0.2f, 0.3f);
+    glBegin(GL_POINTS);  // syncs the driver's current color
+    glEnd();
+    const DriverState before = read(d);
+
+    glEnable(GL_LIGHTING);
+    glEnable(GL_LIGHT0);
+    const GLfloat spec[4] = {1, 1, 1, 1};
+    glMaterialfv(GL_FRONT_AND_BACK, GL_SPECULAR, spec);
+    static const GLfloat positions[12] = {-1, -1, 0, 1, -1, 0, 1, 1, 0, -1, 1, 0};
+    static const GLfloat program_normals[12] = {0, 0, 1, 0, 0.5f, 1, 0.5f, 0, 1, 0, 0, 1};
+    static const GLfloat texCoords[8] = {0, 0, 1, 0, 1, 1, 0, 1};
+    static const GLboolean edges[4] = {GL_TRUE, GL_FALSE, GL_TRUE, GL_TRUE};
+    glTexCoord2f(0.5f, 0.25f);
+    glEdgeFlag(GL_FALSE);
+    glEnableClientState(GL_VERTEX_ARRAY);
+    glVertexPointer(3, GL_FLOAT, 0, positions);
+    glEnableClientState(GL_NORMAL_ARRAY);
+    glNormalPointer(GL_FLOAT, 0, program_normals);
+    for (GLenum mode : {GL_TRIANGLES, GL_POINTS, GL_TRIANGLE_STRIP}) glDrawArrays(mode, 0, 4);
+    glLightModeli(GL_LIGHT_MODEL_COLOR_CONTROL, GL_SEPARATE_SPECULAR_COLOR);
+    glEnableClientState(GL_TEXTURE_COORD_ARRAY);
+    glTexCoordPointer(2, GL_FLOAT, 0, texCoords);
+    glEnableClientState(GL_EDGE_FLAG_ARRAY);
+    glEdgeFlagPointer(0, edges);
+    for (GLenum mode : {GL_TRIANGLES, GL_QUADS, GL_LINES, GL_POINTS, GL_POLYGON, GL_TRIANGLE_STRIP, GL_LINE_LOOP})
+        glDrawArrays(mode, 0, 4);
+    const DriverState after = read(d);
+    EXPECT_TRUE(before == after);
+    // The arrays' last values (texture coordinate (0,1), edge flag TRUE) do not stay behind.
+    GLfloat texCoord[4] = {-1, -1, -1, -1};
+    d.getFloatv(GL_CURRENT_TEXTURE_COORDS, texCoord);
+    EXPECT_EQ(texCoord[0], 0.5f) << "the driver's current texture coordinate is the program's";
+    EXPECT_EQ(texCoord[1], 0.25f);
+    GLint edge = -1;
+    d.getIntegerv(GL_EDGE_FLAG, &edge);
+    EXPECT_EQ(edge, GL_FALSE) << "the driver's current edge flag is the program's";
+    EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_NO_ERROR));
+    glshimMakeCurrent(nullptr);
+    glshimDestroyContext(c);
+}
+
 }  // namespace

@@ -35,6 +35,8 @@ struct Driver {
         colorPointer{"glColorPointer"}, secondaryColorPointer{"glSecondaryColorPointer"},
         texCoordPointer{"glTexCoordPointer"};
     Proc<void (*)(GLsizei, const void*)> edgeFlagPointer{"glEdgeFlagPointer"};
+    Proc<void (*)(const GLfloat*)> texCoord4fv{"glTexCoord4fv"};
+    Proc<void (*)(GLboolean)> edgeFlag{"glEdgeFlag"};
     Proc<void (*)(GLenum, GLint, GLsizei)> drawArrays{"glDrawArrays"};
 };
 
@@ -144,6 +146,64 @@ void ForwardBackend::drawPrimitives(const PrimitiveBatch& batch) {
     // The driver's current color is undefined after a color array draw (§2.8): put back ours.
     if (auto* f = d.color4fv.get()) f(&last_.color[0]);
     if (auto* f = d.secondaryColor3fv.get()) f(&last_.secondaryColor[0]);
+}
+
+bool ForwardBackend::drawsDirect() const {
+    Driver& d = driver();
+    return d.drawArrays.get() && d.pushClientAttrib.get() && d.popClientAttrib.get() && d.vertexPointer.get() &&
+           d.colorPointer.get() && d.enableClientState.get() && d.disableClientState.get() && d.texCoordPointer.get() &&
+           d.texCoord4fv.get() && d.edgeFlag.get() && d.edgeFlagPointer.get() && d.secondaryColorPointer.get() &&
+           d.secondaryColor3fv.get() && d.color4fv.get() && d.isEnabled.get() && d.enable.get() && d.disable.get();
+}
+
+// The program's arrays are read in place, so a draw costs the driver what the program's own
+// draw would, less its lighting.
+void ForwardBackend::drawDirect(const DirectDraw& draw) {
+    Driver& d = driver();
+    if (draw.count == 0 || !drawsDirect()) return;
+    loadMatrices(draw.modelview, draw.projection);
+    // NOTE: as drawPrimitives, only client-array state (saved by CLIENT_VERTEX_ARRAY_BIT) and
+    // state restored below is changed.
+    d.pushClientAttrib.get()(GL_CLIENT_VERTEX_ARRAY_BIT);
+    if (auto* bind = d.bindBuffer.get()) bind(GL_ARRAY_BUFFER, 0);
+    for (GLenum a : kClientArrays) d.disableClientState.get()(a);
+    d.enableClientState.get()(GL_VERTEX_ARRAY);
+    d.vertexPointer.get()(draw.position.size, draw.position.type, draw.position.stride, draw.position.pointer);
+    d.enableClientState.get()(GL_COLOR_ARRAY);
+    d.colorPointer.get()(4, GL_FLOAT, 0, draw.color);
+    if (draw.secondaryColor) {
+        d.enableClientState.get()(GL_SECONDARY_COLOR_ARRAY);
+        d.secondaryColorPointer.get()(3, GL_FLOAT, sizeof(glm::vec4), draw.secondaryColor);
+    } else {
+        d.secondaryColor3fv.get()(&draw.sharedSecondary[0]);
+    }
+    GLboolean colorSumWas = GL_FALSE;
+    if (draw.separateSpecular) {
+        colorSumWas = d.isEnabled.get()(GL_COLOR_SUM);
+        if (!colorSumWas) d.enable.get()(GL_COLOR_SUM);
+    }
+    if (auto* cat = d.clientActiveTexture.get()) cat(GL_TEXTURE0);
+    if (draw.texCoord.pointer) {
+        d.enableClientState.get()(GL_TEXTURE_COORD_ARRAY);
+        d.texCoordPointer.get()(draw.texCoord.size, draw.texCoord.type, draw.texCoord.stride, draw.texCoord.pointer);
+    } else {
+        d.texCoord4fv.get()(&draw.currentTexCoord[0]);
+    }
+    if (draw.edgeFlag) {
+        d.enableClientState.get()(GL_EDGE_FLAG_ARRAY);
+        d.edgeFlagPointer.get()(draw.edgeFlagStride, draw.edgeFlag);
+    } else {
+        d.edgeFlag.get()(draw.currentEdgeFlag ? GL_TRUE : GL_FALSE);
+    }
+    d.drawArrays.get()(draw.mode, 0, static_cast<GLsizei>(draw.count));
+    if (draw.separateSpecular && !colorSumWas) d.disable.get()(GL_COLOR_SUM);
+    d.popClientAttrib.get()();
+    // The driver's current values of the arrays drawn are undefined now (§2.8): put back ours.
+    d.color4fv.get()(&last_.color[0]);
+    d.secondaryColor3fv.get()(&last_.secondaryColor[0]);
+    if (draw.texCoord.pointer) d.texCoord4fv.get()(&draw.currentTexCoord[0]);
+    if (draw.edgeFlag || draw.currentEdgeFlag != draw.programEdgeFlag)
+        d.edgeFlag.get()(draw.programEdgeFlag ? GL_TRUE : GL_FALSE);
 }
 
 void ForwardBackend::enableCap(GLenum cap, bool on) {

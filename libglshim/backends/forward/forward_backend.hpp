@@ -9,6 +9,8 @@ class ForwardBackend final : public Backend {
 public:
     void drawPrimitives(const PrimitiveBatch& batch) override;
     bool forwards() const override { return true; }
+    bool drawsDirect() const override;
+    void drawDirect(const DirectDraw& draw) override;
     void sync(const DriverSync& s) override;
     void enableCap(GLenum cap, bool on) override;
     bool isEnabledCap(GLenum cap, GLboolean* out) override;

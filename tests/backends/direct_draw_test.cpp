@@ -1,0 +1,279 @@
+// DrawArrays the forward backend hands the driver in the program's own mode, from the program's
+// own position, texture coordinate and edge flag arrays (backends::DirectDraw): the pixels, the
+// counts and the driver state must be those of glshim's own assembly of the same vertices.
+#include <GL/gl.h>
+#include <GL/glext.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "glshim/glshim.h"
+
+namespace {
+
+constexpr int kSize = 48;
+
+struct Scene {
+    std::vector<GLfloat> positions;  // 3 floats per vertex
+    std::vector<GLfloat> normals;
+    std::vector<GLfloat> texCoords;  // 2 floats per vertex
+    std::vector<GLboolean> edges;
+    std::size_t count() const { return positions.size() / 3; }
+};
+
+// n vertices spread over the viewport with normals that differ from vertex to vertex, so each
+// primitive's colors vary across it.
+Scene scene(std::size_t n) {
+    Scene s;
+    for (std::size_t i = 0; i < n; ++i) {
+        const double t = static_cast<double>(i);
+        const auto x = static_cast<GLfloat>(std::sin(t * 1.7) * 0.9), y = static_cast<GLfloat>(std::cos(t * 2.3) * 0.9);
+        s.positions.insert(s.positions.end(), {x, y, static_cast<GLfloat>(std::sin(t) * 0.5)});
+        const auto nx = static_cast<GLfloat>(std::sin(t * 0.7)), ny = static_cast<GLfloat>(std::cos(t * 1.1));
+        s.normals.insert(s.normals.end(), {nx, ny, 1.0f});
+        s.texCoords.insert(s.texCoords.end(), {x, y});
+        s.edges.push_back((i % 3) != 1 ? GL_TRUE : GL_FALSE);
+    }
+    return s;
+}
+
+void lightScene() {
+    glEnable(GL_LIGHTING);
+    glEnable(GL_LIGHT0);
+    glEnable(GL_LIGHT1);
+    glEnable(GL_NORMALIZE);
+    const GLfloat dir[4] = {0.3f, 0.5f, 1.0f, 0.0f}, point[4] = {-0.5f, 0.2f, 1.5f, 1.0f};
+    const GLfloat red[4] = {1.0f, 0.3f, 0.2f, 1.0f}, spec[4] = {0.9f, 0.9f, 0.7f, 1.0f};
+    glLightfv(GL_LIGHT0, GL_POSITION, dir);
+    glLightfv(GL_LIGHT1, GL_POSITION, point);
+    glLightfv(GL_LIGHT1, GL_DIFFUSE, red);
+    glLightf(GL_LIGHT1, GL_LINEAR_ATTENUATION, 0.4f);
+    glMaterialfv(GL_FRONT_AND_BACK, GL_SPECULAR, spec);
+    glMaterialf(GL_FRONT_AND_BACK, GL_SHININESS, 12.0f);
+}
+
+struct Context {
+    GlshimContext* c = nullptr;
+    explicit Context(GlshimBackend backend) {
+        GlshimContextDesc desc{backend, kSize, kSize};
+        c = glshimCreateContext(&desc);
+        if (c) glshimMakeCurrent(c);
+    }
+    ~Context() {
+        glshimMakeCurrent(nullptr);
+        if (c) glshimDestroyContext(c);
+    }
+};
+
+void setArrays(const Scene& s, bool texCoords, bool edges) {
+    glEnableClientState(GL_VERTEX_ARRAY);
+    glVertexPointer(3, GL_FLOAT, 0, s.positions.data());
+    glEnableClientState(GL_NORMAL_ARRAY);
+    glNormalPointer(GL_FLOAT, 0, s.normals.data());
+    if (texCoords) {
+        glEnableClientState(GL_TEXTURE_COORD_ARRAY);
+        glTexCoordPointer(2, GL_FLOAT, 0, s.texCoords.data());
+    }
+    if (edges) {
+        glEnableClientState(GL_EDGE_FLAG_ARRAY);
+        glEdgeFlagPointer(0, s.edges.data());
+    }
+}
+
+// The same vertices one by one: glshim's own assembly, whatever the backend.
+void drawImmediate(GLenum mode, const Scene& s, bool texCoords, bool edges) {
+    glBegin(mode);
+    for (std::size_t i = 0; i < s.count(); ++i) {
+        glNormal3fv(&s.normals[3 * i]);
+        if (texCoords) glTexCoord2fv(&s.texCoords[2 * i]);
+        if (edges) glEdgeFlag(s.edges[i]);
+        glVertex3fv(&s.positions[3 * i]);
+    }
+    glEnd();
+    glEdgeFlag(GL_TRUE);
+}
+
+std::vector<unsigned char> pixels() {
+    std::vector<unsigned char> rgba(4 * kSize * kSize);
+    EXPECT_EQ(glshimReadPixels(0, 0, kSize, kSize, rgba.data()), 1);
+    return rgba;
+}
+
+// Pixels that differ, and the largest difference of one channel.
+struct Difference {
+    int pixels = 0, largest = 0;
+};
+Difference compare(const std::vector<unsigned char>& a, const std::vector<unsigned char>& b) {
+    Difference d;
+    for (std::size_t i = 0; i < a.size(); i += 4) {
+        int worst = 0;
+        for (std::size_t k = 0; k < 4; ++k) worst = std::max(worst, std::abs(int{a[i + k]} - int{b[i + k]}));
+        d.pixels += worst != 0;
+        d.largest = std::max(d.largest, worst);
+    }
+    return d;
+}
+
+int litPixels(const std::vector<unsigned char>& rgba) {
+    int n = 0;
+    for (std::size_t i = 0; i < rgba.size(); i += 4) n += (rgba[i] | rgba[i + 1] | rgba[i + 2]) != 0;
+    return n;
+}
+
+struct ModeCase {
+    GLenum mode;
+    const char* name;
+};
+const ModeCase kModes[] = {{GL_POINTS, "points"},
+                           {GL_LINES, "lines"},
+                           {GL_LINE_STRIP, "line_strip"},
+                           {GL_LINE_LOOP, "line_loop"},
+                           {GL_TRIANGLES, "triangles"},
+                           {GL_TRIANGLE_STRIP, "triangle_strip"},
+                           {GL_TRIANGLE_FAN, "triangle_fan"},
+                           {GL_QUADS, "quads"},
+                           {GL_QUAD_STRIP, "quad_strip"},
+                           {GL_POLYGON, "polygon"}};
+
+// Every mode, lit, smooth and one-sided (a direct draw), as separate draws and as polygons of
+// outlines: glDrawArrays gives the pixels glBegin/glEnd of the same vertices gives.
+TEST(DirectDraw, EveryModeDrawsWhatAssemblyDraws) {
+    const Scene s = scene(24);
+    for (const bool outline : {false, true}) {
+        for (const ModeCase& m : kModes) {
+            SCOPED_TRACE(std::string(m.name) + (outline ? " as outlines" : ""));
+            std::vector<unsigned char> direct, assembled;
+            for (const bool arrays : {true, false}) {
+                Context ctx(GLSHIM_BACKEND_FORWARD);
+                ASSERT_NE(ctx.c, nullptr);
+                lightScene();
+                glLightModeli(GL_LIGHT_MODEL_COLOR_CONTROL, GL_SEPARATE_SPECULAR_COLOR);
+                if (outline) glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
+                glClear(GL_COLOR_BUFFER_BIT);
+                if (arrays) {
+                    setArrays(s, false, outline);
+                    glDrawArrays(m.mode, 0, static_cast<GLsizei>(s.count()));
+                } else {
+                    drawImmediate(m.mode, s, false, outline);
+                }
+                EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_NO_ERROR));
+                (arrays ? direct : assembled) = pixels();
+            }
+            EXPECT_GT(litPixels(assembled), 0) << "the scene draws something";
+            const Difference d = compare(direct, assembled);
+            EXPECT_EQ(d.pixels, 0) << "largest channel difference " << d.largest;
+        }
+    }
+}
+
+// Strips and fans ignore edge flags (§2.6.2), the current one included: every edge of their
+// outlines is drawn, as glshim's assembly draws them.
+TEST(DirectDraw, StripOutlinesIgnoreTheCurrentEdgeFlag) {
+    const Scene s = scene(12);
+    for (const GLenum mode : {GL_TRIANGLE_STRIP, GL_TRIANGLE_FAN}) {
+        SCOPED_TRACE(mode);
+        std::vector<unsigned char> direct, assembled;
+        for (const bool arrays : {true, false}) {
+            Context ctx(GLSHIM_BACKEND_FORWARD);
+            ASSERT_NE(ctx.c, nullptr);
+            lightScene();
+            glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
+            glClear(GL_COLOR_BUFFER_BIT);
+            glEdgeFlag(GL_FALSE);
+            if (arrays) {
+                setArrays(s, false, false);
+                glDrawArrays(mode, 0, static_cast<GLsizei>(s.count()));
+            } else {
+                glBegin(mode);
+                for (std::size_t i = 0; i < s.count(); ++i) {
+                    glNormal3fv(&s.normals[3 * i]);
+                    glVertex3fv(&s.positions[3 * i]);
+                }
+                glEnd();
+            }
+            GLboolean edge = GL_TRUE;
+            glGetBooleanv(GL_EDGE_FLAG, &edge);
+            EXPECT_EQ(edge, GL_FALSE) << "the program's edge flag is kept";
+            (arrays ? direct : assembled) = pixels();
+        }
+        EXPECT_GT(litPixels(assembled), 0);
+        const Difference d = compare(direct, assembled);
+        EXPECT_EQ(d.pixels, 0) << "largest channel difference " << d.largest;
+    }
+}
+
+// The counts a program reads with glshimGetStats are those of glshim's own assembly (a capture
+// context, which never draws directly), for every mode and for counts that leave a partial
+// primitive, and for draws longer than one chunk of the direct path.
+TEST(DirectDraw, CountsAreThoseOfAssembly) {
+    for (const std::size_t n : {std::size_t{1}, std::size_t{2}, std::size_t{3}, std::size_t{5}, std::size_t{7},
+                                std::size_t{200003}}) {
+        const Scene s = scene(n);
+        for (const ModeCase& m : kModes) {
+            SCOPED_TRACE(std::string(m.name) + " of " + std::to_string(n));
+            GlshimStats stats[2] = {};
+            const GlshimBackend backends[2] = {GLSHIM_BACKEND_FORWARD, GLSHIM_BACKEND_CAPTURE};
+            for (int b = 0; b < 2; ++b) {
+                Context ctx(backends[b]);
+                ASSERT_NE(ctx.c, nullptr);
+                lightScene();
+                setArrays(s, true, false);
+                glshimResetStats(ctx.c);
+                glDrawArrays(m.mode, 0, static_cast<GLsizei>(n));
+                ASSERT_EQ(glshimGetStats(ctx.c, &stats[b]), 1);
+            }
+            EXPECT_EQ(stats[0].primitives, stats[1].primitives);
+            EXPECT_EQ(stats[0].vertices_submitted, stats[1].vertices_submitted);
+            EXPECT_EQ(stats[0].vertices_lit, stats[1].vertices_lit);
+            EXPECT_EQ(stats[0].draws, stats[1].draws);
+        }
+    }
+}
+
+// A draw longer than one chunk, with a texture coordinate array and an offset first vertex:
+// each chunk starts at its own vertex of every array.
+TEST(DirectDraw, LongDrawsWithAnOffsetMatchAssembly) {
+    const std::size_t n = 3 * 70001;
+    const Scene s = scene(n + 9);
+    for (const GLenum mode : {GL_POINTS, GL_TRIANGLES, GL_TRIANGLE_STRIP}) {
+        SCOPED_TRACE(mode);
+        std::vector<unsigned char> direct, assembled;
+        for (const bool arrays : {true, false}) {
+            Context ctx(GLSHIM_BACKEND_FORWARD);
+            ASSERT_NE(ctx.c, nullptr);
+            lightScene();
+            // Texture coordinates reach the driver: a texture shows them in the pixels.
+            GLuint tex = 0;
+            glGenTextures(1, &tex);
+            glBindTexture(GL_TEXTURE_2D, tex);
+            std::vector<unsigned char> checker(4 * 8 * 8);
+            for (int i = 0; i < 64; ++i)
+                for (int k = 0; k < 4; ++k) checker[4 * i + k] = ((i / 8 + i % 8) % 2) ? 255 : 60;
+            glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 8, 8, 0, GL_RGBA, GL_UNSIGNED_BYTE, checker.data());
+            glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+            glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+            glEnable(GL_TEXTURE_2D);
+            glClear(GL_COLOR_BUFFER_BIT);
+            if (arrays) {
+                setArrays(s, true, false);
+                glDrawArrays(mode, 9, static_cast<GLsizei>(n));
+            } else {
+                Scene tail;
+                tail.positions.assign(s.positions.begin() + 27, s.positions.end());
+                tail.normals.assign(s.normals.begin() + 27, s.normals.end());
+                tail.texCoords.assign(s.texCoords.begin() + 18, s.texCoords.end());
+                drawImmediate(mode, tail, true, false);
+            }
+            EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_NO_ERROR));
+            (arrays ? direct : assembled) = pixels();
+        }
+        EXPECT_GT(litPixels(assembled), 0);
+        const Difference d = compare(direct, assembled);
+        EXPECT_EQ(d.pixels, 0) << "largest channel difference " << d.largest;
+    }
+}
+
+}  // namespace
