@@ -252,6 +252,22 @@ geometry::Columns<N> columnsOf(const ResolvedArray& a, const std::uint32_t* idx,
     return out;
 }
 
+// An array of n floats per element, packed (stride n floats), aligned and read in order.
+bool packedFloats(const ResolvedArray& a, int n, const std::uint32_t* idx) {
+    return !idx && a.type == GL_FLOAT && a.size == n && a.stride == static_cast<std::size_t>(n) * sizeof(GLfloat) &&
+           reinterpret_cast<std::uintptr_t>(a.base) % alignof(GLfloat) == 0;
+}
+
+// Such an array from element `first` on, as strided columns over its own memory.
+template <int N>
+geometry::Columns<N> inPlace(const ResolvedArray& a, std::uint64_t first) {
+    geometry::Columns<N> out;
+    const auto* p = reinterpret_cast<const float*>(a.base + first * a.stride);
+    for (int k = 0; k < N; ++k) out.col[k] = p + k;
+    out.stride = N;
+    return out;
+}
+
 template <int N>
 geometry::Columns<N> sharedValue(const float (&v)[N]) {
     geometry::Columns<N> out;
@@ -262,14 +278,16 @@ geometry::Columns<N> sharedValue(const float (&v)[N]) {
 }  // namespace
 
 geometry::SoaView gatherColumns(const Context& c, const DrawSources& s, const std::uint32_t* idx, std::uint64_t first,
-                                std::size_t n, geometry::SoaBatch& out, bool positionXyz) {
+                                std::size_t n, geometry::SoaBatch& out, EvaluatorInputs only) {
     const state::CurrentGroup& cur = c.current;
     geometry::SoaView v;
     v.count = n;
     const float none[4] = {0.0f, 0.0f, 0.0f, 1.0f};
     {
         std::vector<float>* const cols[4] = {&out.px, &out.py, &out.pz, &out.pw};
-        if (s.vertex && !positionXyz) {
+        if (s.vertex && only.inPlace && packedFloats(s.position, 4, idx)) {
+            v.position = inPlace<4>(s.position, first);
+        } else if (s.vertex && !only.positionXyz) {
             if (out.pw.size() < n) out.pw.resize(n);
             float* w = out.pw.data();
             if (s.position.size < 4) {
@@ -296,8 +314,12 @@ geometry::SoaView gatherColumns(const Context& c, const DrawSources& s, const st
     {
         std::vector<float>* const cols[3] = {&out.nx, &out.ny, &out.nz};
         const float current[3] = {cur.normal.x, cur.normal.y, cur.normal.z};
-        v.normal = (s.attribs & kAttrNormal) ? columnsOf<3, true>(s.normal, idx, first, n, cols, current)
-                                             : sharedValue(current);
+        if (!(s.attribs & kAttrNormal))
+            v.normal = sharedValue(current);
+        else if (only.inPlace && packedFloats(s.normal, 3, idx))
+            v.normal = inPlace<3>(s.normal, first);
+        else
+            v.normal = columnsOf<3, true>(s.normal, idx, first, n, cols, current);
     }
     {
         std::vector<float>* const cols[4] = {&out.cr, &out.cg, &out.cb, &out.ca};

@@ -48,11 +48,17 @@ void gatherVertices(const Context& c, const DrawSources& s, const std::uint32_t*
 // As gatherVertices, for the pipeline alone: only enabled arrays are read into columns of
 // `storage` (which may be longer than n); the other attributes are shared current values in the
 // returned view, and nothing is filled per vertex for them.
-// Without positionXyz, positions give only their w column (all 1 for arrays of fewer than 4
-// components): x, y and z are null, for a reader that needs none of them.
+// For the lighting evaluators alone (DirectDraw): without positionXyz, positions give only their
+// w column (all 1 for arrays of fewer than 4 components), x, y and z null; with inPlace, packed
+// float arrays (xyzw positions at 16 bytes, xyz normals at 12) are read in place
+// (Columns::stride 4 and 3).
+struct EvaluatorInputs {
+    bool positionXyz = true;
+    bool inPlace = false;
+};
 geometry::SoaView gatherColumns(const Context& c, const DrawSources& s, const std::uint32_t* indices,
                                 std::uint64_t first, std::size_t n, geometry::SoaBatch& storage,
-                                bool positionXyz = true);
+                                EvaluatorInputs only = {});
 
 // Bytes per index of an UNSIGNED_BYTE/SHORT/INT index type, or 0 for another type.
 std::size_t indexSize(GLenum type);

@@ -136,6 +136,7 @@ void Pipeline::light(state::Context& c, const SoaView& in) {
 
 void Pipeline::lightFresh(state::Context& c, const SoaView& in) {
     const std::size_t n = in.count;
+    litPacked_ = false;
     lit_ = LitView{};
     lit_.count = n;
     lit_.position = in.position;
@@ -182,8 +183,10 @@ void Pipeline::lightFresh(state::Context& c, const SoaView& in) {
     };
     kernels::VertexBatch b;
     b.count = n;
-    for (std::size_t k = 0; k < 4; ++k) b.position[k] = {in.position.col[k], 1};
-    for (int k = 0; k < 3; ++k) b.normal[k] = {column(in.normal.col[k], in.normal.value[k], k), 1};
+    for (std::size_t k = 0; k < 4; ++k) b.position[k] = {in.position.col[k], in.position.stride};
+    for (int k = 0; k < 3; ++k)
+        b.normal[k] = in.normal.shared() ? kernels::FloatStream{column(nullptr, in.normal.value[k], k), 1}
+                                         : kernels::FloatStream{in.normal.col[k], in.normal.stride};
     for (int k = 0; k < 4; ++k)
         b.color[k] = {needColor ? column(in.color.col[k], in.color.value[k], 3 + k) : nullptr, 1};
     b.hasColor = true;
@@ -197,7 +200,11 @@ void Pipeline::lightFresh(state::Context& c, const SoaView& in) {
         lc.frontSecondary[k] = {separate ? stream(4 + k) : nullptr, 1};
         lc.backPrimary[k] = {twoSided ? stream(8 + k) : nullptr, 1};
         lc.backSecondary[k] = {twoSided && separate ? stream(12 + k) : nullptr, 1};
+        // A direct draw's front colors go straight into its packed RGBA arrays.
+        if (packedFront_[0]) lc.frontPrimary[k] = {packedFront_[0] + k, 4};
+        if (packedFront_[1] && separate) lc.frontSecondary[k] = {packedFront_[1] + k, 4};
     }
+    litPacked_ = packedFront_[0] != nullptr;
     const auto t0 = std::chrono::steady_clock::now();
     // The SIMD kernel for every state it supports (derived once and cached across batches),
     // the scalar reference otherwise (architecture: kernels/).
@@ -244,7 +251,7 @@ bool Pipeline::lightOnce(state::Context& c, const SoaView& in) {
     if ((key.colorMaterial[0] != 0 || key.colorMaterial[1] != 0) && !in.color.shared()) return false;
     if (const float* w = in.position.col[3])
         for (std::size_t i = 0; i < in.count; ++i)
-            if (w[i] == 0.0f) return false;
+            if (w[i * in.position.stride] == 0.0f) return false;
     const float position[4] = {0.0f, 0.0f, 0.0f, 1.0f};
     const float normal[3] = {in.normal.value.x, in.normal.value.y, in.normal.value.z};
     const float color[4] = {in.color.value.x, in.color.value.y, in.color.value.z, in.color.value.w};
@@ -476,17 +483,28 @@ void Pipeline::drawDirect(state::Context& c, const backends::DirectDraw& arrays,
         xyz = !prepared_.prepare(lightingInputs(c), true, kernels::precisionFromEnvironment()) || prepared_.key().needEyePosition ||
               !prepared_.key().affineModelview;
     }
+    const bool parallel = threads() > 1;
+    // The evaluators write lit secondary colors only under separate specular.
+    const bool separate = c.lighting.lightingEnabled && c.lighting.colorControl == GL_SEPARATE_SPECULAR_COLOR;
     for (std::size_t done = 0; done < n;) {
         const std::size_t m = std::min(chunk, n - done);
-        const SoaView in = gather(done, m, xyz);
         if (directColor_.size() < 4 * m) directColor_.resize(4 * m);
+        if (separate && directSecondary_.size() < 4 * m) directSecondary_.resize(4 * m);
         // The secondary colors go as one value while every batch has the same shared one.
         bool secondaryShared = true;
         glm::vec4 secondaryValue{0, 0, 0, 1};
-        auto take = [&](std::size_t first) {  // lit_ holds vertices [first, first + lit_.count)
-            writeVec4s(directColor_.data() + 4 * first, lit_.frontPrimary, lit_.count);
+        // Lights vertices [first, first + len) of the chunk into the packed color arrays: the
+        // evaluators write them there themselves (litPacked_), or they are copied from lit_.
+        auto lightInto = [&](const SoaView& in, std::size_t first) {
+            packedFront_[0] = directColor_.data() + 4 * first;
+            packedFront_[1] = separate ? directSecondary_.data() + 4 * first : nullptr;
+            light(c, in);
+            packedFront_[0] = packedFront_[1] = nullptr;
+            const std::size_t len = lit_.count;
+            if (!litPacked_) writeVec4s(directColor_.data() + 4 * first, lit_.frontPrimary, len);
+            const bool secondaryWritten = litPacked_ && separate;
             const Columns<4>& sec = lit_.frontSecondary;
-            if (secondaryShared && sec.shared() && (first == 0 || sec.value == secondaryValue)) {
+            if (!secondaryWritten && secondaryShared && sec.shared() && (first == 0 || sec.value == secondaryValue)) {
                 secondaryValue = sec.value;
                 return;
             }
@@ -497,16 +515,14 @@ void Pipeline::drawDirect(state::Context& c, const backends::DirectDraw& arrays,
                 writeVec4s(directSecondary_.data(), earlier, first);
                 secondaryShared = false;
             }
-            writeVec4s(directSecondary_.data() + 4 * first, sec, lit_.count);
+            if (!secondaryWritten) writeVec4s(directSecondary_.data() + 4 * first, sec, len);
         };
-        if (m >= kernels::kParallelVertices && threads() > 1) {
-            light(c, in);  // at once, split across the thread pool
-            take(0);
+        if (m >= kernels::kParallelVertices && parallel) {
+            lightInto(gather(done, m, xyz), 0);  // at once, split across the thread pool
         } else {
-            for (std::size_t first = 0; first < m; first += kBatchVertices) {
-                light(c, in.range(first, std::min(kBatchVertices, m - first)));
-                take(first);
-            }
+            // Gathered batch by batch: the columns stay in the first-level cache.
+            for (std::size_t first = 0; first < m; first += kBatchVertices)
+                lightInto(gather(done + first, std::min(kBatchVertices, m - first), xyz), first);
         }
         backends::DirectDraw part = d;
         part.count = m;

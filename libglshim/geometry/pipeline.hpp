@@ -144,6 +144,11 @@ private:
     std::vector<float> out_;      // SoA lit colors: 16 streams of the batch's length
     std::vector<float> scratch_;  // columns for a shared normal or color the evaluator reads per vertex
     std::vector<float> directColor_, directSecondary_;  // a direct draw's lit colors, 4 floats per vertex
+    // Where lightFresh writes the front primary and secondary colors as packed RGBA instead of
+    // out_ (a direct draw; null otherwise), and whether the last call did (lit_'s front colors
+    // are then not in out_).
+    float* packedFront_[2] = {nullptr, nullptr};
+    bool litPacked_ = false;
     Assembler assembler_;
     std::uint64_t primitivesAtBegin_ = 0;
     kernels::PreparedLighting prepared_;  // derived lighting, reused while the inputs are unchanged

@@ -59,18 +59,22 @@ template <int N>
 struct Columns {
     const float* col[N]{};
     glm::vec<N, float> value{};
+    // Floats from one vertex's component to the next's. Only the evaluators' inputs may be
+    // strided (a program's packed position or normal array read in place: stride 4 or 3).
+    std::size_t stride = 1;
     bool shared() const { return col[0] == nullptr; }
     glm::vec<N, float> at(std::size_t i) const {
         if (shared()) return value;
+        const std::size_t j = i * stride;
         if constexpr (N == 3)
-            return {col[0][i], col[1][i], col[2][i]};
+            return {col[0][j], col[1][j], col[2][j]};
         else
-            return {col[0][i], col[1][i], col[2][i], col[3][i]};
+            return {col[0][j], col[1][j], col[2][j], col[3][j]};
     }
     Columns offset(std::size_t first) const {
         Columns r = *this;
         if (!shared())
-            for (int k = 0; k < N; ++k) r.col[k] += first;
+            for (int k = 0; k < N; ++k) r.col[k] += first * stride;
         return r;
     }
 };

@@ -119,31 +119,35 @@ bool PreparedLighting::prepare(const ReferenceInputs& in, bool hasColor, Precisi
 
 namespace {
 
-bool unitStrides(const VertexBatch& b, const LitColors& out) {
-    for (const FloatStream& s : b.position)
-        if (s.stride != 1) return false;
-    for (const FloatStream& s : b.normal)
-        if (s.stride != 1) return false;
-    if (b.hasColor)
-        for (const FloatStream& s : b.color)
-            if (s.stride != 1) return false;
-    const OutStream* groups[4] = {out.frontPrimary, out.frontSecondary, out.backPrimary, out.backSecondary};
-    for (const OutStream* g : groups)
-        for (int k = 0; k < 4; ++k)
-            if (g[k].data && g[k].stride != 1) return false;
+// A group of C streams as the kernels read it: unit-stride columns (null streams allowed), or
+// one packed array (stream k at data + k, stride C). False: another layout.
+template <typename Stream>
+bool groupLayout(const Stream* g, std::size_t c, bool& packed) {
+    packed = g[0].data != nullptr && g[0].stride == c;
+    for (std::size_t k = 0; k < c; ++k) {
+        if (packed && (g[k].data != g[0].data + k || g[k].stride != c)) packed = false;
+    }
+    if (packed) return true;
+    for (std::size_t k = 0; k < c; ++k)
+        if (g[k].data && g[k].stride != 1) return false;
     return true;
 }
 
-SoaIo ioOf(const VertexBatch& b, const LitColors& out) {
-    SoaIo io;
+// The kernels' view of the batch, read and written in place; false if some stream has another
+// layout (it is then gathered into columns block by block).
+bool ioOf(const VertexBatch& b, const LitColors& out, SoaIo& io) {
+    if (!groupLayout(b.position, 4, io.packedPosition) || !groupLayout(b.normal, 3, io.packedNormal)) return false;
+    if (b.hasColor && !groupLayout(b.color, 4, io.packedColor)) return false;
+    const OutStream* groups[4] = {out.frontPrimary, out.frontSecondary, out.backPrimary, out.backSecondary};
+    for (int g = 0; g < 4; ++g)
+        if (!groupLayout(groups[g], 4, io.packedOut[g])) return false;
     for (int k = 0; k < 4; ++k) io.in[kPx + k] = b.position[k].data;
     for (int k = 0; k < 3; ++k) io.in[kNx + k] = b.normal[k].data;
     if (b.hasColor)
         for (int k = 0; k < 4; ++k) io.in[kCr + k] = b.color[k].data;
-    const OutStream* groups[4] = {out.frontPrimary, out.frontSecondary, out.backPrimary, out.backSecondary};
     for (int g = 0; g < 4; ++g)
         for (int k = 0; k < 4; ++k) io.out[g * 4 + k] = groups[g][k].data;
-    return io;
+    return true;
 }
 
 }  // namespace
@@ -155,8 +159,7 @@ void PreparedLighting::light(const VertexBatch& batch, const LitColors& out, uns
     const validate::DerivedLightingT<float>* fa = inFloat ? &fast_ : nullptr;
     const bool approximate = effective_ == Precision::Fast;
     const std::size_t n = batch.count;
-    if (unitStrides(batch, out)) {
-        const SoaIo io = ioOf(batch, out);
+    if (SoaIo io; ioOf(batch, out, io)) {
         if (threads > 1 && n >= kParallelVertices) {
             // Split on multiples of 64 so every vertex goes through the same vector code as on
             // one thread: the results are identical.
@@ -166,7 +169,7 @@ void PreparedLighting::light(const VertexBatch& batch, const LitColors& out, uns
         }
         return;
     }
-    // Strided (packed AoS) data: gather blocks into unit-stride scratch, light, scatter.
+    // Other layouts (strides neither 1 nor packed): gather blocks into unit-stride scratch, light, scatter.
     constexpr std::size_t kBlock = 256;
     std::vector<float> scratch((kInStreams + kOutStreams) * kBlock);
     for (std::size_t base = 0; base < n; base += kBlock) {
@@ -175,7 +178,7 @@ void PreparedLighting::light(const VertexBatch& batch, const LitColors& out, uns
         for (int s = 0; s < kInStreams; ++s) {
             float* dst = scratch.data() + static_cast<std::size_t>(s) * kBlock;
             const FloatStream* src = s < kNx ? &batch.position[s] : s < kCr ? &batch.normal[s - kNx] : &batch.color[s - kCr];
-            if (s >= kCr && !batch.hasColor) continue;
+            if ((s >= kCr && !batch.hasColor) || !src->data) continue;  // a stream the kernels do not read
             for (std::size_t k = 0; k < m; ++k) dst[k] = (*src)[base + k];
             io.in[s] = dst;
         }

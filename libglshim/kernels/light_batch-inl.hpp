@@ -46,6 +46,47 @@ HWY_INLINE void StoreStream(D d, hn::Vec<D> v, float* p) {
     }
 }
 
+// Interleaved groups (SoaIo's packed groups) of the vertices at p: float lanes read and write
+// them in place, double lanes through float vectors of the same lane count.
+template <class D>
+HWY_INLINE void LoadPacked3(D d, const float* p, hn::Vec<D>& a, hn::Vec<D>& b, hn::Vec<D>& c) {
+    if constexpr (std::is_same_v<hn::TFromD<D>, float>) {
+        hn::LoadInterleaved3(d, p, a, b, c);
+    } else {
+        const hn::Rebind<float, D> df;
+        hn::Vec<decltype(df)> fa, fb, fc;
+        hn::LoadInterleaved3(df, p, fa, fb, fc);
+        a = hn::PromoteTo(d, fa);
+        b = hn::PromoteTo(d, fb);
+        c = hn::PromoteTo(d, fc);
+    }
+}
+
+template <class D>
+HWY_INLINE void LoadPacked4(D d, const float* p, hn::Vec<D>& a, hn::Vec<D>& b, hn::Vec<D>& c, hn::Vec<D>& e) {
+    if constexpr (std::is_same_v<hn::TFromD<D>, float>) {
+        hn::LoadInterleaved4(d, p, a, b, c, e);
+    } else {
+        const hn::Rebind<float, D> df;
+        hn::Vec<decltype(df)> fa, fb, fc, fe;
+        hn::LoadInterleaved4(df, p, fa, fb, fc, fe);
+        a = hn::PromoteTo(d, fa);
+        b = hn::PromoteTo(d, fb);
+        c = hn::PromoteTo(d, fc);
+        e = hn::PromoteTo(d, fe);
+    }
+}
+
+template <class D>
+HWY_INLINE void StorePacked4(D d, hn::Vec<D> a, hn::Vec<D> b, hn::Vec<D> c, hn::Vec<D> e, float* p) {
+    if constexpr (std::is_same_v<hn::TFromD<D>, float>) {
+        hn::StoreInterleaved4(a, b, c, e, d, p);
+    } else {
+        const hn::Rebind<float, D> df;
+        hn::StoreInterleaved4(hn::DemoteTo(df, a), hn::DemoteTo(df, b), hn::DemoteTo(df, c), hn::DemoteTo(df, e), df, p);
+    }
+}
+
 // Float lanes on x86 targets, whose estimates of 1/x and 1/√x carry at least 12 bits (one Newton
 // step then gives float precision). The scalar targets' bit trick and NEON's 8-bit estimates are
 // too coarse: those divide.
@@ -266,7 +307,14 @@ HWY_INLINE void LightVector(D d, const validate::DerivedLightingT<hn::TFromD<D>>
     constexpr int sides = kSides;
 
     // The eye-space normal (§2.11.3): rescale is folded into the matrix.
-    const V nox = LoadStream(d, io.in[kNx] + i), noy = LoadStream(d, io.in[kNy] + i), noz = LoadStream(d, io.in[kNz] + i);
+    V nox, noy, noz;
+    if (io.packedNormal) {
+        LoadPacked3(d, io.in[kNx] + 3 * i, nox, noy, noz);
+    } else {
+        nox = LoadStream(d, io.in[kNx] + i);
+        noy = LoadStream(d, io.in[kNy] + i);
+        noz = LoadStream(d, io.in[kNz] + i);
+    }
     const T* nm = g.normalMatrix;
     V nx = hn::MulAdd(bc(nm[2]), noz, hn::MulAdd(bc(nm[1]), noy, hn::Mul(bc(nm[0]), nox)));
     V ny = hn::MulAdd(bc(nm[5]), noz, hn::MulAdd(bc(nm[4]), noy, hn::Mul(bc(nm[3]), nox)));
@@ -277,10 +325,24 @@ HWY_INLINE void LightVector(D d, const validate::DerivedLightingT<hn::TFromD<D>>
 
     // Eye-space vertex: eye w = 0 gives the unlit result (§10).
     const T* m = g.modelview;
-    const V ox = key.needEyePosition || !key.affineModelview ? LoadStream(d, io.in[kPx] + i) : zero;
-    const V oy = key.needEyePosition || !key.affineModelview ? LoadStream(d, io.in[kPy] + i) : zero;
-    const V oz = key.needEyePosition || !key.affineModelview ? LoadStream(d, io.in[kPz] + i) : zero;
-    const V ow = LoadStream(d, io.in[kPw] + i);
+    const bool xyz = key.needEyePosition || !key.affineModelview;
+    V ox = zero, oy = zero, oz = zero, ow;
+    if (io.packedPosition) {
+        V px, py, pz;
+        LoadPacked4(d, io.in[kPx] + 4 * i, px, py, pz, ow);
+        if (xyz) {
+            ox = px;
+            oy = py;
+            oz = pz;
+        }
+    } else {
+        if (xyz) {
+            ox = LoadStream(d, io.in[kPx] + i);
+            oy = LoadStream(d, io.in[kPy] + i);
+            oz = LoadStream(d, io.in[kPz] + i);
+        }
+        ow = LoadStream(d, io.in[kPw] + i);
+    }
     V ew = key.affineModelview ? ow
                                : hn::MulAdd(bc(m[15]), ow, hn::MulAdd(bc(m[11]), oz, hn::MulAdd(bc(m[7]), oy, hn::Mul(bc(m[3]), ox))));
     const auto wZero = hn::Eq(ew, zero);
@@ -301,10 +363,14 @@ HWY_INLINE void LightVector(D d, const validate::DerivedLightingT<hn::TFromD<D>>
     // Per-side material: constants, or the vertex color for the tracked properties.
     V cr = zero, cg = zero, cb = zero, ca = one;
     if constexpr (kCM) {
-        cr = LoadStream(d, io.in[kCr] + i);
-        cg = LoadStream(d, io.in[kCg] + i);
-        cb = LoadStream(d, io.in[kCb] + i);
-        ca = LoadStream(d, io.in[kCa] + i);
+        if (io.packedColor) {
+            LoadPacked4(d, io.in[kCr] + 4 * i, cr, cg, cb, ca);
+        } else {
+            cr = LoadStream(d, io.in[kCr] + i);
+            cg = LoadStream(d, io.in[kCg] + i);
+            cb = LoadStream(d, io.in[kCb] + i);
+            ca = LoadStream(d, io.in[kCa] + i);
+        }
     }
     using validate::ColorMaterialMode;
     auto tracks = [&key](int s, ColorMaterialMode a, ColorMaterialMode b) {
@@ -478,17 +544,29 @@ HWY_INLINE void LightVector(D d, const validate::DerivedLightingT<hn::TFromD<D>>
     _Pragma("GCC unroll 2")
     for (int o = 0; o < 2; ++o) {
         const int s = key.twoSided ? o : 0;
-        float* const* prim = io.out + (o == 0 ? kFrontPrimary : kBackPrimary);
-        float* const* secd = io.out + (o == 0 ? kFrontSecondary : kBackSecondary);
+        const int gp = o == 0 ? kFrontPrimary : kBackPrimary, gs = o == 0 ? kFrontSecondary : kBackSecondary;
+        float* const* prim = io.out + gp;
+        float* const* secd = io.out + gs;
+        V pc[4], sc[4];
         _Pragma("GCC unroll 3")
         for (int k = 0; k < 3; ++k) {
-            const V p = hn::IfThenElse(wZero, unlitOf(s, k), pri[s][k]);
-            StoreStream(d, Clamp01(d, p), prim[k] ? prim[k] + i : nullptr);
-            const V q = hn::IfThenZeroElse(wZero, sec[s][k]);
-            StoreStream(d, Clamp01(d, q), secd[k] ? secd[k] + i : nullptr);
+            pc[k] = Clamp01(d, hn::IfThenElse(wZero, unlitOf(s, k), pri[s][k]));
+            sc[k] = Clamp01(d, hn::IfThenZeroElse(wZero, sec[s][k]));
         }
-        StoreStream(d, Clamp01(d, alpha[s]), prim[3] ? prim[3] + i : nullptr);
-        StoreStream(d, one, secd[3] ? secd[3] + i : nullptr);
+        pc[3] = Clamp01(d, alpha[s]);
+        sc[3] = one;
+        if (io.packedOut[gp / 4]) {
+            StorePacked4(d, pc[0], pc[1], pc[2], pc[3], prim[0] + 4 * i);
+        } else {
+            _Pragma("GCC unroll 4")
+            for (int k = 0; k < 4; ++k) StoreStream(d, pc[k], prim[k] ? prim[k] + i : nullptr);
+        }
+        if (io.packedOut[gs / 4]) {
+            StorePacked4(d, sc[0], sc[1], sc[2], sc[3], secd[0] + 4 * i);
+        } else {
+            _Pragma("GCC unroll 4")
+            for (int k = 0; k < 4; ++k) StoreStream(d, sc[k], secd[k] ? secd[k] + i : nullptr);
+        }
     }
 }
 
@@ -505,17 +583,33 @@ HWY_NOINLINE void LightRange(D d, const validate::DerivedLightingT<hn::TFromD<D>
     HWY_ALIGN float inBuf[kInStreams][kMax];
     HWY_ALIGN float outBuf[kOutStreams][kMax];
     const std::size_t n = end - i;
-    SoaIo tail;
+    SoaIo tail;  // columns only
+    // Stream s of vertex j of io: its column, or its component of a packed group.
+    auto input = [&io](int s, std::size_t j) -> const float* {
+        auto packed = [&](int first, int comps) { return io.in[first] + comps * j + (s - first); };
+        if (io.packedPosition && s < kNx) return packed(kPx, 4);
+        if (io.packedNormal && s >= kNx && s < kCr) return packed(kNx, 3);
+        if (io.packedColor && s >= kCr) return packed(kCr, 4);
+        return io.in[s] ? io.in[s] + j : nullptr;
+    };
+    auto output = [&io](int s, std::size_t j) -> float* {
+        const int first = s - s % 4;
+        if (io.packedOut[s / 4]) return io.out[first] + 4 * j + (s - first);
+        return io.out[s] ? io.out[s] + j : nullptr;
+    };
     for (int s = 0; s < kInStreams; ++s) {
         const float pad = (s == kPw || s == kNz || s == kCa) ? 1.0f : 0.0f;
-        for (std::size_t k = 0; k < N; ++k) inBuf[s][k] = (io.in[s] && k < n) ? io.in[s][i + k] : pad;
+        for (std::size_t k = 0; k < N; ++k) {
+            const float* src = k < n ? input(s, i + k) : nullptr;
+            inBuf[s][k] = src ? *src : pad;
+        }
         tail.in[s] = inBuf[s];
     }
-    for (int s = 0; s < kOutStreams; ++s) tail.out[s] = io.out[s] ? outBuf[s] : nullptr;
+    for (int s = 0; s < kOutStreams; ++s) tail.out[s] = output(s, i) ? outBuf[s] : nullptr;
     LightVector<D, kCM, kSides, kSingle>(d, g, plan, approximate, tail, 0);
     for (int s = 0; s < kOutStreams; ++s)
-        if (io.out[s])
-            for (std::size_t k = 0; k < n; ++k) io.out[s][i + k] = outBuf[s][k];
+        if (tail.out[s])
+            for (std::size_t k = 0; k < n; ++k) *output(s, i + k) = outBuf[s][k];
 }
 
 // Double lanes (the rarer keys float cannot keep within the exact bound) take the loop over

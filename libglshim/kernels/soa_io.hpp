@@ -13,10 +13,14 @@ inline constexpr int kFrontPrimary = 0, kFrontSecondary = 4, kBackPrimary = 8, k
 // number of sides fixed at compile time.
 enum class KernelShape : unsigned char { OneDirectional, OnePositional, OneSidedLights, TwoSidedLights };
 
-// Unit-stride float streams; a null output is not written.
+// Unit-stride float streams; a null output is not written. A packed group is one interleaved
+// array instead (xyzw positions, xyz normals, rgba colors: a program's own vertex arrays, or a
+// driver's color array): its first stream points to it, and the group's other streams are unused.
 struct SoaIo {
     const float* in[kInStreams] = {};
     float* out[kOutStreams] = {};
+    bool packedPosition = false, packedNormal = false, packedColor = false;
+    bool packedOut[4] = {};  // front primary, front secondary, back primary, back secondary
 };
 
 }  // namespace glshim::kernels

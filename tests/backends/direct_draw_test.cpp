@@ -17,28 +17,48 @@ namespace {
 constexpr int kSize = 48;
 
 struct Scene {
-    std::vector<GLfloat> positions;  // 3 floats per vertex
+    int positionSize = 3;
+    std::vector<GLfloat> positions;  // positionSize floats per vertex
     std::vector<GLfloat> normals;
     std::vector<GLfloat> texCoords;  // 2 floats per vertex
+    std::vector<GLfloat> colors;     // 4 floats per vertex
     std::vector<GLboolean> edges;
-    std::size_t count() const { return positions.size() / 3; }
+    std::size_t count() const { return positions.size() / static_cast<std::size_t>(positionSize); }
 };
 
-// n vertices spread over the viewport with normals that differ from vertex to vertex, so each
-// primitive's colors vary across it.
-Scene scene(std::size_t n) {
+// n vertices spread over the viewport with normals and colors that differ from vertex to
+// vertex, so each primitive's colors vary across it. With 4-component positions, w varies
+// (the same points in clip space, lit from another eye-space position).
+Scene scene(std::size_t n, int positionSize = 3) {
     Scene s;
+    s.positionSize = positionSize;
     for (std::size_t i = 0; i < n; ++i) {
         const double t = static_cast<double>(i);
         const auto x = static_cast<GLfloat>(std::sin(t * 1.7) * 0.9), y = static_cast<GLfloat>(std::cos(t * 2.3) * 0.9);
-        s.positions.insert(s.positions.end(), {x, y, static_cast<GLfloat>(std::sin(t) * 0.5)});
+        const auto z = static_cast<GLfloat>(std::sin(t) * 0.5);
+        if (positionSize == 4) {
+            const GLfloat w = (i % 3 == 0) ? 1.0f : (i % 3 == 1) ? 0.5f : 2.0f;
+            s.positions.insert(s.positions.end(), {x * w, y * w, z * w, w});
+        } else {
+            s.positions.insert(s.positions.end(), {x, y, z});
+        }
         const auto nx = static_cast<GLfloat>(std::sin(t * 0.7)), ny = static_cast<GLfloat>(std::cos(t * 1.1));
         s.normals.insert(s.normals.end(), {nx, ny, 1.0f});
         s.texCoords.insert(s.texCoords.end(), {x, y});
+        s.colors.insert(s.colors.end(), {0.5f + 0.5f * nx, 0.5f + 0.5f * ny, 0.8f, 1.0f});
         s.edges.push_back((i % 3) != 1 ? GL_TRUE : GL_FALSE);
     }
     return s;
 }
+
+// What the arrays carry besides positions, and how they are lit.
+struct Inputs {
+    bool normals = true;       // a normal array (else the current normal)
+    bool colors = false;       // a color array
+    bool lighting = true;      // else the colors are only clamped
+    bool colorMaterial = false;
+    const char* name = "";
+};
 
 void lightScene() {
     glEnable(GL_LIGHTING);
@@ -68,11 +88,17 @@ struct Context {
     }
 };
 
-void setArrays(const Scene& s, bool texCoords, bool edges) {
+void setArrays(const Scene& s, bool texCoords, bool edges, const Inputs& in = {}) {
     glEnableClientState(GL_VERTEX_ARRAY);
-    glVertexPointer(3, GL_FLOAT, 0, s.positions.data());
-    glEnableClientState(GL_NORMAL_ARRAY);
-    glNormalPointer(GL_FLOAT, 0, s.normals.data());
+    glVertexPointer(s.positionSize, GL_FLOAT, 0, s.positions.data());
+    if (in.normals) {
+        glEnableClientState(GL_NORMAL_ARRAY);
+        glNormalPointer(GL_FLOAT, 0, s.normals.data());
+    }
+    if (in.colors) {
+        glEnableClientState(GL_COLOR_ARRAY);
+        glColorPointer(4, GL_FLOAT, 0, s.colors.data());
+    }
     if (texCoords) {
         glEnableClientState(GL_TEXTURE_COORD_ARRAY);
         glTexCoordPointer(2, GL_FLOAT, 0, s.texCoords.data());
@@ -84,13 +110,17 @@ void setArrays(const Scene& s, bool texCoords, bool edges) {
 }
 
 // The same vertices one by one: glshim's own assembly, whatever the backend.
-void drawImmediate(GLenum mode, const Scene& s, bool texCoords, bool edges) {
+void drawImmediate(GLenum mode, const Scene& s, bool texCoords, bool edges, const Inputs& in = {}) {
     glBegin(mode);
     for (std::size_t i = 0; i < s.count(); ++i) {
-        glNormal3fv(&s.normals[3 * i]);
+        if (in.normals) glNormal3fv(&s.normals[3 * i]);
+        if (in.colors) glColor4fv(&s.colors[4 * i]);
         if (texCoords) glTexCoord2fv(&s.texCoords[2 * i]);
         if (edges) glEdgeFlag(s.edges[i]);
-        glVertex3fv(&s.positions[3 * i]);
+        if (s.positionSize == 4)
+            glVertex4fv(&s.positions[4 * i]);
+        else
+            glVertex3fv(&s.positions[3 * i]);
     }
     glEnd();
     glEdgeFlag(GL_TRUE);
@@ -138,26 +168,38 @@ const ModeCase kModes[] = {{GL_POINTS, "points"},
                            {GL_QUAD_STRIP, "quad_strip"},
                            {GL_POLYGON, "polygon"}};
 
-// Every mode, lit, smooth and one-sided (a direct draw), as separate draws and as polygons of
-// outlines: glDrawArrays gives the pixels glBegin/glEnd of the same vertices gives.
+// Every mode, smooth and one-sided (a direct draw), as separate draws and as polygons of
+// outlines, lit from each kind of input the evaluators read in place or gather (3- and
+// 4-component positions, a normal array or the current normal, color material from a color
+// array) and unlit: glDrawArrays gives the pixels glBegin/glEnd of the same vertices gives.
 TEST(DirectDraw, EveryModeDrawsWhatAssemblyDraws) {
-    const Scene s = scene(24);
+    const Inputs inputs[] = {{true, false, true, false, "lit, normal array"},
+                             {false, false, true, false, "lit, current normal"},
+                             {true, true, true, true, "lit, color material"},
+                             {true, true, false, false, "unlit color array"}};
+    for (const int positionSize : {3, 4})
+    for (const Inputs& in : inputs)
     for (const bool outline : {false, true}) {
+        const Scene s = scene(24, positionSize);
         for (const ModeCase& m : kModes) {
-            SCOPED_TRACE(std::string(m.name) + (outline ? " as outlines" : ""));
+            SCOPED_TRACE(std::string(m.name) + (outline ? " as outlines, " : ", ") + in.name + ", positions of " +
+                         std::to_string(positionSize));
             std::vector<unsigned char> direct, assembled;
             for (const bool arrays : {true, false}) {
                 Context ctx(GLSHIM_BACKEND_FORWARD);
                 ASSERT_NE(ctx.c, nullptr);
                 lightScene();
+                if (!in.lighting) glDisable(GL_LIGHTING);
+                if (in.colorMaterial) glEnable(GL_COLOR_MATERIAL);
+                glNormal3f(0.3f, -0.2f, 1.0f);
                 glLightModeli(GL_LIGHT_MODEL_COLOR_CONTROL, GL_SEPARATE_SPECULAR_COLOR);
                 if (outline) glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
                 glClear(GL_COLOR_BUFFER_BIT);
                 if (arrays) {
-                    setArrays(s, false, outline);
+                    setArrays(s, false, outline, in);
                     glDrawArrays(m.mode, 0, static_cast<GLsizei>(s.count()));
                 } else {
-                    drawImmediate(m.mode, s, false, outline);
+                    drawImmediate(m.mode, s, false, outline, in);
                 }
                 EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_NO_ERROR));
                 (arrays ? direct : assembled) = pixels();
@@ -237,7 +279,7 @@ TEST(DirectDraw, CountsAreThoseOfAssembly) {
 // each chunk starts at its own vertex of every array.
 TEST(DirectDraw, LongDrawsWithAnOffsetMatchAssembly) {
     const std::size_t n = 3 * 70001;
-    const Scene s = scene(n + 9);
+    const Scene s = scene(n + 9, 4);  // packed xyzw: read in place from the offset
     for (const GLenum mode : {GL_POINTS, GL_TRIANGLES, GL_TRIANGLE_STRIP}) {
         SCOPED_TRACE(mode);
         std::vector<unsigned char> direct, assembled;
@@ -262,7 +304,8 @@ TEST(DirectDraw, LongDrawsWithAnOffsetMatchAssembly) {
                 glDrawArrays(mode, 9, static_cast<GLsizei>(n));
             } else {
                 Scene tail;
-                tail.positions.assign(s.positions.begin() + 27, s.positions.end());
+                tail.positionSize = 4;
+                tail.positions.assign(s.positions.begin() + 36, s.positions.end());
                 tail.normals.assign(s.normals.begin() + 27, s.normals.end());
                 tail.texCoords.assign(s.texCoords.begin() + 18, s.texCoords.end());
                 drawImmediate(mode, tail, true, false);

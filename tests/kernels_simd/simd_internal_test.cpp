@@ -5,6 +5,7 @@
 #include <cstdlib>
 #include <vector>
 
+#include "hwy/targets.h"
 #include "kernels/reference.hpp"
 #include "kernels/simd.hpp"
 #include "validate/derived_lighting.hpp"
@@ -245,6 +246,87 @@ TEST(SimdKernel, ThreadsGiveIdenticalResults) {
         prep.light(b, colors(many), 3);
         EXPECT_TRUE(one == many) << (p == Precision::Exact ? "exact" : "fast");
     }
+}
+
+// The kernels read positions, normals and colors either as columns or as a program's packed
+// arrays, and write each color either as columns or as packed RGBA: on every target, in both
+// precisions, float and double lanes, with a tail, the layouts give the same bits.
+TEST(SimdKernel, PackedAndColumnLayoutsAgreeBitwise) {
+    const std::size_t n = 1003;
+    const Data data(n);
+    std::vector<float> soa[11];
+    for (auto& col : soa) col.resize(n);
+    for (std::size_t i = 0; i < n; ++i) {
+        for (std::size_t k = 0; k < 4; ++k) soa[k][i] = data.pos[i * 4 + k];
+        for (std::size_t k = 0; k < 3; ++k) soa[4 + k][i] = data.nrm[i * 3 + k];
+        for (std::size_t k = 0; k < 4; ++k) soa[7 + k][i] = data.col[i * 4 + k];
+    }
+    struct Scene {
+        state::LightingGroup lighting;
+        bool colorMaterial, normalize;
+    };
+    state::LightingGroup tracked = fourLights();
+    tracked.colorMaterialEnabled = true;
+    tracked.colorMaterialMode = GL_AMBIENT_AND_DIFFUSE;
+    const Scene scenes[] = {{fourLights(), false, true},
+                            {tracked, true, true},
+                            {oneLight(false, false, false), false, true},
+                            {oneLight(true, true, false), true, true},
+                            {fourLights(), false, false}};  // no GL_NORMALIZE: double lanes
+    int targets = 0;
+    for (std::int64_t t = kernels::compiledTargets(); t; t &= t - 1) {
+        kernels::forceTargets(t & -t);
+        ++targets;
+        for (const Scene& sc : scenes)
+            for (Precision p : {Precision::Exact, Precision::Fast}) {
+                kernels::ReferenceInputs in = inputs(sc.lighting);
+                in.normalizeEnabled = sc.normalize;
+                kernels::PreparedLighting prep;
+                ASSERT_TRUE(prep.prepare(in, sc.colorMaterial, p));
+                // Columns in and out.
+                kernels::VertexBatch columns;
+                columns.count = n;
+                for (std::size_t k = 0; k < 4; ++k) columns.position[k] = {soa[k].data(), 1};
+                for (std::size_t k = 0; k < 3; ++k) columns.normal[k] = {soa[4 + k].data(), 1};
+                for (std::size_t k = 0; k < 4; ++k) columns.color[k] = {soa[7 + k].data(), 1};
+                columns.hasColor = sc.colorMaterial;
+                std::vector<float> soaOut(16 * n, -1.0f);
+                kernels::LitColors soaColors;
+                kernels::OutStream* groups[4] = {soaColors.frontPrimary, soaColors.frontSecondary, soaColors.backPrimary,
+                                                 soaColors.backSecondary};
+                for (std::size_t g = 0; g < 4; ++g)
+                    for (std::size_t k = 0; k < 4; ++k) groups[g][k] = {soaOut.data() + (4 * g + k) * n, 1};
+                prep.light(columns, soaColors, 1);
+                // Packed in and out.
+                kernels::VertexBatch packed = kernels::VertexBatch::packed(
+                    n, data.pos.data(), data.nrm.data(), sc.colorMaterial ? data.col.data() : nullptr);
+                std::vector<float> aos[4];
+                for (auto& a : aos) a.assign(4 * n, -2.0f);
+                prep.light(packed, kernels::LitColors::packed(aos[0].data(), aos[1].data(), aos[2].data(), aos[3].data()), 1);
+                // Packed normals alone, columns out.
+                kernels::VertexBatch mixed = columns;
+                for (std::size_t k = 0; k < 3; ++k) mixed.normal[k] = {data.nrm.data() + k, 3};
+                std::vector<float> mixedOut(16 * n, -3.0f);
+                kernels::LitColors mixedColors = soaColors;
+                kernels::OutStream* mixedGroups[4] = {mixedColors.frontPrimary, mixedColors.frontSecondary,
+                                                      mixedColors.backPrimary, mixedColors.backSecondary};
+                for (std::size_t g = 0; g < 4; ++g)
+                    for (std::size_t k = 0; k < 4; ++k) mixedGroups[g][k].data = mixedOut.data() + (4 * g + k) * n;
+                prep.light(mixed, mixedColors, 1);
+                int differing = 0;
+                for (std::size_t g = 0; g < 4; ++g)
+                    for (std::size_t i = 0; i < n; ++i)
+                        for (std::size_t k = 0; k < 4; ++k) {
+                            const float want = soaOut[(4 * g + k) * n + i];
+                            differing += aos[g][4 * i + k] != want;
+                            differing += mixedOut[(4 * g + k) * n + i] != want;
+                        }
+                EXPECT_EQ(differing, 0) << hwy::TargetName(t & -t) << " precision " << static_cast<int>(p)
+                                        << " color material " << sc.colorMaterial << " normalize " << sc.normalize;
+            }
+    }
+    kernels::forceTargets(0);
+    EXPECT_GE(targets, 2) << "expected at least a SIMD target and the scalar fallback";
 }
 
 }  // namespace
