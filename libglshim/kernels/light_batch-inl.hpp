@@ -547,25 +547,24 @@ HWY_INLINE void LightVector(D d, const validate::DerivedLightingT<hn::TFromD<D>>
         const int gp = o == 0 ? kFrontPrimary : kBackPrimary, gs = o == 0 ? kFrontSecondary : kBackSecondary;
         float* const* prim = io.out + gp;
         float* const* secd = io.out + gs;
-        V pc[4], sc[4];
-        _Pragma("GCC unroll 3")
-        for (int k = 0; k < 3; ++k) {
-            pc[k] = Clamp01(d, hn::IfThenElse(wZero, unlitOf(s, k), pri[s][k]));
-            sc[k] = Clamp01(d, hn::IfThenZeroElse(wZero, sec[s][k]));
-        }
-        pc[3] = Clamp01(d, alpha[s]);
-        sc[3] = one;
+        auto primary = [&](int k) { return Clamp01(d, hn::IfThenElse(wZero, unlitOf(s, k), pri[s][k])); };
+        auto secondary = [&](int k) { return Clamp01(d, hn::IfThenZeroElse(wZero, sec[s][k])); };
         if (io.packedOut[gp / 4]) {
-            StorePacked4(d, pc[0], pc[1], pc[2], pc[3], prim[0] + 4 * i);
+            StorePacked4(d, primary(0), primary(1), primary(2), Clamp01(d, alpha[s]), prim[0] + 4 * i);
         } else {
-            _Pragma("GCC unroll 4")
-            for (int k = 0; k < 4; ++k) StoreStream(d, pc[k], prim[k] ? prim[k] + i : nullptr);
+            // NOTE: each channel stored as soon as it is clamped (fewer live registers).
+            _Pragma("GCC unroll 3")
+            for (int k = 0; k < 3; ++k)
+                if (prim[k]) StoreStream(d, primary(k), prim[k] + i);
+            if (prim[3]) StoreStream(d, Clamp01(d, alpha[s]), prim[3] + i);
         }
         if (io.packedOut[gs / 4]) {
-            StorePacked4(d, sc[0], sc[1], sc[2], sc[3], secd[0] + 4 * i);
+            StorePacked4(d, secondary(0), secondary(1), secondary(2), one, secd[0] + 4 * i);
         } else {
-            _Pragma("GCC unroll 4")
-            for (int k = 0; k < 4; ++k) StoreStream(d, sc[k], secd[k] ? secd[k] + i : nullptr);
+            _Pragma("GCC unroll 3")
+            for (int k = 0; k < 3; ++k)
+                if (secd[k]) StoreStream(d, secondary(k), secd[k] + i);
+            if (secd[3]) StoreStream(d, one, secd[3] + i);
         }
     }
 }
