@@ -496,10 +496,16 @@ void Pipeline::drawDirect(state::Context& c, const backends::DirectDraw& arrays,
         // Lights vertices [first, first + len) of the chunk into the packed color arrays: the
         // evaluators write them there themselves (litPacked_), or they are copied from lit_.
         auto lightInto = [&](const SoaView& in, std::size_t first) {
-            packedFront_[0] = directColor_.data() + 4 * first;
-            packedFront_[1] = separate ? directSecondary_.data() + 4 * first : nullptr;
-            light(c, in);
-            packedFront_[0] = packedFront_[1] = nullptr;
+            {
+                // Reset however light() ends (it may throw bad_alloc): later batches are not direct.
+                struct Targets {
+                    float** p;
+                    ~Targets() { p[0] = p[1] = nullptr; }
+                } targets{packedFront_};
+                packedFront_[0] = directColor_.data() + 4 * first;
+                packedFront_[1] = separate ? directSecondary_.data() + 4 * first : nullptr;
+                light(c, in);
+            }
             const std::size_t len = lit_.count;
             if (!litPacked_) writeVec4s(directColor_.data() + 4 * first, lit_.frontPrimary, len);
             const bool secondaryWritten = litPacked_ && separate;
