@@ -324,8 +324,12 @@ geometry::SoaView gatherColumns(const Context& c, const DrawSources& s, const st
     {
         std::vector<float>* const cols[4] = {&out.cr, &out.cg, &out.cb, &out.ca};
         const float current[4] = {cur.color.r, cur.color.g, cur.color.b, cur.color.a};
-        v.color = (s.attribs & kAttrColor) ? columnsOf<4, true>(s.color, idx, first, n, cols, none)
-                                           : sharedValue(current);
+        if (!(s.attribs & kAttrColor))
+            v.color = sharedValue(current);
+        else if (only.inPlace && packedFloats(s.color, 4, idx))
+            v.color = inPlace<4>(s.color, first);
+        else
+            v.color = columnsOf<4, true>(s.color, idx, first, n, cols, none);
     }
     {
         std::vector<float>* const cols[4] = {&out.sr, &out.sg, &out.sb, &out.sa};

@@ -50,7 +50,7 @@ void gatherVertices(const Context& c, const DrawSources& s, const std::uint32_t*
 // returned view, and nothing is filled per vertex for them.
 // For the lighting evaluators alone (DirectDraw): without positionXyz, positions give only their
 // w column (all 1 for arrays of fewer than 4 components), x, y and z null; with inPlace, packed
-// float arrays (xyzw positions at 16 bytes, xyz normals at 12) are read in place
+// float arrays (xyzw positions and RGBA colors at 16 bytes, xyz normals at 12) are read in place
 // (Columns::stride 4 and 3).
 struct EvaluatorInputs {
     bool positionXyz = true;

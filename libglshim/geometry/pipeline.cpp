@@ -5,6 +5,10 @@
 #include <chrono>
 #include <cstring>
 
+#if defined(__SSE__)
+#include <xmmintrin.h>
+#endif
+
 #include "kernels/reference.hpp"
 #include "kernels/simd.hpp"
 #include "state/context.hpp"
@@ -26,6 +30,17 @@ kernels::ReferenceInputs lightingInputs(const state::Context& c) {
 
 float clamp01(float v) { return v > 0.0f ? (v < 1.0f ? v : 1.0f) : 0.0f; }  // NaN → 0
 glm::vec4 clamp01(const glm::vec4& v) { return {clamp01(v.x), clamp01(v.y), clamp01(v.z), clamp01(v.w)}; }
+
+// clamp01 of n floats.
+void clamp01Packed(const float* src, float* dst, std::size_t n) {
+    std::size_t i = 0;
+#if defined(__SSE__)
+    // max(v, 0) gives its second operand for NaN and for −0, as clamp01 does; then min(·, 1).
+    const __m128 zero = _mm_setzero_ps(), one = _mm_set1_ps(1.0f);
+    for (; i + 4 <= n; i += 4) _mm_storeu_ps(dst + i, _mm_min_ps(_mm_max_ps(_mm_loadu_ps(src + i), zero), one));
+#endif
+    for (; i < n; ++i) dst[i] = clamp01(src[i]);
+}
 
 }  // namespace
 
@@ -160,10 +175,22 @@ void Pipeline::lightFresh(state::Context& c, const SoaView& in) {
             }
             r = streams(base);
             for (std::size_t k = 0; k < 4; ++k)
-                for (std::size_t i = 0; i < n; ++i) stream(base + k)[i] = clamp01(src.col[k][i]);
+                for (std::size_t i = 0; i < n; ++i) stream(base + k)[i] = clamp01(src.col[k][i * src.stride]);
             return r;
         };
-        lit_.frontPrimary = lit_.backPrimary = clamped(in.color, 0);
+        if (packedFront_[0] && !in.color.shared()) {
+            // A direct draw: the clamped colors go straight into its RGBA array.
+            float* dst = packedFront_[0];
+            const Columns<4>& col = in.color;
+            if (col.stride == 4 && col.col[1] == col.col[0] + 1 && col.col[2] == col.col[0] + 2 && col.col[3] == col.col[0] + 3)
+                clamp01Packed(col.col[0], dst, 4 * n);  // the program's own RGBA array
+            else
+                for (std::size_t i = 0; i < n; ++i)
+                    for (std::size_t k = 0; k < 4; ++k) dst[4 * i + k] = clamp01(col.col[k][i * col.stride]);
+            litPacked_ = true;
+        } else {
+            lit_.frontPrimary = lit_.backPrimary = clamped(in.color, 0);
+        }
         lit_.frontSecondary = lit_.backSecondary = clamped(in.secondaryColor, 4);
         return;
     }
@@ -188,7 +215,9 @@ void Pipeline::lightFresh(state::Context& c, const SoaView& in) {
         b.normal[k] = in.normal.shared() ? kernels::FloatStream{column(nullptr, in.normal.value[k], k), 1}
                                          : kernels::FloatStream{in.normal.col[k], in.normal.stride};
     for (int k = 0; k < 4; ++k)
-        b.color[k] = {needColor ? column(in.color.col[k], in.color.value[k], 3 + k) : nullptr, 1};
+        b.color[k] = !needColor          ? kernels::FloatStream{nullptr, 1}
+                     : in.color.shared() ? kernels::FloatStream{column(nullptr, in.color.value[k], 3 + k), 1}
+                                         : kernels::FloatStream{in.color.col[k], in.color.stride};
     b.hasColor = true;
     // Only the colors assembly can use are computed: the back colors when two-sided, the
     // secondary when separate specular; the others are copies or the constant (0,0,0,1).

@@ -60,7 +60,7 @@ struct Columns {
     const float* col[N]{};
     glm::vec<N, float> value{};
     // Floats from one vertex's component to the next's. Only the evaluators' inputs may be
-    // strided (a program's packed position or normal array read in place: stride 4 or 3).
+    // strided (a program's packed position, color or normal array read in place: 4 or 3).
     std::size_t stride = 1;
     bool shared() const { return col[0] == nullptr; }
     glm::vec<N, float> at(std::size_t i) const {

@@ -211,6 +211,35 @@ TEST(DirectDraw, EveryModeDrawsWhatAssemblyDraws) {
     }
 }
 
+// Unlit colors out of [0, 1], NaN and −0 among them, reach the driver clamped as glshim's own
+// assembly clamps them (NaN → 0).
+TEST(DirectDraw, UnlitColorsAreClampedAsAssemblyClampsThem) {
+    Scene s = scene(40, 4);
+    const float odd[] = {std::nanf(""), -0.0f, -0.5f, 2.0f, 1.0f, 0.25f, -INFINITY, INFINITY};
+    for (std::size_t i = 0; i < s.colors.size(); ++i) s.colors[i] = odd[(i * 3 + i / 4) % 8];
+    const Inputs unlit{true, true, false, false, "unlit"};
+    for (const GLenum mode : {GL_POINTS, GL_TRIANGLES}) {
+        SCOPED_TRACE(mode);
+        std::vector<unsigned char> direct, assembled;
+        for (const bool arrays : {true, false}) {
+            Context ctx(GLSHIM_BACKEND_FORWARD);
+            ASSERT_NE(ctx.c, nullptr);
+            glPointSize(3.0f);
+            glClear(GL_COLOR_BUFFER_BIT);
+            if (arrays) {
+                setArrays(s, false, false, unlit);
+                glDrawArrays(mode, 0, static_cast<GLsizei>(s.count()));
+            } else {
+                drawImmediate(mode, s, false, false, unlit);
+            }
+            (arrays ? direct : assembled) = pixels();
+        }
+        EXPECT_GT(litPixels(assembled), 0);
+        const Difference d = compare(direct, assembled);
+        EXPECT_EQ(d.pixels, 0) << "largest channel difference " << d.largest;
+    }
+}
+
 // Strips and fans ignore edge flags (§2.6.2), the current one included: every edge of their
 // outlines is drawn, as glshim's assembly draws them.
 TEST(DirectDraw, StripOutlinesIgnoreTheCurrentEdgeFlag) {
