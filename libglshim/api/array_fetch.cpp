@@ -275,6 +275,17 @@ geometry::Columns<N> sharedValue(const float (&v)[N]) {
     return out;
 }
 
+// An attribute the evaluators read: the current value when its array is disabled, else the
+// program's packed array in place (when allowed), else gathered columns.
+template <int N>
+geometry::Columns<N> evaluatorInput(bool enabled, bool inPlaceOk, const ResolvedArray& a, const std::uint32_t* idx,
+                                    std::uint64_t first, std::size_t n, std::vector<float>* const (&cols)[N],
+                                    const float (&current)[N], const float (&defaults)[N]) {
+    if (!enabled) return sharedValue(current);
+    if (inPlaceOk && packedFloats(a, N, idx)) return inPlace<N>(a, first);
+    return columnsOf<N, true>(a, idx, first, n, cols, defaults);
+}
+
 }  // namespace
 
 geometry::SoaView gatherColumns(const Context& c, const DrawSources& s, const std::uint32_t* idx, std::uint64_t first,
@@ -314,22 +325,12 @@ geometry::SoaView gatherColumns(const Context& c, const DrawSources& s, const st
     {
         std::vector<float>* const cols[3] = {&out.nx, &out.ny, &out.nz};
         const float current[3] = {cur.normal.x, cur.normal.y, cur.normal.z};
-        if (!(s.attribs & kAttrNormal))
-            v.normal = sharedValue(current);
-        else if (only.inPlace && packedFloats(s.normal, 3, idx))
-            v.normal = inPlace<3>(s.normal, first);
-        else
-            v.normal = columnsOf<3, true>(s.normal, idx, first, n, cols, current);
+        v.normal = evaluatorInput((s.attribs & kAttrNormal) != 0, only.inPlace, s.normal, idx, first, n, cols, current, current);
     }
     {
         std::vector<float>* const cols[4] = {&out.cr, &out.cg, &out.cb, &out.ca};
         const float current[4] = {cur.color.r, cur.color.g, cur.color.b, cur.color.a};
-        if (!(s.attribs & kAttrColor))
-            v.color = sharedValue(current);
-        else if (only.inPlace && packedFloats(s.color, 4, idx))
-            v.color = inPlace<4>(s.color, first);
-        else
-            v.color = columnsOf<4, true>(s.color, idx, first, n, cols, none);
+        v.color = evaluatorInput((s.attribs & kAttrColor) != 0, only.inPlace, s.color, idx, first, n, cols, current, none);
     }
     {
         std::vector<float>* const cols[4] = {&out.sr, &out.sg, &out.sb, &out.sa};

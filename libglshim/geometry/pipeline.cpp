@@ -178,15 +178,11 @@ void Pipeline::lightFresh(state::Context& c, const SoaView& in) {
                 for (std::size_t i = 0; i < n; ++i) stream(base + k)[i] = clamp01(src.col[k][i * src.stride]);
             return r;
         };
-        if (packedFront_[0] && !in.color.shared()) {
-            // A direct draw: the clamped colors go straight into its RGBA array.
-            float* dst = packedFront_[0];
-            const Columns<4>& col = in.color;
-            if (col.stride == 4 && col.col[1] == col.col[0] + 1 && col.col[2] == col.col[0] + 2 && col.col[3] == col.col[0] + 3)
-                clamp01Packed(col.col[0], dst, 4 * n);  // the program's own RGBA array
-            else
-                for (std::size_t i = 0; i < n; ++i)
-                    for (std::size_t k = 0; k < 4; ++k) dst[4 * i + k] = clamp01(col.col[k][i * col.stride]);
+        const Columns<4>& col = in.color;
+        if (packedFront_[0] && col.stride == 4 && !col.shared()) {
+            // A direct draw from the program's RGBA array (read in place, so the four columns are
+            // one packed array): the clamped colors go straight into the driver's.
+            clamp01Packed(col.col[0], packedFront_[0], 4 * n);
             litPacked_ = true;
         } else {
             lit_.frontPrimary = lit_.backPrimary = clamped(in.color, 0);

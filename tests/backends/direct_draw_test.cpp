@@ -123,7 +123,7 @@ void drawImmediate(GLenum mode, const Scene& s, bool texCoords, bool edges, cons
             glVertex3fv(&s.positions[3 * i]);
     }
     glEnd();
-    glEdgeFlag(GL_TRUE);
+    if (edges) glEdgeFlag(GL_TRUE);
 }
 
 std::vector<unsigned char> pixels() {
@@ -151,6 +151,26 @@ int litPixels(const std::vector<unsigned char>& rgba) {
     int n = 0;
     for (std::size_t i = 0; i < rgba.size(); i += 4) n += (rgba[i] | rgba[i + 1] | rgba[i + 2]) != 0;
     return n;
+}
+
+// Draws once with glDrawArrays (draw(true): a direct draw) and once through glshim's assembly
+// (draw(false)), each in a fresh forward context after setup(), and expects the same pixels,
+// something drawn, and no error.
+template <typename Setup, typename Draw>
+void expectSamePixels(Setup setup, Draw draw) {
+    std::vector<unsigned char> out[2];  // [0]: assembled, [1]: direct
+    for (const bool arrays : {true, false}) {
+        Context ctx(GLSHIM_BACKEND_FORWARD);
+        ASSERT_NE(ctx.c, nullptr);
+        setup();
+        glClear(GL_COLOR_BUFFER_BIT);
+        draw(arrays);
+        EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_NO_ERROR));
+        out[arrays ? 1 : 0] = pixels();
+    }
+    EXPECT_GT(litPixels(out[0]), 0) << "the scene draws something";
+    const Difference d = compare(out[1], out[0]);
+    EXPECT_EQ(d.pixels, 0) << "largest channel difference " << d.largest;
 }
 
 struct ModeCase {
@@ -184,29 +204,23 @@ TEST(DirectDraw, EveryModeDrawsWhatAssemblyDraws) {
         for (const ModeCase& m : kModes) {
             SCOPED_TRACE(std::string(m.name) + (outline ? " as outlines, " : ", ") + in.name + ", positions of " +
                          std::to_string(positionSize));
-            std::vector<unsigned char> direct, assembled;
-            for (const bool arrays : {true, false}) {
-                Context ctx(GLSHIM_BACKEND_FORWARD);
-                ASSERT_NE(ctx.c, nullptr);
-                lightScene();
-                if (!in.lighting) glDisable(GL_LIGHTING);
-                if (in.colorMaterial) glEnable(GL_COLOR_MATERIAL);
-                glNormal3f(0.3f, -0.2f, 1.0f);
-                glLightModeli(GL_LIGHT_MODEL_COLOR_CONTROL, GL_SEPARATE_SPECULAR_COLOR);
-                if (outline) glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
-                glClear(GL_COLOR_BUFFER_BIT);
-                if (arrays) {
-                    setArrays(s, false, outline, in);
-                    glDrawArrays(m.mode, 0, static_cast<GLsizei>(s.count()));
-                } else {
-                    drawImmediate(m.mode, s, false, outline, in);
-                }
-                EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_NO_ERROR));
-                (arrays ? direct : assembled) = pixels();
-            }
-            EXPECT_GT(litPixels(assembled), 0) << "the scene draws something";
-            const Difference d = compare(direct, assembled);
-            EXPECT_EQ(d.pixels, 0) << "largest channel difference " << d.largest;
+            expectSamePixels(
+                [&] {
+                    lightScene();
+                    if (!in.lighting) glDisable(GL_LIGHTING);
+                    if (in.colorMaterial) glEnable(GL_COLOR_MATERIAL);
+                    glNormal3f(0.3f, -0.2f, 1.0f);
+                    glLightModeli(GL_LIGHT_MODEL_COLOR_CONTROL, GL_SEPARATE_SPECULAR_COLOR);
+                    if (outline) glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
+                },
+                [&](bool arrays) {
+                    if (arrays) {
+                        setArrays(s, false, outline, in);
+                        glDrawArrays(m.mode, 0, static_cast<GLsizei>(s.count()));
+                    } else {
+                        drawImmediate(m.mode, s, false, outline, in);
+                    }
+                });
         }
     }
 }
@@ -220,23 +234,15 @@ TEST(DirectDraw, UnlitColorsAreClampedAsAssemblyClampsThem) {
     const Inputs unlit{true, true, false, false, "unlit"};
     for (const GLenum mode : {GL_POINTS, GL_TRIANGLES}) {
         SCOPED_TRACE(mode);
-        std::vector<unsigned char> direct, assembled;
-        for (const bool arrays : {true, false}) {
-            Context ctx(GLSHIM_BACKEND_FORWARD);
-            ASSERT_NE(ctx.c, nullptr);
-            glPointSize(3.0f);
-            glClear(GL_COLOR_BUFFER_BIT);
-            if (arrays) {
-                setArrays(s, false, false, unlit);
-                glDrawArrays(mode, 0, static_cast<GLsizei>(s.count()));
-            } else {
-                drawImmediate(mode, s, false, false, unlit);
-            }
-            (arrays ? direct : assembled) = pixels();
-        }
-        EXPECT_GT(litPixels(assembled), 0);
-        const Difference d = compare(direct, assembled);
-        EXPECT_EQ(d.pixels, 0) << "largest channel difference " << d.largest;
+        expectSamePixels([] { glPointSize(3.0f); },
+                         [&](bool arrays) {
+                             if (arrays) {
+                                 setArrays(s, false, false, unlit);
+                                 glDrawArrays(mode, 0, static_cast<GLsizei>(s.count()));
+                             } else {
+                                 drawImmediate(mode, s, false, false, unlit);
+                             }
+                         });
     }
 }
 
@@ -246,33 +252,23 @@ TEST(DirectDraw, StripOutlinesIgnoreTheCurrentEdgeFlag) {
     const Scene s = scene(12);
     for (const GLenum mode : {GL_TRIANGLE_STRIP, GL_TRIANGLE_FAN}) {
         SCOPED_TRACE(mode);
-        std::vector<unsigned char> direct, assembled;
-        for (const bool arrays : {true, false}) {
-            Context ctx(GLSHIM_BACKEND_FORWARD);
-            ASSERT_NE(ctx.c, nullptr);
-            lightScene();
-            glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
-            glClear(GL_COLOR_BUFFER_BIT);
-            glEdgeFlag(GL_FALSE);
-            if (arrays) {
-                setArrays(s, false, false);
-                glDrawArrays(mode, 0, static_cast<GLsizei>(s.count()));
-            } else {
-                glBegin(mode);
-                for (std::size_t i = 0; i < s.count(); ++i) {
-                    glNormal3fv(&s.normals[3 * i]);
-                    glVertex3fv(&s.positions[3 * i]);
+        expectSamePixels(
+            [] {
+                lightScene();
+                glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
+                glEdgeFlag(GL_FALSE);
+            },
+            [&](bool arrays) {
+                if (arrays) {
+                    setArrays(s, false, false);
+                    glDrawArrays(mode, 0, static_cast<GLsizei>(s.count()));
+                } else {
+                    drawImmediate(mode, s, false, false);
                 }
-                glEnd();
-            }
-            GLboolean edge = GL_TRUE;
-            glGetBooleanv(GL_EDGE_FLAG, &edge);
-            EXPECT_EQ(edge, GL_FALSE) << "the program's edge flag is kept";
-            (arrays ? direct : assembled) = pixels();
-        }
-        EXPECT_GT(litPixels(assembled), 0);
-        const Difference d = compare(direct, assembled);
-        EXPECT_EQ(d.pixels, 0) << "largest channel difference " << d.largest;
+                GLboolean edge = GL_TRUE;
+                glGetBooleanv(GL_EDGE_FLAG, &edge);
+                EXPECT_EQ(edge, GL_FALSE) << "the program's edge flag is kept";
+            });
     }
 }
 
@@ -311,40 +307,34 @@ TEST(DirectDraw, LongDrawsWithAnOffsetMatchAssembly) {
     const Scene s = scene(n + 9, 4);  // packed xyzw: read in place from the offset
     for (const GLenum mode : {GL_POINTS, GL_TRIANGLES, GL_TRIANGLE_STRIP}) {
         SCOPED_TRACE(mode);
-        std::vector<unsigned char> direct, assembled;
-        for (const bool arrays : {true, false}) {
-            Context ctx(GLSHIM_BACKEND_FORWARD);
-            ASSERT_NE(ctx.c, nullptr);
-            lightScene();
-            // Texture coordinates reach the driver: a texture shows them in the pixels.
-            GLuint tex = 0;
-            glGenTextures(1, &tex);
-            glBindTexture(GL_TEXTURE_2D, tex);
-            std::vector<unsigned char> checker(4 * 8 * 8);
-            for (int i = 0; i < 64; ++i)
-                for (int k = 0; k < 4; ++k) checker[4 * i + k] = ((i / 8 + i % 8) % 2) ? 255 : 60;
-            glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 8, 8, 0, GL_RGBA, GL_UNSIGNED_BYTE, checker.data());
-            glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
-            glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
-            glEnable(GL_TEXTURE_2D);
-            glClear(GL_COLOR_BUFFER_BIT);
-            if (arrays) {
-                setArrays(s, true, false);
-                glDrawArrays(mode, 9, static_cast<GLsizei>(n));
-            } else {
-                Scene tail;
-                tail.positionSize = 4;
-                tail.positions.assign(s.positions.begin() + 36, s.positions.end());
-                tail.normals.assign(s.normals.begin() + 27, s.normals.end());
-                tail.texCoords.assign(s.texCoords.begin() + 18, s.texCoords.end());
-                drawImmediate(mode, tail, true, false);
-            }
-            EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_NO_ERROR));
-            (arrays ? direct : assembled) = pixels();
-        }
-        EXPECT_GT(litPixels(assembled), 0);
-        const Difference d = compare(direct, assembled);
-        EXPECT_EQ(d.pixels, 0) << "largest channel difference " << d.largest;
+        expectSamePixels(
+            [] {
+                lightScene();
+                // Texture coordinates reach the driver: a texture shows them in the pixels.
+                GLuint tex = 0;
+                glGenTextures(1, &tex);
+                glBindTexture(GL_TEXTURE_2D, tex);
+                std::vector<unsigned char> checker(4 * 8 * 8);
+                for (int i = 0; i < 64; ++i)
+                    for (int k = 0; k < 4; ++k) checker[4 * i + k] = ((i / 8 + i % 8) % 2) ? 255 : 60;
+                glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 8, 8, 0, GL_RGBA, GL_UNSIGNED_BYTE, checker.data());
+                glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+                glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+                glEnable(GL_TEXTURE_2D);
+            },
+            [&](bool arrays) {
+                if (arrays) {
+                    setArrays(s, true, false);
+                    glDrawArrays(mode, 9, static_cast<GLsizei>(n));
+                } else {
+                    Scene tail;
+                    tail.positionSize = 4;
+                    tail.positions.assign(s.positions.begin() + 36, s.positions.end());
+                    tail.normals.assign(s.normals.begin() + 27, s.normals.end());
+                    tail.texCoords.assign(s.texCoords.begin() + 18, s.texCoords.end());
+                    drawImmediate(mode, tail, true, false);
+                }
+            });
     }
 }
 

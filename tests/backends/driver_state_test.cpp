@@ -68,22 +68,41 @@ DriverState read(const Driver& d) {
     return s;
 }
 
+// A current forward context whose driver holds state that is not glshim's to change (a normal
+// array of its own) and current colors glshim synced; `before` is the driver's state then.
+struct ForwardContext {
+    GlshimContext* c = nullptr;
+    Driver d;
+    DriverState before;
+    ForwardContext() {
+        GlshimContextDesc desc{GLSHIM_BACKEND_FORWARD, 32, 32};
+        c = glshimCreateContext(&desc);
+        d = driver();
+        if (!c || !d.isEnabled) return;
+        glshimMakeCurrent(c);
+        static const GLfloat normals[12] = {};
+        d.enableClientState(GL_NORMAL_ARRAY);
+        d.normalPointer(GL_FLOAT, 12, normals);
+        glColor4f(0.25f, 0.5f, 0.75f, 1.0f);
+        glSecondaryColor3f(0.1f, 0.2f, 0.3f);
+        glBegin(GL_POINTS);  // syncs the driver's current color
+        glEnd();
+        before = read(d);
+    }
+    ~ForwardContext() {
+        glshimMakeCurrent(nullptr);
+        if (c) glshimDestroyContext(c);
+    }
+    ForwardContext(const ForwardContext&) = delete;
+    ForwardContext& operator=(const ForwardContext&) = delete;
+};
+
 TEST(ForwardBackend, DriverStateIsUnchangedByLitDraws) {
-    GlshimContextDesc desc{GLSHIM_BACKEND_FORWARD, 32, 32};
-    GlshimContext* c = glshimCreateContext(&desc);
-    ASSERT_NE(c, nullptr);
-    glshimMakeCurrent(c);
-    const Driver d = driver();
+    const ForwardContext fc;
+    ASSERT_NE(fc.c, nullptr);
+    const Driver& d = fc.d;
     ASSERT_NE(d.isEnabled, nullptr) << "OSMesa's own entry points";
-    // State the driver holds that is not glshim's to change: a normal array of its own.
-    static const GLfloat normals[12] = {};
-    d.enableClientState(GL_NORMAL_ARRAY);
-    d.normalPointer(GL_FLOAT, 12, normals);
-    glColor4f(0.25f, 0.5f, 0.75f, 1.0f);
-    glSecondaryColor3f(0.1f, 0.2f, 0.3f);
-    glBegin(GL_POINTS);  // syncs the driver's current color
-    glEnd();
-    const DriverState before = read(d);
+    const DriverState before = fc.before;
 
     glEnable(GL_LIGHTING);
     glEnable(GL_LIGHT0);
@@ -106,27 +125,16 @@ TEST(ForwardBackend, DriverStateIsUnchangedByLitDraws) {
     EXPECT_EQ(after.enables[9], GL_FALSE) << "the driver's GL_LIGHTING stays off";
     EXPECT_EQ(glIsEnabled(GL_LIGHTING), GL_TRUE) << "the program sees its own GL_LIGHTING";
     EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_NO_ERROR));
-    glshimMakeCurrent(nullptr);
-    glshimDestroyContext(c);
 }
 
 // The same for draws the driver rasterizes from the program's own arrays (smooth, one-sided):
 // glshim's client arrays, color sum, current texture coordinate and edge flag go back as found.
 TEST(ForwardBackend, DriverStateIsUnchangedByDirectDraws) {
-    GlshimContextDesc desc{GLSHIM_BACKEND_FORWARD, 32, 32};
-    GlshimContext* c = glshimCreateContext(&desc);
-    ASSERT_NE(c, nullptr);
-    glshimMakeCurrent(c);
-    const Driver d = driver();
+    const ForwardContext fc;
+    ASSERT_NE(fc.c, nullptr);
+    const Driver& d = fc.d;
     ASSERT_NE(d.isEnabled, nullptr) << "OSMesa's own entry points";
-    static const GLfloat normals[12] = {};
-    d.enableClientState(GL_NORMAL_ARRAY);
-    d.normalPointer(GL_FLOAT, 12, normals);
-    glColor4f(0.25f, 0.5f, 0.75f, 1.0f);
-    glSecondaryColor3f(0.1f, 0.2f, 0.3f);
-    glBegin(GL_POINTS);  // syncs the driver's current color
-    glEnd();
-    const DriverState before = read(d);
+    const DriverState before = fc.before;
 
     glEnable(GL_LIGHTING);
     glEnable(GL_LIGHT0);
@@ -161,8 +169,6 @@ TEST(ForwardBackend, DriverStateIsUnchangedByDirectDraws) {
     d.getIntegerv(GL_EDGE_FLAG, &edge);
     EXPECT_EQ(edge, GL_FALSE) << "the driver's current edge flag is the program's";
     EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_NO_ERROR));
-    glshimMakeCurrent(nullptr);
-    glshimDestroyContext(c);
 }
 
 }  // namespace

@@ -48,6 +48,39 @@ Driver& driver() {
 constexpr GLenum kClientArrays[] = {GL_NORMAL_ARRAY, GL_INDEX_ARRAY, GL_FOG_COORD_ARRAY, GL_EDGE_FLAG_ARRAY,
                                     GL_SECONDARY_COLOR_ARRAY, GL_TEXTURE_COORD_ARRAY, GL_COLOR_ARRAY};
 
+// One draw from client arrays: `arrays(d)` sets them up and draws. Everything changed is
+// client-array state (saved by CLIENT_VERTEX_ARRAY_BIT, buffer bindings and the client active
+// texture included), color sum, or the current colors, and all of it is put back.
+template <typename F>
+void withClientArrays(Driver& d, bool colorSum, const DriverSync& current, F&& arrays) {
+    d.pushClientAttrib.get()(GL_CLIENT_VERTEX_ARRAY_BIT);
+    if (auto* bind = d.bindBuffer.get()) bind(GL_ARRAY_BUFFER, 0);
+    for (GLenum a : kClientArrays) d.disableClientState.get()(a);
+    GLboolean colorSumWas = GL_FALSE;
+    if (colorSum) {
+        colorSumWas = d.isEnabled.get()(GL_COLOR_SUM);
+        if (!colorSumWas) d.enable.get()(GL_COLOR_SUM);
+    }
+    if (auto* cat = d.clientActiveTexture.get()) cat(GL_TEXTURE0);
+    arrays(d);
+    if (colorSum && !colorSumWas) d.disable.get()(GL_COLOR_SUM);
+    d.popClientAttrib.get()();
+    // The driver's current colors are undefined after a color array draw (§2.8): put back ours.
+    if (auto* f = d.color4fv.get()) f(&current.color[0]);
+    if (auto* f = d.secondaryColor3fv.get()) f(&current.secondaryColor[0]);
+}
+
+// The secondary colors: an array of RGBA vectors (the RGB read), or one value for every vertex,
+// given as the current value (put back by withClientArrays).
+void secondaryColors(Driver& d, const float* array, const float* shared) {
+    if (!array) {
+        if (auto* f = d.secondaryColor3fv.get()) f(shared);
+    } else if (d.secondaryColorPointer.get()) {
+        d.enableClientState.get()(GL_SECONDARY_COLOR_ARRAY);
+        d.secondaryColorPointer.get()(3, GL_FLOAT, sizeof(glm::vec4), array);
+    }
+}
+
 }  // namespace
 
 void ForwardBackend::loadMatrices(const glm::mat4& modelview, const glm::mat4& projection) {
@@ -107,45 +140,23 @@ void ForwardBackend::drawPrimitives(const PrimitiveBatch& batch) {
     if (batch.empty() || !d.drawArrays.get() || !d.pushClientAttrib.get()) return;
     loadMatrices(batch.modelview, batch.projection);
 
-    // NOTE: everything changed below is client-array state (saved by CLIENT_VERTEX_ARRAY_BIT,
-    // buffer bindings and the client active texture included) or restored explicitly.
-    d.pushClientAttrib.get()(GL_CLIENT_VERTEX_ARRAY_BIT);
-    if (auto* bind = d.bindBuffer.get()) bind(GL_ARRAY_BUFFER, 0);
-    for (GLenum a : kClientArrays) d.disableClientState.get()(a);
-    // One tightly packed array per attribute (see PrimitiveBatch).
-    constexpr GLsizei kVec4 = sizeof(glm::vec4);
-    d.enableClientState.get()(GL_VERTEX_ARRAY);
-    d.vertexPointer.get()(4, GL_FLOAT, 0, batch.position.data());
-    d.enableClientState.get()(GL_COLOR_ARRAY);
-    d.colorPointer.get()(4, GL_FLOAT, 0, batch.color.data());
-    // NOTE: the secondary color always goes as an array: with lighting on it is the lit one
-    // ((0,0,0) under SINGLE_COLOR), which fragment programs and color sum may read.
-    // One shared by every vertex goes as the current value, which is put back after the draw.
-    if (batch.sharedSecondaryColor) {
-        if (auto* f = d.secondaryColor3fv.get()) f(&batch.secondaryColor[0][0]);
-    } else if (d.secondaryColorPointer.get()) {
-        d.enableClientState.get()(GL_SECONDARY_COLOR_ARRAY);
-        d.secondaryColorPointer.get()(3, GL_FLOAT, kVec4, batch.secondaryColor.data());
-    }
-    const bool colorSum = batch.separateSpecular;
-    GLboolean colorSumWas = GL_FALSE;
-    if (colorSum) {
-        colorSumWas = d.isEnabled.get()(GL_COLOR_SUM);
-        if (!colorSumWas) d.enable.get()(GL_COLOR_SUM);
-    }
-    if (auto* cat = d.clientActiveTexture.get()) cat(GL_TEXTURE0);
-    d.enableClientState.get()(GL_TEXTURE_COORD_ARRAY);
-    d.texCoordPointer.get()(4, GL_FLOAT, 0, batch.texCoord.data());
-    if (batch.primitive == GL_TRIANGLES) {
-        d.enableClientState.get()(GL_EDGE_FLAG_ARRAY);
-        d.edgeFlagPointer.get()(0, batch.edgeFlag.data());
-    }
-    d.drawArrays.get()(batch.primitive, 0, static_cast<GLsizei>(batch.size()));
-    if (colorSum && !colorSumWas) d.disable.get()(GL_COLOR_SUM);
-    d.popClientAttrib.get()();
-    // The driver's current color is undefined after a color array draw (§2.8): put back ours.
-    if (auto* f = d.color4fv.get()) f(&last_.color[0]);
-    if (auto* f = d.secondaryColor3fv.get()) f(&last_.secondaryColor[0]);
+    withClientArrays(d, batch.separateSpecular, last_, [&](Driver& dr) {
+        // One tightly packed array per attribute (see PrimitiveBatch).
+        dr.enableClientState.get()(GL_VERTEX_ARRAY);
+        dr.vertexPointer.get()(4, GL_FLOAT, 0, batch.position.data());
+        dr.enableClientState.get()(GL_COLOR_ARRAY);
+        dr.colorPointer.get()(4, GL_FLOAT, 0, batch.color.data());
+        // NOTE: the secondary color always goes: with lighting on it is the lit one ((0,0,0)
+        // under SINGLE_COLOR), which fragment programs and color sum may read.
+        secondaryColors(dr, batch.sharedSecondaryColor ? nullptr : &batch.secondaryColor[0][0], &batch.secondaryColor[0][0]);
+        dr.enableClientState.get()(GL_TEXTURE_COORD_ARRAY);
+        dr.texCoordPointer.get()(4, GL_FLOAT, 0, batch.texCoord.data());
+        if (batch.primitive == GL_TRIANGLES) {
+            dr.enableClientState.get()(GL_EDGE_FLAG_ARRAY);
+            dr.edgeFlagPointer.get()(0, batch.edgeFlag.data());
+        }
+        dr.drawArrays.get()(batch.primitive, 0, static_cast<GLsizei>(batch.size()));
+    });
 }
 
 bool ForwardBackend::drawsDirect() const {
@@ -162,45 +173,27 @@ void ForwardBackend::drawDirect(const DirectDraw& draw) {
     Driver& d = driver();
     if (draw.count == 0 || !drawsDirect()) return;
     loadMatrices(draw.modelview, draw.projection);
-    // NOTE: as drawPrimitives, only client-array state (saved by CLIENT_VERTEX_ARRAY_BIT) and
-    // state restored below is changed.
-    d.pushClientAttrib.get()(GL_CLIENT_VERTEX_ARRAY_BIT);
-    if (auto* bind = d.bindBuffer.get()) bind(GL_ARRAY_BUFFER, 0);
-    for (GLenum a : kClientArrays) d.disableClientState.get()(a);
-    d.enableClientState.get()(GL_VERTEX_ARRAY);
-    d.vertexPointer.get()(draw.position.size, draw.position.type, draw.position.stride, draw.position.pointer);
-    d.enableClientState.get()(GL_COLOR_ARRAY);
-    d.colorPointer.get()(4, GL_FLOAT, 0, draw.color);
-    if (draw.secondaryColor) {
-        d.enableClientState.get()(GL_SECONDARY_COLOR_ARRAY);
-        d.secondaryColorPointer.get()(3, GL_FLOAT, sizeof(glm::vec4), draw.secondaryColor);
-    } else {
-        d.secondaryColor3fv.get()(&draw.sharedSecondary[0]);
-    }
-    GLboolean colorSumWas = GL_FALSE;
-    if (draw.separateSpecular) {
-        colorSumWas = d.isEnabled.get()(GL_COLOR_SUM);
-        if (!colorSumWas) d.enable.get()(GL_COLOR_SUM);
-    }
-    if (auto* cat = d.clientActiveTexture.get()) cat(GL_TEXTURE0);
-    if (draw.texCoord.pointer) {
-        d.enableClientState.get()(GL_TEXTURE_COORD_ARRAY);
-        d.texCoordPointer.get()(draw.texCoord.size, draw.texCoord.type, draw.texCoord.stride, draw.texCoord.pointer);
-    } else {
-        d.texCoord4fv.get()(&draw.currentTexCoord[0]);
-    }
-    if (draw.edgeFlag) {
-        d.enableClientState.get()(GL_EDGE_FLAG_ARRAY);
-        d.edgeFlagPointer.get()(draw.edgeFlagStride, draw.edgeFlag);
-    } else {
-        d.edgeFlag.get()(draw.currentEdgeFlag ? GL_TRUE : GL_FALSE);
-    }
-    d.drawArrays.get()(draw.mode, 0, static_cast<GLsizei>(draw.count));
-    if (draw.separateSpecular && !colorSumWas) d.disable.get()(GL_COLOR_SUM);
-    d.popClientAttrib.get()();
-    // The driver's current values of the arrays drawn are undefined now (§2.8): put back ours.
-    d.color4fv.get()(&last_.color[0]);
-    d.secondaryColor3fv.get()(&last_.secondaryColor[0]);
+    withClientArrays(d, draw.separateSpecular, last_, [&](Driver& dr) {
+        dr.enableClientState.get()(GL_VERTEX_ARRAY);
+        dr.vertexPointer.get()(draw.position.size, draw.position.type, draw.position.stride, draw.position.pointer);
+        dr.enableClientState.get()(GL_COLOR_ARRAY);
+        dr.colorPointer.get()(4, GL_FLOAT, 0, draw.color);
+        secondaryColors(dr, draw.secondaryColor, &draw.sharedSecondary[0]);
+        if (draw.texCoord.pointer) {
+            dr.enableClientState.get()(GL_TEXTURE_COORD_ARRAY);
+            dr.texCoordPointer.get()(draw.texCoord.size, draw.texCoord.type, draw.texCoord.stride, draw.texCoord.pointer);
+        } else {
+            dr.texCoord4fv.get()(&draw.currentTexCoord[0]);
+        }
+        if (draw.edgeFlag) {
+            dr.enableClientState.get()(GL_EDGE_FLAG_ARRAY);
+            dr.edgeFlagPointer.get()(draw.edgeFlagStride, draw.edgeFlag);
+        } else {
+            dr.edgeFlag.get()(draw.currentEdgeFlag ? GL_TRUE : GL_FALSE);
+        }
+        dr.drawArrays.get()(draw.mode, 0, static_cast<GLsizei>(draw.count));
+    });
+    // The same for the current texture coordinate and edge flag: the program's go back.
     if (draw.texCoord.pointer) d.texCoord4fv.get()(&draw.currentTexCoord[0]);
     if (draw.edgeFlag || draw.currentEdgeFlag != draw.programEdgeFlag)
         d.edgeFlag.get()(draw.programEdgeFlag ? GL_TRUE : GL_FALSE);
