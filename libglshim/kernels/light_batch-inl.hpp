@@ -165,21 +165,38 @@ HWY_INLINE hn::Vec<D> PowPositive(D d, hn::Vec<D> x, hn::TFromD<D> e) {
 // x^e for an integer e in [1, 128] (the usual shininess and spot exponents): repeated squaring,
 // at most 14 products instead of a log and an exp, and no less accurate (error ≤ (e−1)·ε
 // relative). Same edge behaviour as PowPositive: 0 at x = 0 or NaN, saturating at the largest
-// finite value instead of ∞.
+// finite value instead of ∞. bounded: x ≤ 1 + a few ulp (a cosine of unit vectors), whose power
+// cannot overflow, so the saturation is skipped (the result is the same).
 template <class D>
-HWY_INLINE hn::Vec<D> PowInteger(D d, hn::Vec<D> x, unsigned e) {
+HWY_INLINE hn::Vec<D> PowInteger(D d, hn::Vec<D> x, unsigned e, bool bounded) {
     using T = hn::TFromD<D>;
     auto b = x;
-    while (!(e & 1u)) {
-        b = hn::Mul(b, b);
-        e >>= 1;
-    }
     auto r = b;
-    while (e >>= 1) {
-        b = hn::Mul(b, b);
-        if (e & 1u) r = hn::Mul(r, b);
+    if ((e & (e - 1u)) == 0u) {
+        // A power of two (the common 2, 8, 32, 64, 128): the same squarings, one jump in.
+        switch (e) {
+            case 128u: b = hn::Mul(b, b); [[fallthrough]];
+            case 64u: b = hn::Mul(b, b); [[fallthrough]];
+            case 32u: b = hn::Mul(b, b); [[fallthrough]];
+            case 16u: b = hn::Mul(b, b); [[fallthrough]];
+            case 8u: b = hn::Mul(b, b); [[fallthrough]];
+            case 4u: b = hn::Mul(b, b); [[fallthrough]];
+            case 2u: b = hn::Mul(b, b); [[fallthrough]];
+            default: break;
+        }
+        r = b;
+    } else {
+        while (!(e & 1u)) {
+            b = hn::Mul(b, b);
+            e >>= 1;
+        }
+        r = b;
+        while (e >>= 1) {
+            b = hn::Mul(b, b);
+            if (e & 1u) r = hn::Mul(r, b);
+        }
     }
-    r = hn::Min(r, hn::Set(d, hwy::HighestValue<T>()));
+    if (!bounded) r = hn::Min(r, hn::Set(d, hwy::HighestValue<T>()));
     return hn::IfThenElseZero(hn::Gt(x, hn::Zero(d)), r);
 }
 
@@ -190,10 +207,10 @@ inline unsigned IntegerExponent(T e) {
     return static_cast<T>(ie) == e ? ie : 0u;
 }
 
-// x^e for x ≥ 0 and e > 0; ie = IntegerExponent(e).
+// x^e for x ≥ 0 and e > 0; ie = IntegerExponent(e); bounded as for PowInteger.
 template <class D>
-HWY_INLINE hn::Vec<D> Pow(D d, hn::Vec<D> x, hn::TFromD<D> e, unsigned ie) {
-    return ie ? PowInteger(d, x, ie) : PowPositive(d, x, e);
+HWY_INLINE hn::Vec<D> Pow(D d, hn::Vec<D> x, hn::TFromD<D> e, unsigned ie, bool bounded) {
+    return ie ? PowInteger(d, x, ie, bounded) : PowPositive(d, x, e);
 }
 
 template <class D>
@@ -319,7 +336,9 @@ HWY_INLINE void LightVector(D d, const validate::DerivedLightingT<hn::TFromD<D>>
     V nx = hn::MulAdd(bc(nm[2]), noz, hn::MulAdd(bc(nm[1]), noy, hn::Mul(bc(nm[0]), nox)));
     V ny = hn::MulAdd(bc(nm[5]), noz, hn::MulAdd(bc(nm[4]), noy, hn::Mul(bc(nm[3]), nox)));
     V nz = hn::MulAdd(bc(nm[8]), noz, hn::MulAdd(bc(nm[7]), noy, hn::Mul(bc(nm[6]), nox)));
-    if (key.normalMode == static_cast<std::uint8_t>(validate::NormalMode::Normalize)) {
+    // Unit normals (or 0) make n·h a cosine of unit vectors: its powers cannot overflow.
+    const bool unitNormals = key.normalMode == static_cast<std::uint8_t>(validate::NormalMode::Normalize);
+    if (unitNormals) {
         NormalizeInPlace(d, nx, ny, nz);  // zero stays zero (§10)
     }
 
@@ -348,10 +367,17 @@ HWY_INLINE void LightVector(D d, const validate::DerivedLightingT<hn::TFromD<D>>
     const auto wZero = hn::Eq(ew, zero);
     V vx = zero, vy = zero, vz = zero, ex = zero, ey = zero, ez = zero;
     if (key.needEyePosition) {
-        const V invW = hn::Div(one, hn::IfThenElse(wZero, one, ew));
-        vx = hn::Mul(hn::MulAdd(bc(m[12]), ow, hn::MulAdd(bc(m[8]), oz, hn::MulAdd(bc(m[4]), oy, hn::Mul(bc(m[0]), ox)))), invW);
-        vy = hn::Mul(hn::MulAdd(bc(m[13]), ow, hn::MulAdd(bc(m[9]), oz, hn::MulAdd(bc(m[5]), oy, hn::Mul(bc(m[1]), ox)))), invW);
-        vz = hn::Mul(hn::MulAdd(bc(m[14]), ow, hn::MulAdd(bc(m[10]), oz, hn::MulAdd(bc(m[6]), oy, hn::Mul(bc(m[2]), ox)))), invW);
+        vx = hn::MulAdd(bc(m[12]), ow, hn::MulAdd(bc(m[8]), oz, hn::MulAdd(bc(m[4]), oy, hn::Mul(bc(m[0]), ox))));
+        vy = hn::MulAdd(bc(m[13]), ow, hn::MulAdd(bc(m[9]), oz, hn::MulAdd(bc(m[5]), oy, hn::Mul(bc(m[1]), ox))));
+        vz = hn::MulAdd(bc(m[14]), ow, hn::MulAdd(bc(m[10]), oz, hn::MulAdd(bc(m[6]), oy, hn::Mul(bc(m[2]), ox))));
+        // Dehomogenize (x·(1/w)); where every eye w is 1 (the usual glVertex3), 1/w is exactly 1
+        // and the product changes nothing, so the divider is skipped.
+        if (HWY_UNLIKELY(!hn::AllTrue(d, hn::Eq(ew, one)))) {
+            const V invW = hn::Div(one, hn::IfThenElse(wZero, one, ew));
+            vx = hn::Mul(vx, invW);
+            vy = hn::Mul(vy, invW);
+            vz = hn::Mul(vz, invW);
+        }
         if (key.localViewer) {  // VP_e = unit(−V)
             ex = hn::Neg(vx);
             ey = hn::Neg(vy);
@@ -444,7 +470,8 @@ HWY_INLINE void LightVector(D d, const validate::DerivedLightingT<hn::TFromD<D>>
                 const auto inside = hn::Ge(sd, bc(L.cosCutoff));  // unclamped, inclusive (§10)
                 // NOTE: no skip when no vertex of the vector is in the cone: on mixed data the
                 // branch mispredicts and costs more than the power (S4: 49 against 44 M/s).
-                const V sp = lk.spotExponentZero ? one : Pow(d, hn::Max(sd, zero), L.spotExponent, lp.spotInt);
+                // sd is a cosine of unit vectors (the spot direction is normalized once per draw).
+                const V sp = lk.spotExponentZero ? one : Pow(d, hn::Max(sd, zero), L.spotExponent, lp.spotInt, true);
                 const V spot = hn::IfThenElseZero(inside, sp);
                 attSpot = scaled ? (lk.attenuationMayBeInfinite ? MulSat(d, attSpot, spot) : hn::Mul(attSpot, spot)) : spot;
                 scaled = true;
@@ -477,7 +504,7 @@ HWY_INLINE void LightVector(D d, const validate::DerivedLightingT<hn::TFromD<D>>
         if (sides == 2 && lp.sharedPower) {
             const T srm = g.shininess[0];
             if (!hn::AllFalse(d, hn::Or(facing[0], facing[1]))) {
-                const V p = srm == T(0) ? one : Pow(d, hn::Max(hn::IfThenElse(facing[0], nh, hn::Neg(nh)), zero), srm, plan.shininessInt[0]);  // 0^0 = 1
+                const V p = srm == T(0) ? one : Pow(d, hn::Max(hn::IfThenElse(facing[0], nh, hn::Neg(nh)), zero), srm, plan.shininessInt[0], unitNormals);  // 0^0 = 1
                 spec[0] = hn::IfThenElseZero(facing[0], p);
                 spec[1] = hn::IfThenElseZero(facing[1], p);
             }
@@ -486,7 +513,7 @@ HWY_INLINE void LightVector(D d, const validate::DerivedLightingT<hn::TFromD<D>>
             for (int s = 0; s < sides; ++s) {
                 if (!sideSpec[s] || hn::AllFalse(d, facing[s])) continue;
                 const T srm = g.shininess[s];
-                const V p = srm == T(0) ? one : Pow(d, hn::Max(s == 0 ? nh : hn::Neg(nh), zero), srm, plan.shininessInt[s]);  // 0^0 = 1
+                const V p = srm == T(0) ? one : Pow(d, hn::Max(s == 0 ? nh : hn::Neg(nh), zero), srm, plan.shininessInt[s], unitNormals);  // 0^0 = 1
                 spec[s] = hn::IfThenElseZero(facing[s], p);
             }
         }
