@@ -287,10 +287,12 @@ enum class Single { Any = 0, Directional = 1, Positional = 2 };
 struct LightPlan {
     bool spec[2] = {false, false};
     bool sharedPower = false;  // two sides with specular and one shininess
+    bool mirrored = false;     // two sides with the same products and power (see LightVector)
     unsigned spotInt = 0;      // IntegerExponent of the spot exponent
 };
 struct KernelPlan {
     unsigned shininessInt[2] = {0, 0};
+    bool anyMirrored = false;
     LightPlan lights[8];
 };
 
@@ -307,6 +309,13 @@ KernelPlan PlanKernel(const validate::DerivedLightingT<T>& g) {
                          (kCM || L.specular[s][0] != T(0) || L.specular[s][1] != T(0) || L.specular[s][2] != T(0));
         lp.sharedPower = g.key.twoSided && lp.spec[0] && lp.spec[1] && g.shininess[0] == g.shininess[1];
         lp.spotInt = IntegerExponent(L.spotExponent);
+        bool same = true;
+        for (int k = 0; k < 3; ++k)
+            same = same && L.ambient[0][k] == L.ambient[1][k] && L.diffuse[0][k] == L.diffuse[1][k] &&
+                   L.specular[0][k] == L.specular[1][k];
+        lp.mirrored = g.key.twoSided && !kCM && !lk.attenuationMayBeInfinite && !g.key.separateSpecular && same &&
+                      lp.spec[0] == lp.spec[1] && (!lp.spec[0] || lp.sharedPower);
+        p.anyMirrored = p.anyMirrored || lp.mirrored;
     }
     return p;
 }
@@ -440,6 +449,7 @@ HWY_INLINE void LightVector(D d, const validate::DerivedLightingT<hn::TFromD<D>>
         for (int k = 0; k < 3; ++k) sec[s][k] = zero;
     }
 
+    V common[3] = {zero, zero, zero};  // the ambient terms of mirrored lights, for both sides
     const int count = kSingle == Single::Any ? key.lightCount : 1;
     for (int l = 0; l < count; ++l) {
         const validate::LightKey lk = key.lights[l];
@@ -497,6 +507,7 @@ HWY_INLINE void LightVector(D d, const validate::DerivedLightingT<hn::TFromD<D>>
         hn::Mask<D> facing[2];
         const bool* sideSpec = lp.spec;
         V spec[2] = {zero, zero};
+        V power = zero;  // the shared power, unmasked
         _Pragma("GCC unroll 2")
         for (int s = 0; s < sides; ++s) {
             facing[s] = hn::Gt(s == 0 ? nl : hn::Neg(nl), zero);
@@ -505,6 +516,7 @@ HWY_INLINE void LightVector(D d, const validate::DerivedLightingT<hn::TFromD<D>>
             const T srm = g.shininess[0];
             if (!hn::AllFalse(d, hn::Or(facing[0], facing[1]))) {
                 const V p = srm == T(0) ? one : Pow(d, hn::Max(hn::IfThenElse(facing[0], nh, hn::Neg(nh)), zero), srm, plan.shininessInt[0], unitNormals);  // 0^0 = 1
+                power = p;
                 spec[0] = hn::IfThenElseZero(facing[0], p);
                 spec[1] = hn::IfThenElseZero(facing[1], p);
             }
@@ -516,6 +528,24 @@ HWY_INLINE void LightVector(D d, const validate::DerivedLightingT<hn::TFromD<D>>
                 const V p = srm == T(0) ? one : Pow(d, hn::Max(s == 0 ? nh : hn::Neg(nh), zero), srm, plan.shininessInt[s], unitNormals);  // 0^0 = 1
                 spec[s] = hn::IfThenElseZero(facing[s], p);
             }
+        }
+        if (sides == 2 && lp.mirrored) {
+            // Both sides have the same light × material products (GL_FRONT_AND_BACK materials)
+            // and one power, and a vertex faces at most one side: each channel's diffuse +
+            // specular sum is formed once and added to the side the vertex faces; the ambient
+            // term, the same on both sides, goes to a sum both sides take at the end.
+            const V dA = scaled ? hn::Mul(attSpot, hn::Abs(nl)) : hn::Abs(nl);
+            const V sA = scaled ? hn::Mul(attSpot, power) : power;
+            _Pragma("GCC unroll 3")
+            for (int k = 0; k < 3; ++k) {
+                V y = hn::Mul(dA, bc(L.diffuse[0][k]));
+                if (sideSpec[0]) y = hn::MulAdd(sA, bc(L.specular[0][k]), y);
+                if (!L.ambientFolded)
+                    common[k] = scaled ? hn::MulAdd(attSpot, bc(L.ambient[0][k]), common[k]) : hn::Add(common[k], bc(L.ambient[0][k]));
+                pri[0][k] = hn::IfThenElse(facing[0], hn::Add(pri[0][k], y), pri[0][k]);
+                pri[1][k] = hn::IfThenElse(facing[1], hn::Add(pri[1][k], y), pri[1][k]);
+            }
+            continue;
         }
         _Pragma("GCC unroll 2")
         for (int s = 0; s < sides; ++s) {
@@ -564,6 +594,14 @@ HWY_INLINE void LightVector(D d, const validate::DerivedLightingT<hn::TFromD<D>>
                 }
                 pri[s][k] = acc;
             }
+        }
+    }
+
+    if (sides == 2 && plan.anyMirrored) {
+        _Pragma("GCC unroll 2")
+        for (int s = 0; s < sides; ++s) {
+            _Pragma("GCC unroll 3")
+            for (int k = 0; k < 3; ++k) pri[s][k] = hn::Add(pri[s][k], common[k]);
         }
     }
 
