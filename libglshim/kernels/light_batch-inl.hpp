@@ -394,6 +394,8 @@ HWY_INLINE void LightVector(D d, const validate::DerivedLightingT<hn::TFromD<D>>
             NormalizeInPlace(d, ex, ey, ez);
         }
     }
+    // n·VP_e, the viewer's share of every n·h: VP_e is (0, 0, 1) for the infinite viewer.
+    const V ne = key.localViewer ? Dot3<D>(nx, ny, nz, ex, ey, ez) : nz;
 
     // Per-side material: constants, or the vertex color for the tracked properties.
     V cr = zero, cg = zero, cb = zero, ca = one;
@@ -493,11 +495,12 @@ HWY_INLINE void LightVector(D d, const validate::DerivedLightingT<hn::TFromD<D>>
             if (kind == validate::LightKind::Directional && !key.localViewer) {
                 nh = Dot3<D>(nx, ny, nz, bc(L.halfVector[0]), bc(L.halfVector[1]), bc(L.halfVector[2]));
             } else {
-                const V hx = hn::Add(px, key.localViewer ? ex : zero);
-                const V hy = hn::Add(py, key.localViewer ? ey : zero);
+                // h = VP + VP_e, and n·h = n·VP + n·VP_e: the second term is the vertex's.
+                const V hx = key.localViewer ? hn::Add(px, ex) : px;
+                const V hy = key.localViewer ? hn::Add(py, ey) : py;
                 const V hz = hn::Add(pz, key.localViewer ? ez : one);
                 const V inv = RsqrtOrZero(d, Dot3<D>(hx, hy, hz, hx, hy, hz));
-                nh = hn::Mul(Dot3<D>(nx, ny, nz, hx, hy, hz), inv);
+                nh = hn::Mul(hn::Add(nl, ne), inv);
             }
         }
         // Which side each vertex lights (eq. 2.2; the back side uses −n, §1.6), and the specular
