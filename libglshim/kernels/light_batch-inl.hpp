@@ -112,13 +112,15 @@ HWY_INLINE hn::Vec<D> RsqrtRefined(D d, hn::Vec<D> x) {
     return hn::Mul(e, hn::NegMulAdd(hn::Mul(hn::Set(d, T(0.5)), x), hn::Mul(e, e), hn::Set(d, T(1.5))));
 }
 
+// small: x is known to be NaN or at most 4 (+ a few ulp), e.g. the squared length of a sum of
+// two vectors of length ≤ 1: only the lower end of the estimate's domain needs a check.
 template <class D>
-HWY_INLINE hn::Vec<D> RsqrtOrZero(D d, hn::Vec<D> x) {
+HWY_INLINE hn::Vec<D> RsqrtOrZero(D d, hn::Vec<D> x, bool small = false) {
     using T = hn::TFromD<D>;
     const auto exact = [d, x] { return hn::IfThenElseZero(hn::Gt(x, hn::Zero(d)), hn::Div(hn::Set(d, T(1)), hn::Sqrt(x))); };
     if constexpr (kEstimates<D>) {
         auto r = RsqrtRefined(d, x);
-        const auto normal = NormalFloat(d, x);
+        const auto normal = small ? hn::Ge(x, hn::Set(d, T(1.17549435e-38f))) : NormalFloat(d, x);
         if (HWY_UNLIKELY(!hn::AllTrue(d, normal))) r = hn::IfThenElse(normal, r, exact());
         return r;
     } else {
@@ -129,16 +131,17 @@ HWY_INLINE hn::Vec<D> RsqrtOrZero(D d, hn::Vec<D> x) {
 // 1/x for an attenuation denominator x ≥ 0 (0 → +∞, the §10 saturation; NaN stays NaN). Float
 // lanes: the hardware estimate where x is a normal float, refined by one Newton step, except in
 // fast mode (the estimate alone: within 2^-11 relative, §3's fast bound); other lanes and double
-// lanes divide.
+// lanes divide. normal: every lane of x is known to be a normal float (no check).
 template <class D>
-HWY_INLINE hn::Vec<D> Reciprocal(D d, hn::Vec<D> x, bool approximate) {
+HWY_INLINE hn::Vec<D> Reciprocal(D d, hn::Vec<D> x, bool approximate, bool normal = false) {
     using T = hn::TFromD<D>;
     const auto one = hn::Set(d, T(1));
     if constexpr (kEstimates<D>) {
         auto r = hn::ApproximateReciprocal(x);
         if (!approximate) r = hn::Mul(r, hn::NegMulAdd(x, r, hn::Set(d, T(2))));
-        const auto normal = NormalFloat(d, x);
-        if (HWY_UNLIKELY(!hn::AllTrue(d, normal))) r = hn::IfThenElse(normal, r, hn::Div(one, x));
+        if (normal) return r;
+        const auto inDomain = NormalFloat(d, x);
+        if (HWY_UNLIKELY(!hn::AllTrue(d, inDomain))) r = hn::IfThenElse(inDomain, r, hn::Div(one, x));
         return r;
     } else {
         return hn::Div(one, x);
@@ -162,16 +165,10 @@ HWY_INLINE hn::Vec<D> PowPositive(D d, hn::Vec<D> x, hn::TFromD<D> e) {
     return hn::IfThenElseZero(hn::Gt(x, hn::Zero(d)), r);
 }
 
-// x^e for an integer e in [1, 128] (the usual shininess and spot exponents): repeated squaring,
-// at most 14 products instead of a log and an exp, and no less accurate (error ≤ (e−1)·ε
-// relative). Same edge behaviour as PowPositive: 0 at x = 0 or NaN, saturating at the largest
-// finite value instead of ∞. bounded: x ≤ 1 + a few ulp (a cosine of unit vectors), whose power
-// cannot overflow, so the saturation is skipped (the result is the same).
+// x^e for an integer e in [1, 128] by repeated squaring: at most 14 products.
 template <class D>
-HWY_INLINE hn::Vec<D> PowInteger(D d, hn::Vec<D> x, unsigned e, bool bounded) {
-    using T = hn::TFromD<D>;
+HWY_INLINE hn::Vec<D> Squarings(hn::Vec<D> x, unsigned e) {
     auto b = x;
-    auto r = b;
     if ((e & (e - 1u)) == 0u) {
         // A power of two (the common 2, 8, 32, 64, 128): the same squarings, one jump in.
         switch (e) {
@@ -184,20 +181,31 @@ HWY_INLINE hn::Vec<D> PowInteger(D d, hn::Vec<D> x, unsigned e, bool bounded) {
             case 2u: b = hn::Mul(b, b); [[fallthrough]];
             default: break;
         }
-        r = b;
-    } else {
-        while (!(e & 1u)) {
-            b = hn::Mul(b, b);
-            e >>= 1;
-        }
-        r = b;
-        while (e >>= 1) {
-            b = hn::Mul(b, b);
-            if (e & 1u) r = hn::Mul(r, b);
-        }
+        return b;
     }
+    while (!(e & 1u)) {
+        b = hn::Mul(b, b);
+        e >>= 1;
+    }
+    auto r = b;
+    while (e >>= 1) {
+        b = hn::Mul(b, b);
+        if (e & 1u) r = hn::Mul(r, b);
+    }
+    return r;
+}
+
+// x^e for an integer e in [1, 128] (the usual shininess and spot exponents), taken of x's
+// positive part: repeated squaring instead of a log and an exp, and no less accurate (error ≤
+// (e−1)·ε relative). Same edge behaviour as PowPositive: 0 at x ≤ 0 or NaN, saturating at the
+// largest finite value instead of ∞. bounded: x ≤ 1 + a few ulp (a cosine of unit vectors), whose
+// power cannot overflow, so the saturation is skipped (the result is the same).
+template <class D>
+HWY_INLINE hn::Vec<D> PowInteger(D d, hn::Vec<D> x, unsigned e, bool bounded) {
+    using T = hn::TFromD<D>;
+    auto r = Squarings<D>(hn::IfThenElseZero(hn::Gt(x, hn::Zero(d)), x), e);  // 0^e = 0 for e ≥ 1
     if (!bounded) r = hn::Min(r, hn::Set(d, hwy::HighestValue<T>()));
-    return hn::IfThenElseZero(hn::Gt(x, hn::Zero(d)), r);
+    return r;
 }
 
 // e as an integer in [1, 128] for PowInteger, or 0 (GL's exponents lie in [0, 128]).
@@ -207,7 +215,8 @@ inline unsigned IntegerExponent(T e) {
     return static_cast<T>(ie) == e ? ie : 0u;
 }
 
-// x^e for x ≥ 0 and e > 0; ie = IntegerExponent(e); bounded as for PowInteger.
+// x^e of x's positive part (0 at x ≤ 0 or NaN) for e > 0; ie = IntegerExponent(e); bounded as
+// for PowInteger.
 template <class D>
 HWY_INLINE hn::Vec<D> Pow(D d, hn::Vec<D> x, hn::TFromD<D> e, unsigned ie, bool bounded) {
     return ie ? PowInteger(d, x, ie, bounded) : PowPositive(d, x, e);
@@ -228,9 +237,11 @@ HWY_INLINE hn::Vec<D> Dot3(hn::Vec<D> ax, hn::Vec<D> ay, hn::Vec<D> az, hn::Vec<
 // float's normal range (|v| below ~1e-18 or above ~1e18, e.g. a denormal normal or a 1e30 light
 // distance) would underflow or overflow; those lanes are first divided by their largest
 // component (spec notes §7). Returns the length of the vector as given, for callers that need
-// the distance.
+// the distance; *rangeOut (if given) tells whether every lane's squared length was in
+// [1e-36, 1e36] and took the estimate (so that length lies in about [1e-18, 1e18]).
 template <class D>
-HWY_INLINE hn::Vec<D> NormalizeInPlace(D d, hn::Vec<D>& x, hn::Vec<D>& y, hn::Vec<D>& z) {
+HWY_INLINE hn::Vec<D> NormalizeInPlace(D d, hn::Vec<D>& x, hn::Vec<D>& y, hn::Vec<D>& z, bool* rangeOut = nullptr) {
+    if (rangeOut) *rangeOut = false;
     using T = hn::TFromD<D>;
     const auto len2 = Dot3<D>(x, y, z, x, y, z);
     auto n2 = len2;
@@ -241,6 +252,7 @@ HWY_INLINE hn::Vec<D> NormalizeInPlace(D d, hn::Vec<D>& x, hn::Vec<D>& y, hn::Ve
             // The common case: every lane's squared length is a normal float, so the estimate
             // needs no edge checks (the same value RsqrtOrZero gives such a lane).
             if (HWY_LIKELY(hn::AllTrue(d, inRange))) {
+                if (rangeOut) *rangeOut = true;
                 const auto inv = RsqrtRefined(d, len2);
                 x = hn::Mul(x, inv);
                 y = hn::Mul(y, inv);
@@ -289,6 +301,9 @@ struct LightPlan {
     bool sharedPower = false;  // two sides with specular and one shininess
     bool mirrored = false;     // two sides with the same products and power (see LightVector)
     unsigned spotInt = 0;      // IntegerExponent of the spot exponent
+    // The attenuation denominator k0 + k1·d + k2·d² is a normal float for every distance d in
+    // [0, 1e18]: float lanes whose distances are that small need no domain check of 1/x.
+    bool denominatorNormal = false;
 };
 struct KernelPlan {
     unsigned shininessInt[2] = {0, 0};
@@ -309,6 +324,11 @@ KernelPlan PlanKernel(const validate::DerivedLightingT<T>& g) {
                          (kCM || L.specular[s][0] != T(0) || L.specular[s][1] != T(0) || L.specular[s][2] != T(0));
         lp.sharedPower = g.key.twoSided && lp.spec[0] && lp.spec[1] && g.shininess[0] == g.shininess[1];
         lp.spotInt = IntegerExponent(L.spotExponent);
+        {
+            const double k0 = static_cast<double>(L.k0), k1 = static_cast<double>(L.k1), k2 = static_cast<double>(L.k2);
+            // Terms ≥ 0, so the denominator is ≥ k0; the margins cover float rounding. NaN fails.
+            lp.denominatorNormal = k0 >= 1e-37 && k1 >= 0 && k2 >= 0 && k0 + k1 * 1e18 + k2 * 1e36 <= 1e38;
+        }
         bool same = true;
         for (int k = 0; k < 3; ++k)
             same = same && L.ambient[0][k] == L.ambient[1][k] && L.diffuse[0][k] == L.diffuse[1][k] &&
@@ -471,19 +491,27 @@ HWY_INLINE void LightVector(D d, const validate::DerivedLightingT<hn::TFromD<D>>
             px = dx;
             py = dy;
             pz = dz;
-            const V dist = NormalizeInPlace(d, px, py, pz);  // light at the vertex: VP = 0 (§10)
+            bool near = false;  // every distance ≤ ~1e18
+            const V dist = NormalizeInPlace(d, px, py, pz, &near);  // light at the vertex: VP = 0 (§10)
             if (!lk.attenuationTrivial) {
                 const V denom = hn::MulAdd(hn::MulAdd(bc(L.k2), dist, bc(L.k1)), dist, bc(L.k0));
-                attSpot = Reciprocal(d, denom, approximate);  // denominator 0 → +∞ (§10 saturation)
+                // denominator 0 → +∞ (§10 saturation)
+                attSpot = Reciprocal(d, denom, approximate, near && lp.denominatorNormal);
                 scaled = true;
             }
             if (kind == validate::LightKind::Spot) {
-                const V sd = hn::Neg(Dot3<D>(px, py, pz, bc(L.spotDirection[0]), bc(L.spotDirection[1]), bc(L.spotDirection[2])));
+                // −(VP·ŝ) as VP·(−ŝ): the same value, one negation less.
+                const V sd = Dot3<D>(px, py, pz, bc(-L.spotDirection[0]), bc(-L.spotDirection[1]), bc(-L.spotDirection[2]));
                 const auto inside = hn::Ge(sd, bc(L.cosCutoff));  // unclamped, inclusive (§10)
                 // NOTE: no skip when no vertex of the vector is in the cone: on mixed data the
                 // branch mispredicts and costs more than the power (S4: 49 against 44 M/s).
                 // sd is a cosine of unit vectors (the spot direction is normalized once per draw).
-                const V sp = lk.spotExponentZero ? one : Pow(d, hn::Max(sd, zero), L.spotExponent, lp.spotInt, true);
+                // A cutoff lies in [0, 90] (§2.14.1), so inside the cone sd ≥ cos(cutoff) ≥ 0: an
+                // integer power needs no mask of its own there (0^e = 0), and the lanes outside
+                // (NaN included) are zeroed below.
+                const V sp = lk.spotExponentZero ? one
+                             : lp.spotInt        ? Squarings<D>(sd, lp.spotInt)
+                                                 : Pow(d, sd, L.spotExponent, 0u, true);
                 const V spot = hn::IfThenElseZero(inside, sp);
                 attSpot = scaled ? (lk.attenuationMayBeInfinite ? MulSat(d, attSpot, spot) : hn::Mul(attSpot, spot)) : spot;
                 scaled = true;
@@ -499,7 +527,8 @@ HWY_INLINE void LightVector(D d, const validate::DerivedLightingT<hn::TFromD<D>>
                 const V hx = key.localViewer ? hn::Add(px, ex) : px;
                 const V hy = key.localViewer ? hn::Add(py, ey) : py;
                 const V hz = hn::Add(pz, key.localViewer ? ez : one);
-                const V inv = RsqrtOrZero(d, Dot3<D>(hx, hy, hz, hx, hy, hz));
+                // VP and VP_e are unit, zero or NaN (NormalizeInPlace): |h|² ≤ 4 or NaN.
+                const V inv = RsqrtOrZero(d, Dot3<D>(hx, hy, hz, hx, hy, hz), true);
                 nh = hn::Mul(hn::Add(nl, ne), inv);
             }
         }
@@ -518,7 +547,7 @@ HWY_INLINE void LightVector(D d, const validate::DerivedLightingT<hn::TFromD<D>>
         if (sides == 2 && lp.sharedPower) {
             const T srm = g.shininess[0];
             if (!hn::AllFalse(d, hn::Or(facing[0], facing[1]))) {
-                const V p = srm == T(0) ? one : Pow(d, hn::Max(hn::IfThenElse(facing[0], nh, hn::Neg(nh)), zero), srm, plan.shininessInt[0], unitNormals);  // 0^0 = 1
+                const V p = srm == T(0) ? one : Pow(d, hn::IfThenElse(facing[0], nh, hn::Neg(nh)), srm, plan.shininessInt[0], unitNormals);  // 0^0 = 1
                 power = p;
                 spec[0] = hn::IfThenElseZero(facing[0], p);
                 spec[1] = hn::IfThenElseZero(facing[1], p);
@@ -528,7 +557,7 @@ HWY_INLINE void LightVector(D d, const validate::DerivedLightingT<hn::TFromD<D>>
             for (int s = 0; s < sides; ++s) {
                 if (!sideSpec[s] || hn::AllFalse(d, facing[s])) continue;
                 const T srm = g.shininess[s];
-                const V p = srm == T(0) ? one : Pow(d, hn::Max(s == 0 ? nh : hn::Neg(nh), zero), srm, plan.shininessInt[s], unitNormals);  // 0^0 = 1
+                const V p = srm == T(0) ? one : Pow(d, s == 0 ? nh : hn::Neg(nh), srm, plan.shininessInt[s], unitNormals);  // 0^0 = 1
                 spec[s] = hn::IfThenElseZero(facing[s], p);
             }
         }
