@@ -222,6 +222,14 @@ HWY_INLINE hn::Vec<D> Pow(D d, hn::Vec<D> x, hn::TFromD<D> e, unsigned ie, bool 
     return ie ? PowInteger(d, x, ie, bounded) : PowPositive(d, x, e);
 }
 
+// c^k for c = cos², the power 2k of a cosine (lights' squaredCosine); bounded as for PowInteger.
+template <class D>
+HWY_INLINE hn::Vec<D> SquaredPower(D d, hn::Vec<D> c, unsigned k, bool bounded) {
+    auto p = Squarings<D>(c, k);
+    if (!bounded) p = hn::Min(p, hn::Set(d, hwy::HighestValue<hn::TFromD<D>>()));
+    return p;
+}
+
 template <class D>
 HWY_INLINE hn::Vec<D> Clamp01(D d, hn::Vec<D> v) {
     using T = hn::TFromD<D>;
@@ -304,9 +312,14 @@ struct LightPlan {
     // The attenuation denominator k0 + k1·d + k2·d² is a normal float for every distance d in
     // [0, 1e18]: float lanes whose distances are that small need no domain check of 1/x.
     bool denominatorNormal = false;
+    // Every side with a specular term has an even integer shininess 2k, and n·ĥ comes from a
+    // per-vertex h: (n·ĥ)^2k is taken as ((n·h)²/|h|²)^k, a 1/x instead of a 1/√x and one
+    // squaring less.
+    bool squaredCosine = false;
 };
 struct KernelPlan {
     unsigned shininessInt[2] = {0, 0};
+    unsigned halfShininess[2] = {0, 0};  // k where the shininess is an even integer 2k, else 0
     bool anyMirrored = false;
     LightPlan lights[8];
 };
@@ -314,7 +327,10 @@ struct KernelPlan {
 template <typename T, bool kCM>
 KernelPlan PlanKernel(const validate::DerivedLightingT<T>& g) {
     KernelPlan p;
-    for (int s = 0; s < 2; ++s) p.shininessInt[s] = IntegerExponent(g.shininess[s]);
+    for (int s = 0; s < 2; ++s) {
+        p.shininessInt[s] = IntegerExponent(g.shininess[s]);
+        p.halfShininess[s] = p.shininessInt[s] % 2u == 0u ? p.shininessInt[s] / 2u : 0u;
+    }
     for (int l = 0; l < g.key.lightCount; ++l) {
         const validate::LightKey& lk = g.key.lights[l];
         const validate::DerivedLightT<T>& L = g.lights[l];
@@ -336,6 +352,10 @@ KernelPlan PlanKernel(const validate::DerivedLightingT<T>& g) {
         lp.mirrored = g.key.twoSided && !kCM && !lk.attenuationMayBeInfinite && !g.key.separateSpecular && same &&
                       lp.spec[0] == lp.spec[1] && (!lp.spec[0] || lp.sharedPower);
         p.anyMirrored = p.anyMirrored || lp.mirrored;
+        const bool perVertexHalf = lk.kind != static_cast<std::uint8_t>(validate::LightKind::Directional) || g.key.localViewer;
+        lp.squaredCosine = lk.specularActive && perVertexHalf && (lp.spec[0] || lp.spec[1]);
+        for (int s = 0; s < (g.key.twoSided ? 2 : 1); ++s)
+            lp.squaredCosine = lp.squaredCosine && (!lp.spec[s] || p.halfShininess[s] != 0u);
     }
     return p;
 }
@@ -519,6 +539,7 @@ HWY_INLINE void LightVector(D d, const validate::DerivedLightingT<hn::TFromD<D>>
         }
         const V nl = Dot3<D>(nx, ny, nz, px, py, pz);
         V nh = zero;
+        V cos2 = zero;  // lp.squaredCosine: (n·ĥ)² where n·ĥ has the sign of n·VP, else 0
         if (lk.specularActive) {
             if (kind == validate::LightKind::Directional && !key.localViewer) {
                 nh = Dot3<D>(nx, ny, nz, bc(L.halfVector[0]), bc(L.halfVector[1]), bc(L.halfVector[2]));
@@ -528,8 +549,23 @@ HWY_INLINE void LightVector(D d, const validate::DerivedLightingT<hn::TFromD<D>>
                 const V hy = key.localViewer ? hn::Add(py, ey) : py;
                 const V hz = hn::Add(pz, key.localViewer ? ez : one);
                 // VP and VP_e are unit, zero or NaN (NormalizeInPlace): |h|² ≤ 4 or NaN.
-                const V inv = RsqrtOrZero(d, Dot3<D>(hx, hy, hz, hx, hy, hz), true);
-                nh = hn::Mul(hn::Add(nl, ne), inv);
+                const V h2 = Dot3<D>(hx, hy, hz, hx, hy, hz);
+                const V r = hn::Add(nl, ne);
+                if (lp.squaredCosine) {
+                    // (n·h)²/|h|², where |h|² ≥ 1e-30 (a normal float for 1/x; (n·h)² underflows
+                    // only where n·ĥ < 1e-4, whose powers are 0 in float); other lanes square
+                    // n·h/|h| as below, so their powers are the ones that path gives. The
+                    // lanes where n·h and n·VP differ in sign (or either is 0 or NaN) get 0.
+                    const auto ok = hn::Ge(h2, bc(T(1e-30)));
+                    cos2 = hn::Mul(hn::Mul(r, r), Reciprocal(d, h2, false, true));
+                    if (HWY_UNLIKELY(!hn::AllTrue(d, ok))) {
+                        const V c = hn::Mul(r, RsqrtOrZero(d, h2, true));
+                        cos2 = hn::IfThenElse(ok, cos2, hn::Mul(c, c));
+                    }
+                    cos2 = hn::IfThenElseZero(hn::Gt(hn::Mul(r, nl), zero), cos2);
+                } else {
+                    nh = hn::Mul(r, RsqrtOrZero(d, h2, true));
+                }
             }
         }
         // Which side each vertex lights (eq. 2.2; the back side uses −n, §1.6), and the specular
@@ -547,7 +583,10 @@ HWY_INLINE void LightVector(D d, const validate::DerivedLightingT<hn::TFromD<D>>
         if (sides == 2 && lp.sharedPower) {
             const T srm = g.shininess[0];
             if (!hn::AllFalse(d, hn::Or(facing[0], facing[1]))) {
-                const V p = srm == T(0) ? one : Pow(d, hn::IfThenElse(facing[0], nh, hn::Neg(nh)), srm, plan.shininessInt[0], unitNormals);  // 0^0 = 1
+                V p = one;  // 0^0 = 1
+                if (srm != T(0))
+                    p = lp.squaredCosine ? SquaredPower(d, cos2, plan.halfShininess[0], unitNormals)
+                                         : Pow(d, hn::IfThenElse(facing[0], nh, hn::Neg(nh)), srm, plan.shininessInt[0], unitNormals);
                 power = p;
                 spec[0] = hn::IfThenElseZero(facing[0], p);
                 spec[1] = hn::IfThenElseZero(facing[1], p);
@@ -557,7 +596,10 @@ HWY_INLINE void LightVector(D d, const validate::DerivedLightingT<hn::TFromD<D>>
             for (int s = 0; s < sides; ++s) {
                 if (!sideSpec[s] || hn::AllFalse(d, facing[s])) continue;
                 const T srm = g.shininess[s];
-                const V p = srm == T(0) ? one : Pow(d, s == 0 ? nh : hn::Neg(nh), srm, plan.shininessInt[s], unitNormals);  // 0^0 = 1
+                V p = one;  // 0^0 = 1
+                if (srm != T(0))
+                    p = lp.squaredCosine ? SquaredPower(d, cos2, plan.halfShininess[s], unitNormals)
+                                         : Pow(d, s == 0 ? nh : hn::Neg(nh), srm, plan.shininessInt[s], unitNormals);
                 spec[s] = hn::IfThenElseZero(facing[s], p);
             }
         }

@@ -210,6 +210,86 @@ TEST(SimdKernel, EveryShapeAndExponentMatchesTheReference) {
                 }
 }
 
+// A half vector so short that |h|² is subnormal in float (the light almost straight behind the
+// vertex as the viewer sees it, the normal across): ĥ still has a direction, and n·ĥ = 1 here.
+// The estimates of 1/x and 1/√x overflow there: the odd-shininess path (n·h/|h|) and the
+// even one ((n·h)²/|h|²) must both fall back to exact arithmetic. The case needs the kernel's VP
+// to be exactly (t, 0, −1): a target whose 1/√16 is one ulp off (the 12-bit estimate and one
+// Newton step of AVX2 and SSE4) makes h 6e-8 long and n·ĥ ≈ 0, an ill-conditioned case the spec
+// leaves open. So the test first lights the same vertex with a diffuse term only, and checks the
+// half vector on the targets whose n·VP comes out as exactly 1.
+TEST(SimdKernel, SubnormalHalfVectorKeepsItsDirection) {
+    const float t = std::ldexp(1.0f, -66);  // VP = (t, 0, −1), h = (t, 0, 0), |h|² = 2^-132
+    const std::size_t n = 37;               // whole vectors and a tail
+    std::vector<float> pos, across, facing;
+    for (std::size_t i = 0; i < n; ++i) {
+        pos.insert(pos.end(), {0.0f, 0.0f, -2.0f, 1.0f});
+        across.insert(across.end(), {1.0f, 0.0f, 0.0f});
+        facing.insert(facing.end(), {0.0f, 0.0f, -1.0f});
+    }
+    state::LightingGroup g;
+    g.lightingEnabled = true;
+    g.lightEnabled[1] = true;
+    g.lights[1].position = {4.0f * t, 0.0f, -6.0f, 1.0f};  // L − V = (4t, 0, −4): exact in float
+    kernels::ReferenceInputs in;
+    in.lighting = &g;
+    in.normalizeEnabled = true;
+    in.modelview = glm::mat4(1.0f);
+    // The front primary colors of the kernel (k) and of the reference (r).
+    auto light = [&](const std::vector<float>& normals, Precision p, std::vector<float>& k, std::vector<float>& r) {
+        const auto batch = kernels::VertexBatch::packed(n, pos.data(), normals.data(), nullptr);
+        std::vector<float> out[8];
+        for (auto& o : out) o.assign(n * 4, -1.0f);
+        kernels::PreparedLighting prep;
+        EXPECT_TRUE(prep.prepare(in, false, p));
+        prep.light(batch, kernels::LitColors::packed(out[0].data(), out[1].data(), out[2].data(), out[3].data()), 1);
+        kernels::lightReference(in, batch, kernels::LitColors::packed(out[4].data(), out[5].data(), out[6].data(), out[7].data()));
+        k = out[0];
+        r = out[4];
+    };
+    int reachable = 0;
+    for (std::int64_t tg = kernels::compiledTargets(); tg; tg &= tg - 1) {
+        kernels::forceTargets(tg & -tg);
+        for (Precision p : {Precision::Exact, Precision::Fast}) {
+            // Diffuse only, the normal toward the light: 0.5 · n·VP is exactly 0.5 where VP is exact.
+            g.modelAmbient = {0, 0, 0, 1};
+            g.lights[1].diffuse = {0.5f, 0.5f, 0.5f, 1};
+            g.lights[1].specular = {0, 0, 0, 1};
+            g.material[0] = state::Material{};
+            g.material[0].ambient = {0, 0, 0, 1};
+            g.material[0].diffuse = {1, 1, 1, 1};
+            g.material[1] = g.material[0];
+            g.twoSide = false;
+            std::vector<float> k, r;
+            light(facing, p, k, r);
+            ASSERT_EQ(r[0], 0.5f);
+            if (k[0] != 0.5f) continue;
+            ++reachable;
+            // The highlight alone: specular 0.6, n·ĥ = 1 (scene ambient 0.2 × 0.2 beside it).
+            g.modelAmbient = {0.2f, 0.2f, 0.2f, 1};
+            g.lights[1].diffuse = {0, 0, 0, 1};
+            g.lights[1].specular = {1, 1, 1, 1};
+            g.material[0] = state::Material{};
+            g.material[0].specular = {0.6f, 0.6f, 0.6f, 1};
+            g.material[1] = g.material[0];
+            for (float shininess : {20.0f, 21.0f})
+                for (bool twoSided : {false, true}) {
+                    g.material[0].shininess = g.material[1].shininess = shininess;
+                    g.twoSide = twoSided;
+                    light(across, p, k, r);
+                    ASSERT_NEAR(r[0], 0.64f, 1e-6f);
+                    double worstError = 0.0;
+                    for (std::size_t i = 0; i < k.size(); ++i) worstError = std::fmax(worstError, std::fabs(double(k[i]) - double(r[i])));
+                    EXPECT_LE(worstError, p == Precision::Exact ? 1e-5 : 1e-3)
+                        << hwy::TargetName(tg & -tg) << " shininess " << shininess << " two-sided " << twoSided
+                        << " precision " << static_cast<int>(p);
+                }
+        }
+    }
+    kernels::forceTargets(0);
+    EXPECT_GE(reachable, 2) << "no target reaches the case: the test checks nothing";
+}
+
 // Unit-stride (SoA) batches of ≥ 64k vertices split across the pool; each vertex goes through
 // the same vector code, so the output is bitwise that of one thread.
 TEST(SimdKernel, ThreadsGiveIdenticalResults) {
