@@ -308,6 +308,9 @@ struct LightPlan {
     bool spec[2] = {false, false};
     bool sharedPower = false;  // two sides with specular and one shininess
     bool mirrored = false;     // two sides with the same products and power (see LightVector)
+    // Mirrored lights whose specular (ambient) product is gray, the same in r, g and b (white
+    // lights and gray materials, as most programs set them): one sum for the three channels.
+    bool graySpecular = false, grayAmbient = false;
     unsigned spotInt = 0;      // IntegerExponent of the spot exponent
     // The attenuation denominator k0 + k1·d + k2·d² is a normal float for every distance d in
     // [0, 1e18]: float lanes whose distances are that small need no domain check of 1/x.
@@ -320,7 +323,7 @@ struct LightPlan {
 struct KernelPlan {
     unsigned shininessInt[2] = {0, 0};
     unsigned halfShininess[2] = {0, 0};  // k where the shininess is an even integer 2k, else 0
-    bool anyMirrored = false;
+    bool anyGraySpecular = false, anyGrayAmbient = false;
     LightPlan lights[8];
 };
 
@@ -351,7 +354,11 @@ KernelPlan PlanKernel(const validate::DerivedLightingT<T>& g) {
                    L.specular[0][k] == L.specular[1][k];
         lp.mirrored = g.key.twoSided && !kCM && !lk.attenuationMayBeInfinite && !g.key.separateSpecular && same &&
                       lp.spec[0] == lp.spec[1] && (!lp.spec[0] || lp.sharedPower);
-        p.anyMirrored = p.anyMirrored || lp.mirrored;
+        auto gray = [](const T* c) { return c[0] == c[1] && c[1] == c[2]; };
+        lp.graySpecular = lp.mirrored && lp.spec[0] && gray(L.specular[0]);
+        lp.grayAmbient = lp.mirrored && !L.ambientFolded && gray(L.ambient[0]);
+        p.anyGraySpecular = p.anyGraySpecular || lp.graySpecular;
+        p.anyGrayAmbient = p.anyGrayAmbient || lp.grayAmbient;
         const bool perVertexHalf = lk.kind != static_cast<std::uint8_t>(validate::LightKind::Directional) || g.key.localViewer;
         lp.squaredCosine = lk.specularActive && perVertexHalf && (lp.spec[0] || lp.spec[1]);
         for (int s = 0; s < (g.key.twoSided ? 2 : 1); ++s)
@@ -491,7 +498,8 @@ HWY_INLINE void LightVector(D d, const validate::DerivedLightingT<hn::TFromD<D>>
         for (int k = 0; k < 3; ++k) sec[s][k] = zero;
     }
 
-    V common[3] = {zero, zero, zero};  // the ambient terms of mirrored lights, for both sides
+    // Mirrored lights' gray terms: the ambient, the same on both sides, and each side's specular.
+    V grayCommon = zero, grayFront = zero, grayBack = zero;
     const int count = kSingle == Single::Any ? key.lightCount : 1;
     for (int l = 0; l < count; ++l) {
         const validate::LightKey lk = key.lights[l];
@@ -570,27 +578,27 @@ HWY_INLINE void LightVector(D d, const validate::DerivedLightingT<hn::TFromD<D>>
         }
         // Which side each vertex lights (eq. 2.2; the back side uses −n, §1.6), and the specular
         // powers: a vertex has n·VP > 0 for the front or < 0 for the back, never both, so with one
-        // shininess a single power per vertex serves both sides. A vector whose vertices all face
-        // away needs none (its specular is 0 whatever the power).
+        // shininess a single power per vertex serves both sides. A side that no vertex of the vector
+        // faces needs no power of its own (its specular is 0 whatever the power).
         hn::Mask<D> facing[2];
         const bool* sideSpec = lp.spec;
         V spec[2] = {zero, zero};
         V power = zero;  // the shared power, unmasked
         _Pragma("GCC unroll 2")
         for (int s = 0; s < sides; ++s) {
-            facing[s] = hn::Gt(s == 0 ? nl : hn::Neg(nl), zero);
+            facing[s] = s == 0 ? hn::Gt(nl, zero) : hn::Lt(nl, zero);  // −n·VP > 0 as n·VP < 0
         }
         if (sides == 2 && lp.sharedPower) {
+            // NOTE: no skip for vectors facing neither side: only n·VP = 0 or NaN does that, so
+            // the test would cost every vector and spare almost none.
             const T srm = g.shininess[0];
-            if (!hn::AllFalse(d, hn::Or(facing[0], facing[1]))) {
-                V p = one;  // 0^0 = 1
-                if (srm != T(0))
-                    p = lp.squaredCosine ? SquaredPower(d, cos2, plan.halfShininess[0], unitNormals)
-                                         : Pow(d, hn::IfThenElse(facing[0], nh, hn::Neg(nh)), srm, plan.shininessInt[0], unitNormals);
-                power = p;
-                spec[0] = hn::IfThenElseZero(facing[0], p);
-                spec[1] = hn::IfThenElseZero(facing[1], p);
-            }
+            V p = one;  // 0^0 = 1
+            if (srm != T(0))
+                p = lp.squaredCosine ? SquaredPower(d, cos2, plan.halfShininess[0], unitNormals)
+                                     : Pow(d, hn::IfThenElse(facing[0], nh, hn::Neg(nh)), srm, plan.shininessInt[0], unitNormals);
+            power = p;
+            spec[0] = hn::IfThenElseZero(facing[0], p);
+            spec[1] = hn::IfThenElseZero(facing[1], p);
         } else {
             _Pragma("GCC unroll 2")
             for (int s = 0; s < sides; ++s) {
@@ -605,19 +613,37 @@ HWY_INLINE void LightVector(D d, const validate::DerivedLightingT<hn::TFromD<D>>
         }
         if (sides == 2 && lp.mirrored) {
             // Both sides have the same light × material products (GL_FRONT_AND_BACK materials)
-            // and one power, and a vertex faces at most one side: each channel's diffuse +
-            // specular sum is formed once and added to the side the vertex faces; the ambient
-            // term, the same on both sides, goes to a sum both sides take at the end.
-            const V dA = scaled ? hn::Mul(attSpot, hn::Abs(nl)) : hn::Abs(nl);
-            const V sA = scaled ? hn::Mul(attSpot, power) : power;
+            // and one power, and a vertex faces at most one side: the attenuated diffuse and
+            // specular factors are formed once and masked per side (the back's n·VP is negative
+            // and is subtracted). Gray products go to sums for the three channels that the
+            // sides take at the end: the ambient one, the same on both sides, and the specular.
+            const V t = scaled ? hn::Mul(attSpot, nl) : nl;
+            const V dF = hn::IfThenElseZero(facing[0], t), dB = hn::IfThenElseZero(facing[1], t);
+            V sF = zero, sB = zero;
+            if (sideSpec[0]) {
+                const V sA = scaled ? hn::Mul(attSpot, power) : power;
+                sF = hn::IfThenElseZero(facing[0], sA);
+                sB = hn::IfThenElseZero(facing[1], sA);
+                if (lp.graySpecular) {
+                    grayFront = hn::MulAdd(sF, bc(L.specular[0][0]), grayFront);
+                    grayBack = hn::MulAdd(sB, bc(L.specular[0][0]), grayBack);
+                }
+            }
+            if (lp.grayAmbient)
+                grayCommon = scaled ? hn::MulAdd(attSpot, bc(L.ambient[0][0]), grayCommon) : hn::Add(grayCommon, bc(L.ambient[0][0]));
             _Pragma("GCC unroll 3")
             for (int k = 0; k < 3; ++k) {
-                V y = hn::Mul(dA, bc(L.diffuse[0][k]));
-                if (sideSpec[0]) y = hn::MulAdd(sA, bc(L.specular[0][k]), y);
-                if (!L.ambientFolded)
-                    common[k] = scaled ? hn::MulAdd(attSpot, bc(L.ambient[0][k]), common[k]) : hn::Add(common[k], bc(L.ambient[0][k]));
-                pri[0][k] = hn::IfThenElse(facing[0], hn::Add(pri[0][k], y), pri[0][k]);
-                pri[1][k] = hn::IfThenElse(facing[1], hn::Add(pri[1][k], y), pri[1][k]);
+                pri[0][k] = hn::MulAdd(dF, bc(L.diffuse[0][k]), pri[0][k]);
+                pri[1][k] = hn::NegMulAdd(dB, bc(L.diffuse[0][k]), pri[1][k]);
+                if (sideSpec[0] && !lp.graySpecular) {
+                    pri[0][k] = hn::MulAdd(sF, bc(L.specular[0][k]), pri[0][k]);
+                    pri[1][k] = hn::MulAdd(sB, bc(L.specular[0][k]), pri[1][k]);
+                }
+                if (!L.ambientFolded && !lp.grayAmbient) {
+                    const V a = scaled ? hn::Mul(attSpot, bc(L.ambient[0][k])) : bc(L.ambient[0][k]);
+                    pri[0][k] = hn::Add(pri[0][k], a);
+                    pri[1][k] = hn::Add(pri[1][k], a);
+                }
             }
             continue;
         }
@@ -671,11 +697,12 @@ HWY_INLINE void LightVector(D d, const validate::DerivedLightingT<hn::TFromD<D>>
         }
     }
 
-    if (sides == 2 && plan.anyMirrored) {
-        _Pragma("GCC unroll 2")
-        for (int s = 0; s < sides; ++s) {
-            _Pragma("GCC unroll 3")
-            for (int k = 0; k < 3; ++k) pri[s][k] = hn::Add(pri[s][k], common[k]);
+    if (sides == 2 && (plan.anyGrayAmbient || plan.anyGraySpecular)) {
+        const V front = hn::Add(grayCommon, grayFront), back = hn::Add(grayCommon, grayBack);
+        _Pragma("GCC unroll 3")
+        for (int k = 0; k < 3; ++k) {
+            pri[0][k] = hn::Add(pri[0][k], front);
+            pri[1][k] = hn::Add(pri[1][k], back);
         }
     }
 

@@ -210,6 +210,59 @@ TEST(SimdKernel, EveryShapeAndExponentMatchesTheReference) {
                 }
 }
 
+// Two-sided lights whose products are the same on both sides (GL_FRONT_AND_BACK materials) take
+// one diffuse and specular factor per vertex, masked per side; where a light's specular or
+// ambient product is gray (equal in r, g and b) it goes to one sum for the three channels. Gray
+// and colored lights in one draw, normals facing both sides, on every target.
+TEST(SimdKernel, GrayAndColoredProductsOfTwoSidedLightsMatchTheReference) {
+    state::LightingGroup g;
+    g.lightingEnabled = true;
+    for (int l = 0; l < 6; ++l) {
+        const float a = static_cast<float>(l) * 1.1f;
+        state::Light& L = g.lights[l];
+        g.lightEnabled[l] = true;
+        L.position = {2.0f * std::cos(a), 2.0f * std::sin(a), -1.5f, 1.0f};
+        L.diffuse = {0.5f, 0.3f + 0.1f * static_cast<float>(l), 0.2f, 1.0f};
+        const bool gray = l % 3 != 2;  // lights 2 and 5 colored, the rest gray
+        L.specular = gray ? glm::vec4(0.7f, 0.7f, 0.7f, 1.0f) : glm::vec4(0.9f, 0.5f, 0.2f, 1.0f);
+        L.ambient = gray ? glm::vec4(0.15f, 0.15f, 0.15f, 1.0f) : glm::vec4(0.2f, 0.1f, 0.05f, 1.0f);
+        L.linearAttenuation = 0.1f;
+        if (l % 2 == 0) {  // spots, and attenuated points between them
+            L.spotDirection = {-std::cos(a), -std::sin(a), -0.5f};
+            L.spotCutoff = 70.0f;
+            L.spotExponent = 4.0f;
+        }
+    }
+    g.material[0].ambient = {0.3f, 0.3f, 0.3f, 1.0f};
+    g.material[0].specular = {0.8f, 0.8f, 0.8f, 1.0f};
+    g.material[1] = g.material[0];
+    g.twoSide = true;
+    for (bool localViewer : {true, false})
+        for (float shininess : {16.0f, 17.0f})  // the squared cosine, and n·ĥ itself
+            for (int grayLights : {0, 1, 2}) {  // every light as above, then all gray, then only colored
+                state::LightingGroup gg = g;
+                gg.localViewer = localViewer;
+                for (auto& m : gg.material) m.shininess = shininess;
+                for (int l = 0; l < 6; ++l)
+                    if ((grayLights == 1 && l % 3 == 2) || (grayLights == 2 && l % 3 != 2)) gg.lightEnabled[l] = false;
+                for (std::int64_t tg = kernels::compiledTargets(); tg; tg &= tg - 1) {
+                    kernels::forceTargets(tg & -tg);
+                    for (Precision p : {Precision::Exact, Precision::Fast}) {
+                        std::vector<float> k[4], r[4];
+                        lightBoth(gg, false, 1001, p, 1, k, r);
+                        // Both sides lit somewhere: the back colors differ from the front ones.
+                        std::size_t differ = 0;
+                        for (std::size_t i = 0; i < r[0].size(); ++i) differ += r[0][i] != r[2][i] ? 1u : 0u;
+                        EXPECT_GT(differ, r[0].size() / 4);
+                        EXPECT_LE(worst(k, r), p == Precision::Exact ? 1e-5 : 1e-3)
+                            << hwy::TargetName(tg & -tg) << " local viewer " << localViewer << " shininess " << shininess
+                            << " lights " << grayLights << " precision " << static_cast<int>(p);
+                    }
+                }
+                kernels::forceTargets(0);
+            }
+}
+
 // A half vector so short that |h|² is subnormal in float (the light almost straight behind the
 // vertex as the viewer sees it, the normal across): ĥ still has a direction, and n·ĥ = 1 here.
 // The estimates of 1/x and 1/√x overflow there: the odd-shininess path (n·h/|h|) and the
