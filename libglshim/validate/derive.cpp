@@ -113,7 +113,6 @@ bool deriveLighting(const kernels::ReferenceInputs& in, bool hasColor, bool fast
     if (!finite4(g.modelAmbient)) return false;
     const bool cmActive = track[0] != 0 || track[1] != 0;
     key.twoSided = g.twoSide;
-    key.localViewer = g.localViewer;
     key.separateSpecular = g.colorControl == GL_SEPARATE_SPECULAR_COLOR;
     const int sides = g.twoSide ? 2 : 1;
 
@@ -199,7 +198,10 @@ bool deriveLighting(const kernels::ReferenceInputs& in, bool hasColor, bool fast
         key.lights[key.lightCount] = lk;
         ++key.lightCount;
     }
-    if (g.localViewer && anySpecular) key.needEyePosition = true;
+    // The viewer's position enters only the half vector (§2.14.1): without a specular term the
+    // key is that of the infinite viewer, and no vertex pays for a direction to the eye.
+    key.localViewer = g.localViewer && anySpecular;
+    if (key.localViewer) key.needEyePosition = true;
     for (int s = 0; s < 2; ++s) set3(out.base[s], base[s]);
     return true;
 }

@@ -124,6 +124,31 @@ double worst(const std::vector<float> (&a)[4], const std::vector<float> (&b)[4])
     return w;
 }
 
+// The viewer's position enters only the half vector: without a specular term a local viewer
+// keys as the infinite one, so no vertex computes its direction to the eye.
+TEST(LightingKey, LocalViewerWithoutSpecularIsTheInfiniteViewer) {
+    state::LightingGroup g = fourLights();
+    g.material[0].specular = g.material[1].specular = {0, 0, 0, 1};
+    validate::DerivedLighting d;
+    ASSERT_TRUE(validate::deriveLighting(inputs(g), false, false, d));
+    EXPECT_FALSE(d.key.localViewer);
+    EXPECT_TRUE(d.key.needEyePosition);  // for the point and the spot light
+    g.lightEnabled[2] = g.lightEnabled[5] = false;  // only the directional light left
+    ASSERT_TRUE(validate::deriveLighting(inputs(g), false, false, d));
+    EXPECT_FALSE(d.key.localViewer);
+    EXPECT_FALSE(d.key.needEyePosition);
+    g.material[0].specular = {0.5f, 0.5f, 0.5f, 1};  // a specular term: the local viewer counts
+    ASSERT_TRUE(validate::deriveLighting(inputs(g), false, false, d));
+    EXPECT_TRUE(d.key.localViewer && d.key.needEyePosition);
+    for (Precision p : {Precision::Exact, Precision::Fast}) {
+        g = fourLights();
+        g.material[0].specular = g.material[1].specular = {0, 0, 0, 1};
+        std::vector<float> k[4], r[4];
+        lightBoth(g, false, 1001, p, 1, k, r);
+        EXPECT_LE(worst(k, r), p == Precision::Exact ? 1e-5 : 1e-3);
+    }
+}
+
 TEST(SimdKernel, MatchesTheReferenceWithAndWithoutColorMaterial) {
     for (bool cm : {false, true})
         for (Precision p : {Precision::Exact, Precision::Fast}) {
