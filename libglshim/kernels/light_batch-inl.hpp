@@ -14,6 +14,7 @@
 #endif
 
 #include <cstddef>
+#include <limits>
 #include <type_traits>
 
 #include "hwy/contrib/math/math-inl.h"
@@ -94,11 +95,18 @@ template <class D>
 inline constexpr bool kEstimates = std::is_same_v<hn::TFromD<D>, float> && HWY_ARCH_X86 && HWY_TARGET != HWY_SCALAR &&
                                    HWY_TARGET != HWY_EMU128;
 
+// Where x is at least the smallest normal float (the lower end of the estimates' domain).
+template <class D>
+HWY_INLINE hn::Mask<D> AtLeastFloatMin(D d, hn::Vec<D> x) {
+    using T = hn::TFromD<D>;
+    return hn::Ge(x, hn::Set(d, T(std::numeric_limits<float>::min())));
+}
+
 // Where x is a normal float (the estimates' domain).
 template <class D>
 HWY_INLINE hn::Mask<D> NormalFloat(D d, hn::Vec<D> x) {
     using T = hn::TFromD<D>;
-    return hn::And(hn::Ge(x, hn::Set(d, T(1.17549435e-38f))), hn::Le(x, hn::Set(d, T(1.7e38f))));
+    return hn::And(AtLeastFloatMin(d, x), hn::Le(x, hn::Set(d, T(1.7e38f))));
 }
 
 // 1/√x for x > 0; 0 for x ≤ 0, NaN (so unit(0) = 0, §10) and +∞. Float lanes: the hardware
@@ -120,7 +128,7 @@ HWY_INLINE hn::Vec<D> RsqrtOrZero(D d, hn::Vec<D> x, bool small = false) {
     const auto exact = [d, x] { return hn::IfThenElseZero(hn::Gt(x, hn::Zero(d)), hn::Div(hn::Set(d, T(1)), hn::Sqrt(x))); };
     if constexpr (kEstimates<D>) {
         auto r = RsqrtRefined(d, x);
-        const auto normal = small ? hn::Ge(x, hn::Set(d, T(1.17549435e-38f))) : NormalFloat(d, x);
+        const auto normal = small ? AtLeastFloatMin(d, x) : NormalFloat(d, x);
         if (HWY_UNLIKELY(!hn::AllTrue(d, normal))) r = hn::IfThenElse(normal, r, exact());
         return r;
     } else {
@@ -152,7 +160,7 @@ HWY_INLINE hn::Vec<D> Reciprocal(D d, hn::Vec<D> x, bool approximate, bool norma
 template <class D>
 HWY_INLINE hn::Vec<D> PowPositive(D d, hn::Vec<D> x, hn::TFromD<D> e) {
     using T = hn::TFromD<D>;
-    constexpr T kTiny = sizeof(T) == 4 ? T(1.17549435e-38f) : T(2.2250738585072014e-308);
+    constexpr T kTiny = std::numeric_limits<T>::min();
     const auto lg = hn::Log(d, hn::Max(x, hn::Set(d, kTiny)));
     // NOTE: no floor on the argument: Highway's Exp returns subnormals down to its bound and 0
     // below, like std::pow, which matters when an infinite attenuation multiplies the result.
@@ -195,6 +203,13 @@ HWY_INLINE hn::Vec<D> Squarings(hn::Vec<D> x, unsigned e) {
     return r;
 }
 
+// The largest finite value where x^e overflowed (so that an infinite attenuation times it is
+// not NaN); bounded: x^e cannot overflow, nothing to do.
+template <class D>
+HWY_INLINE hn::Vec<D> SaturatePower(D d, hn::Vec<D> p, bool bounded) {
+    return bounded ? p : hn::Min(p, hn::Set(d, hwy::HighestValue<hn::TFromD<D>>()));
+}
+
 // x^e for an integer e in [1, 128] (the usual shininess and spot exponents), taken of x's
 // positive part: repeated squaring instead of a log and an exp, and no less accurate (error ≤
 // (e−1)·ε relative). Same edge behaviour as PowPositive: 0 at x ≤ 0 or NaN, saturating at the
@@ -202,10 +217,7 @@ HWY_INLINE hn::Vec<D> Squarings(hn::Vec<D> x, unsigned e) {
 // power cannot overflow, so the saturation is skipped (the result is the same).
 template <class D>
 HWY_INLINE hn::Vec<D> PowInteger(D d, hn::Vec<D> x, unsigned e, bool bounded) {
-    using T = hn::TFromD<D>;
-    auto r = Squarings<D>(hn::IfThenElseZero(hn::Gt(x, hn::Zero(d)), x), e);  // 0^e = 0 for e ≥ 1
-    if (!bounded) r = hn::Min(r, hn::Set(d, hwy::HighestValue<T>()));
-    return r;
+    return SaturatePower(d, Squarings<D>(hn::IfThenElseZero(hn::Gt(x, hn::Zero(d)), x), e), bounded);  // 0^e = 0 for e ≥ 1
 }
 
 // e as an integer in [1, 128] for PowInteger, or 0 (GL's exponents lie in [0, 128]).
@@ -225,9 +237,7 @@ HWY_INLINE hn::Vec<D> Pow(D d, hn::Vec<D> x, hn::TFromD<D> e, unsigned ie, bool 
 // c^k for c = cos², the power 2k of a cosine (lights' squaredCosine); bounded as for PowInteger.
 template <class D>
 HWY_INLINE hn::Vec<D> SquaredPower(D d, hn::Vec<D> c, unsigned k, bool bounded) {
-    auto p = Squarings<D>(c, k);
-    if (!bounded) p = hn::Min(p, hn::Set(d, hwy::HighestValue<hn::TFromD<D>>()));
-    return p;
+    return SaturatePower(d, Squarings<D>(c, k), bounded);
 }
 
 template <class D>

@@ -117,10 +117,15 @@ void lightBoth(const state::LightingGroup& g, bool colorMaterial, std::size_t n,
     kernels::lightReference(in, batch, kernels::LitColors::packed(rout[0].data(), rout[1].data(), rout[2].data(), rout[3].data()));
 }
 
+double worst(const std::vector<float>& a, const std::vector<float>& b) {
+    double w = 0.0;
+    for (std::size_t i = 0; i < a.size(); ++i) w = std::fmax(w, std::fabs(double(a[i]) - double(b[i])));
+    return w;
+}
+
 double worst(const std::vector<float> (&a)[4], const std::vector<float> (&b)[4]) {
     double w = 0.0;
-    for (int o = 0; o < 4; ++o)
-        for (std::size_t i = 0; i < a[o].size(); ++i) w = std::fmax(w, std::fabs(double(a[o][i]) - double(b[o][i])));
+    for (int o = 0; o < 4; ++o) w = std::fmax(w, worst(a[o], b[o]));
     return w;
 }
 
@@ -356,9 +361,7 @@ TEST(SimdKernel, SubnormalHalfVectorKeepsItsDirection) {
                     g.twoSide = twoSided;
                     light(across, p, k, r);
                     ASSERT_NEAR(r[0], 0.64f, 1e-6f);
-                    double worstError = 0.0;
-                    for (std::size_t i = 0; i < k.size(); ++i) worstError = std::fmax(worstError, std::fabs(double(k[i]) - double(r[i])));
-                    EXPECT_LE(worstError, p == Precision::Exact ? 1e-5 : 1e-3)
+                    EXPECT_LE(worst(k, r), p == Precision::Exact ? 1e-5 : 1e-3)
                         << hwy::TargetName(tg & -tg) << " shininess " << shininess << " two-sided " << twoSided
                         << " precision " << static_cast<int>(p);
                 }
