@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstring>
+#include <iterator>
 
 #if defined(__SSE__)
 #include <xmmintrin.h>
@@ -425,6 +426,16 @@ void Pipeline::drawBatch(state::Context& c, GLenum mode, const SoaView& vertices
 namespace {
 
 // Direct draws of one mode in chunks of this many vertices; 0: the whole draw at once.
+// Whether every input of v that glshim reads is a program's array read in place (strided) or a
+// single value: gathering more vertices of it then copies nothing.
+bool readsInPlace(const SoaView& v) {
+    auto inPlace = [](const auto& cols) {
+        return cols.stride > 1 || std::all_of(std::begin(cols.col), std::end(cols.col), [](const float* p) { return p == nullptr; });
+    };
+    return inPlace(v.position) && inPlace(v.normal) && inPlace(v.color) && inPlace(v.secondaryColor) && inPlace(v.texCoord) &&
+           v.edge == nullptr;
+}
+
 std::size_t directChunk(GLenum mode) {
     switch (mode) {
         case GL_POINTS:
@@ -551,9 +562,18 @@ void Pipeline::drawDirect(state::Context& c, const backends::DirectDraw& arrays,
         if (m >= kernels::kParallelVertices && parallel) {
             lightInto(gather(done, m, xyz), 0);  // at once, split across the thread pool
         } else {
-            // Gathered batch by batch: the columns stay in the first-level cache.
-            for (std::size_t first = 0; first < m; first += kBatchVertices)
-                lightInto(gather(done + first, std::min(kBatchVertices, m - first), xyz), first);
+            // Gathered batch by batch, so that copied columns stay in the first-level cache; a
+            // chunk whose inputs are all the program's packed arrays read in place (or single
+            // values) copies nothing, and is lit in one call without the per-batch costs.
+            const std::size_t head = std::min(kBatchVertices, m);
+            const SoaView probe = gather(done, head, xyz);
+            if (head < m && readsInPlace(probe)) {
+                lightInto(gather(done, m, xyz), 0);
+            } else {
+                lightInto(probe, 0);
+                for (std::size_t first = head; first < m; first += kBatchVertices)
+                    lightInto(gather(done + first, std::min(kBatchVertices, m - first), xyz), first);
+            }
         }
         backends::DirectDraw part = d;
         part.count = m;

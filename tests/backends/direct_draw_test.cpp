@@ -302,6 +302,43 @@ TEST(DirectDraw, CountsAreThoseOfAssembly) {
 
 // A draw longer than one chunk, with a texture coordinate array and an offset first vertex:
 // each chunk starts at its own vertex of every array.
+// One point per pixel, each lit differently: a draw of more vertices than one batch whose inputs
+// are all read in place (packed xyzw positions and normals, with and without a color array under
+// color material) is lit in one call; every vertex's color must reach its own pixel, as
+// glBegin/glEnd of the same points gives it.
+TEST(DirectDraw, PointsReadInPlaceKeepEveryVertexsColor) {
+    Scene s;
+    s.positionSize = 4;
+    for (int y = 0; y < kSize; ++y)
+        for (int x = 0; x < kSize; ++x) {
+            const double t = static_cast<double>(y * kSize + x);
+            const auto px = static_cast<GLfloat>((x + 0.5) / kSize * 2.0 - 1.0), py = static_cast<GLfloat>((y + 0.5) / kSize * 2.0 - 1.0);
+            s.positions.insert(s.positions.end(), {px, py, 0.0f, 1.0f});
+            const auto nx = static_cast<GLfloat>(std::sin(t * 0.37)), ny = static_cast<GLfloat>(std::cos(t * 0.53));
+            s.normals.insert(s.normals.end(), {nx, ny, 0.6f});
+            s.colors.insert(s.colors.end(), {0.5f + 0.5f * ny, 0.3f, 0.5f + 0.5f * nx, 1.0f});
+        }
+    ASSERT_GT(s.count(), 2u * 1024u);  // more than two batches
+    for (const bool colorMaterial : {false, true}) {
+        SCOPED_TRACE(colorMaterial ? "color material" : "material");
+        Inputs in;
+        in.colors = colorMaterial;
+        expectSamePixels(
+            [&] {
+                lightScene();
+                if (colorMaterial) glEnable(GL_COLOR_MATERIAL);
+            },
+            [&](bool arrays) {
+                if (arrays) {
+                    setArrays(s, false, false, in);
+                    glDrawArrays(GL_POINTS, 0, static_cast<GLsizei>(s.count()));
+                } else {
+                    drawImmediate(GL_POINTS, s, false, false, in);
+                }
+            });
+    }
+}
+
 TEST(DirectDraw, LongDrawsWithAnOffsetMatchAssembly) {
     const std::size_t n = 3 * 70001;
     const Scene s = scene(n + 9, 4);  // packed xyzw: read in place from the offset
