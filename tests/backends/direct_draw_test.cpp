@@ -126,6 +126,17 @@ void drawImmediate(GLenum mode, const Scene& s, bool texCoords, bool edges, cons
     if (edges) glEdgeFlag(GL_TRUE);
 }
 
+// All of s's vertices in one mode, as glDrawArrays of the arrays (arrays: a direct draw) or
+// through glshim's own assembly (glBegin/glEnd).
+void drawAll(bool arrays, GLenum mode, const Scene& s, bool edges, const Inputs& in = {}) {
+    if (arrays) {
+        setArrays(s, false, edges, in);
+        glDrawArrays(mode, 0, static_cast<GLsizei>(s.count()));
+    } else {
+        drawImmediate(mode, s, false, edges, in);
+    }
+}
+
 std::vector<unsigned char> pixels() {
     std::vector<unsigned char> rgba(4 * kSize * kSize);
     EXPECT_EQ(glshimReadPixels(0, 0, kSize, kSize, rgba.data()), 1);
@@ -213,14 +224,7 @@ TEST(DirectDraw, EveryModeDrawsWhatAssemblyDraws) {
                     glLightModeli(GL_LIGHT_MODEL_COLOR_CONTROL, GL_SEPARATE_SPECULAR_COLOR);
                     if (outline) glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
                 },
-                [&](bool arrays) {
-                    if (arrays) {
-                        setArrays(s, false, outline, in);
-                        glDrawArrays(m.mode, 0, static_cast<GLsizei>(s.count()));
-                    } else {
-                        drawImmediate(m.mode, s, false, outline, in);
-                    }
-                });
+                [&](bool arrays) { drawAll(arrays, m.mode, s, outline, in); });
         }
     }
 }
@@ -234,15 +238,7 @@ TEST(DirectDraw, UnlitColorsAreClampedAsAssemblyClampsThem) {
     const Inputs unlit{true, true, false, false, "unlit"};
     for (const GLenum mode : {GL_POINTS, GL_TRIANGLES}) {
         SCOPED_TRACE(mode);
-        expectSamePixels([] { glPointSize(3.0f); },
-                         [&](bool arrays) {
-                             if (arrays) {
-                                 setArrays(s, false, false, unlit);
-                                 glDrawArrays(mode, 0, static_cast<GLsizei>(s.count()));
-                             } else {
-                                 drawImmediate(mode, s, false, false, unlit);
-                             }
-                         });
+        expectSamePixels([] { glPointSize(3.0f); }, [&](bool arrays) { drawAll(arrays, mode, s, false, unlit); });
     }
 }
 
@@ -259,12 +255,7 @@ TEST(DirectDraw, StripOutlinesIgnoreTheCurrentEdgeFlag) {
                 glEdgeFlag(GL_FALSE);
             },
             [&](bool arrays) {
-                if (arrays) {
-                    setArrays(s, false, false);
-                    glDrawArrays(mode, 0, static_cast<GLsizei>(s.count()));
-                } else {
-                    drawImmediate(mode, s, false, false);
-                }
+                drawAll(arrays, mode, s, false);
                 GLboolean edge = GL_TRUE;
                 glGetBooleanv(GL_EDGE_FLAG, &edge);
                 EXPECT_EQ(edge, GL_FALSE) << "the program's edge flag is kept";
@@ -328,14 +319,7 @@ TEST(DirectDraw, PointsReadInPlaceKeepEveryVertexsColor) {
                 lightScene();
                 if (colorMaterial) glEnable(GL_COLOR_MATERIAL);
             },
-            [&](bool arrays) {
-                if (arrays) {
-                    setArrays(s, false, false, in);
-                    glDrawArrays(GL_POINTS, 0, static_cast<GLsizei>(s.count()));
-                } else {
-                    drawImmediate(GL_POINTS, s, false, false, in);
-                }
-            });
+            [&](bool arrays) { drawAll(arrays, GL_POINTS, s, false, in); });
     }
 }
 
