@@ -425,7 +425,6 @@ void Pipeline::drawBatch(state::Context& c, GLenum mode, const SoaView& vertices
 
 namespace {
 
-// Direct draws of one mode in chunks of this many vertices; 0: the whole draw at once.
 // Whether every input of v that glshim reads is a program's array read in place (strided) or a
 // single value: gathering more vertices of it then copies nothing.
 bool readsInPlace(const SoaView& v) {
@@ -436,6 +435,7 @@ bool readsInPlace(const SoaView& v) {
            v.edge == nullptr;
 }
 
+// Direct draws of one mode in chunks of this many vertices; 0: the whole draw at once.
 std::size_t directChunk(GLenum mode) {
     switch (mode) {
         case GL_POINTS:
