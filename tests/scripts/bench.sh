@@ -8,19 +8,35 @@ OUT="$ROOT/out/bench"
 mkdir -p "$OUT"
 BIN="$BUILD/bin"
 export LP_NUM_THREADS=0   # llvmpipe single-threaded, like glshim's one-thread figures
-# Every figure is the best of several runs, on both sides: glshim's kernels 5 repetitions, Mesa
-# and glshim end to end 5 timed passes each (the machine's speed drifts from minute to minute).
-"$BIN/glshim_bench" --benchmark_min_time=0.2 --benchmark_repetitions=5 --benchmark_format=json \
-  --benchmark_out="$OUT/kernels.json" --benchmark_out_format=json >/dev/null
-"$BIN/glshim_mesa_bench" 1000000 5 >"$OUT/mesa.csv"
-GLSHIM_THREADS=1 "$BIN/glshim-run" "$BIN/glshim_mesa_bench" 1000000 5 >"$OUT/glshim_e2e.csv" 2>/dev/null || true
+# Every figure is the best of several runs, on both sides, and the runs of the sides alternate:
+# the machine's speed drifts from minute to minute, by a third at times, so a figure taken in one
+# stretch and its comparison in another can differ by the drift alone.
+# - glshim's kernels: 5 repetitions each, in random order among all the benchmarks;
+# - Mesa and glshim end to end: ROUNDS rounds of Mesa then glshim, 5 timed passes per round.
+ROUNDS="${GLSHIM_BENCH_ROUNDS:-3}"
+"$BIN/glshim_bench" --benchmark_min_time=0.2 --benchmark_repetitions=5 --benchmark_enable_random_interleaving=true \
+  --benchmark_format=json --benchmark_out="$OUT/kernels.json" --benchmark_out_format=json >/dev/null
+: >"$OUT/mesa.csv"
+: >"$OUT/glshim_e2e.csv"
+for _ in $(seq "$ROUNDS"); do
+  "$BIN/glshim_mesa_bench" 1000000 5 >>"$OUT/mesa.csv"
+  GLSHIM_THREADS=1 "$BIN/glshim-run" "$BIN/glshim_mesa_bench" 1000000 5 >>"$OUT/glshim_e2e.csv" 2>/dev/null || true
+done
 python3 - "$OUT" <<'PY'
 import csv, json, sys
 out = sys.argv[1]
 k = json.load(open(f"{out}/kernels.json"))
-mesa = dict(l.strip().split(",") for l in open(f"{out}/mesa.csv") if "," in l)
-e2e = dict(l.strip().split(",") for l in open(f"{out}/glshim_e2e.csv") if "," in l)
-# Best repetition per benchmark (highest rate), in the order of the first run.
+def best_of_rounds(path):
+    """name -> the highest M vertices/s of the rounds, as text; the names in first-seen order."""
+    best = {}
+    for line in open(path):
+        if "," not in line: continue
+        name, value = line.strip().split(",")
+        if name not in best or float(value) > float(best[name]): best[name] = value
+    return best
+mesa = best_of_rounds(f"{out}/mesa.csv")
+e2e = best_of_rounds(f"{out}/glshim_e2e.csv")
+# Best repetition per benchmark (highest rate).
 best = {}
 rate = lambda b: b.get("items_per_second", b.get("bytes_per_second", 0))
 for b in k["benchmarks"]:
@@ -43,6 +59,9 @@ for (name, label), b in best.items():
                      roofline_mvps=f"{roof:.1f}", fraction_of_roofline=f"{mvps / roof:.2f}",
                      roofline_working_set_mvps=f"{roof_ws:.1f}", fraction_of_working_set_roofline=f"{mvps / roof_ws:.2f}",
                      glshim_e2e_mvps=e2e.get(scene, "nan")))
+# The benchmarks ran in random order: the table goes by scene, kernel and thread count.
+order = {"reference": 0, "exact": 1, "fast": 2, "one": 0, "all": 1}
+rows.sort(key=lambda r: (r["scene"], order.get(r["kernel"], 9), order.get(r["threads"], 9)))
 with open(f"{out}/results.csv", "w", newline="") as f:
     w = csv.DictWriter(f, fieldnames=list(rows[0].keys()))
     w.writeheader(); w.writerows(rows)
