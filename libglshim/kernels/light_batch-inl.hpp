@@ -17,6 +17,7 @@
 #include <limits>
 #include <type_traits>
 
+#include "hwy/cache_control.h"
 #include "hwy/contrib/math/math-inl.h"
 #include "hwy/highway.h"
 #include "kernels/soa_io.hpp"
@@ -750,8 +751,32 @@ HWY_NOINLINE void LightRange(D d, const validate::DerivedLightingT<hn::TFromD<D>
                              std::size_t begin, std::size_t end) {
     const std::size_t N = hn::Lanes(d);
     const KernelPlan plan = PlanKernel<hn::TFromD<D>, kCM>(g);
+    // A program's interleaved arrays, read in place, come from memory, once and in order: they
+    // are prefetched kAhead vertices ahead, one request per cache line. (glshim's own columns
+    // are in the cache or streamed well by the hardware alone: prefetching them measured slower.)
+    constexpr std::size_t kAhead = 256;
+    const char* streams[3];
+    std::size_t bytesPerVertex[3];
+    int nStreams = 0;
+    auto addPacked = [&](bool packed, int first, std::size_t floats) {
+        if (packed && io.in[first]) {
+            streams[nStreams] = reinterpret_cast<const char*>(io.in[first]);
+            bytesPerVertex[nStreams++] = sizeof(float) * floats;
+        }
+    };
+    addPacked(io.packedPosition, kPx, 4);
+    addPacked(io.packedNormal, kNx, 3);
+    if constexpr (kCM) addPacked(io.packedColor, kCr, 4);
     std::size_t i = begin;
-    for (; i + N <= end; i += N) LightVector<D, kCM, kSides, kSingle>(d, g, plan, approximate, io, i);
+    for (; i + N <= end; i += N) {
+        if (i + kAhead + N <= end) {
+            for (int k = 0; k < nStreams; ++k) {
+                const char* p = streams[k] + (i + kAhead) * bytesPerVertex[k];
+                for (std::size_t o = 0; o < N * bytesPerVertex[k]; o += 64) hwy::Prefetch(p + o);
+            }
+        }
+        LightVector<D, kCM, kSides, kSingle>(d, g, plan, approximate, io, i);
+    }
     if (i == end) return;
     // The tail goes through the same code on a padded copy (architecture: principle 5).
     constexpr std::size_t kMax = 64;
