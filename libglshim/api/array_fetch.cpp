@@ -344,10 +344,10 @@ geometry::SoaView gatherColumns(const Context& c, const DrawSources& s, const st
         std::vector<float>* const cols[4] = {&out.ts, &out.tt, &out.tr, &out.tq};
         const glm::vec4& tc = cur.texCoord;
         const float current[4] = {tc.s, tc.t, tc.p, tc.q};
-        v.texCoord = (s.attribs & kAttrTexCoord) ? columnsOf<4, false>(s.texCoord, idx, first, n, cols, none)
-                                                 : sharedValue(current);
+        v.texCoord = (s.attribs & kAttrTexCoord) && only.texCoordAndEdge ? columnsOf<4, false>(s.texCoord, idx, first, n, cols, none)
+                                                                          : sharedValue(current);
     }
-    if (s.attribs & kAttrEdgeFlag) {
+    if ((s.attribs & kAttrEdgeFlag) && only.texCoordAndEdge) {
         if (out.edge.size() < n) out.edge.resize(n);
         const ResolvedArray& a = s.edgeFlag;
         for (std::size_t i = 0; i < n; ++i) {

@@ -51,10 +51,12 @@ void gatherVertices(const Context& c, const DrawSources& s, const std::uint32_t*
 // For the lighting evaluators alone (DirectDraw): without positionXyz, positions give only their
 // w column (all 1 for arrays of fewer than 4 components), x, y and z null; with inPlace, packed
 // float arrays (xyzw positions and RGBA colors at 16 bytes, xyz normals at 12) are read in place
-// (Columns::stride 4 and 3).
+// (Columns::stride 4 and 3); without texCoordAndEdge, texture coordinates and edge flags (which
+// the driver reads from the program's arrays itself) are left as the current values.
 struct EvaluatorInputs {
     bool positionXyz = true;
     bool inPlace = false;
+    bool texCoordAndEdge = true;
 };
 geometry::SoaView gatherColumns(const Context& c, const DrawSources& s, const std::uint32_t* indices,
                                 std::uint64_t first, std::size_t n, geometry::SoaBatch& storage,

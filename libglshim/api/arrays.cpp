@@ -222,7 +222,7 @@ void drawArrays(Context& c, GLenum mode, GLint first, GLsizei count) {
         }
         d.currentEdgeFlag = d.programEdgeFlag = c.current.edgeFlag;
         return c.pipeline.drawDirect(c, d, [&](std::size_t at, std::size_t m, bool xyz) {
-            return gatherColumns(c, s, nullptr, base + at, m, columns, {xyz, true});
+            return gatherColumns(c, s, nullptr, base + at, m, columns, {xyz, true, false});
         });
     }
     if (n <= kStreamVertices) return c.pipeline.drawBatch(c, mode, gatherColumns(c, s, nullptr, base, n, columns));

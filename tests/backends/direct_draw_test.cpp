@@ -323,6 +323,30 @@ TEST(DirectDraw, PointsReadInPlaceKeepEveryVertexsColor) {
     }
 }
 
+// The driver reads texture coordinates and edge flags from the program's arrays itself: glshim
+// copies neither, so a draw with them, whose other inputs are read in place, is lit in one
+// evaluator call per chunk like one without them (not one per 1024-vertex batch of copies).
+TEST(DirectDraw, TexCoordAndEdgeFlagArraysAreLeftToTheDriver) {
+    const Scene s = scene(3 * 1500, 4);  // packed xyzw positions and xyz normals
+    for (const GLenum mode : {GL_POINTS, GL_TRIANGLES}) {
+        SCOPED_TRACE(mode);
+        for (const bool withArrays : {false, true}) {
+            SCOPED_TRACE(withArrays ? "texture coordinate and edge flag arrays" : "neither");
+            Context ctx(GLSHIM_BACKEND_FORWARD);
+            ASSERT_NE(ctx.c, nullptr);
+            lightScene();
+            setArrays(s, withArrays, withArrays);
+            glshimResetStats(ctx.c);
+            glDrawArrays(mode, 0, static_cast<GLsizei>(s.count()));
+            GlshimStats st{};
+            ASSERT_EQ(glshimGetStats(ctx.c, &st), 1);
+            EXPECT_EQ(st.vertices_lit, s.count());
+            EXPECT_EQ(st.lighting_batches, 1u);
+            EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_NO_ERROR));
+        }
+    }
+}
+
 TEST(DirectDraw, LongDrawsWithAnOffsetMatchAssembly) {
     const std::size_t n = 3 * 70001;
     const Scene s = scene(n + 9, 4);  // packed xyzw: read in place from the offset
