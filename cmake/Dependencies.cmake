@@ -8,6 +8,7 @@ if(GLSHIM_BUILD_TESTS)
 endif()
 find_package(hwy REQUIRED)            # libhwy-dev: SIMD lighting kernels with runtime dispatch
 find_package(Threads REQUIRED)        # the lighting worker pool
+find_package(Python3 REQUIRED COMPONENTS Interpreter)  # python3: cmake/gen_forwarders.py at build time
 if(GLSHIM_BUILD_TESTS)
   find_package(benchmark QUIET)       # libbenchmark-dev: tests/bench (optional)
 endif()

@@ -1,37 +1,42 @@
 #!/usr/bin/env python3
-"""Generates libglshim/backends/forward/forwarders_generated.cpp: one exported wrapper per GL 1.0-2.1
-entry point that glshim does not implement itself. Each wrapper records itself into a display list
-being compiled (so it keeps its place among the commands glshim owns), rejects commands that are
-illegal between glBegin and glEnd, and otherwise calls the driver's definition. Each wrapper also
-tells the hook whether the command exists in the core profile (its name is declared by glcorearb.h):
-under the core backend the others are dropped with one warning per feature.
+"""Generates glshim's forwarders at build time: one exported, weak wrapper for every function the
+system's GL, GLX, EGL and OSMesa headers declare. glshim's own definitions of a name (the entry
+points it owns, in libglshim/api/) are strong and replace the weak wrapper when the library is
+linked, so this script needs no list of owned names.
 
-Regenerate (after adding owned entry points) with:
-  python3 cmake/gen_forwarders.py build/lib/libglshim.so [OWNED_NAME...] > libglshim/backends/forward/forwarders_generated.cpp
-where the library given must be built WITHOUT the generated file's symbols being the only definitions
-(the script takes every symbol the library defines outside this file as owned)."""
+A wrapper is what makes glshim a complete drop-in: a handle glshim hands out for dlopen("libGL.so.1")
+(api/interpose.cpp) resolves every name through glshim, and get-proc-address answers glshim's
+function for every name. A GL wrapper asks glshim::forward::beforeCall (backends/forward/forwarding.cpp)
+whether and how the call reaches the driver: adoption of a driver context made current behind
+glshim's back, errors between glBegin and glEnd (GL 2.1 §2.6.3), display-list compilation (GL 2.1
+§5.4), the driver's state brought up to date; then it calls the driver's definition. A window-system
+wrapper calls the driver's definition straight away.
+
+usage: gen_forwarders.py --cxx COMPILER --out-dir DIR
+writes DIR/gl_forwarders.cpp, DIR/glx_forwarders.cpp, DIR/egl_forwarders.cpp,
+DIR/osmesa_forwarders.cpp, each compiled into libglshim.so."""
+import argparse
+import os
 import re
 import subprocess
 import sys
 
-HEADERS = ["/usr/include/GL/gl.h", "/usr/include/GL/glext.h"]
-# The core-profile API: a forwarded command not declared here never reaches a core driver.
-CORE_HEADER = "/usr/include/GL/glcorearb.h"
-
-# Legal between glBegin and glEnd (GL 2.1 §2.6.3) among the forwarded commands.
-INSIDE_OK = re.compile(r"^gl(Index|EvalCoord|EvalPoint|FogCoord|MultiTexCoord|VertexAttrib)")
-# Never compiled into display lists (GL 2.1 §5.4): they execute immediately.
+# Legal between glBegin and glEnd (GL 2.1 §2.6.3, and the extension forms of the same commands).
+INSIDE_OK = re.compile(r"^gl(Index|EvalCoord|EvalPoint|FogCoord|MultiTexCoord|VertexAttrib[1-4LI]|VertexAttribs|"
+                       r"SecondaryColor[34]|Color[34]|Normal3|TexCoord[1-4]|Vertex[234]|EdgeFlag|Material|CallList|"
+                       r"ArrayElement)")
+# GL 1.0-2.1 commands never compiled into display lists (GL 2.1 §5.4): they execute immediately.
+# Used only where glshim keeps the list itself (the core backend: no driver display lists).
 NOT_COMPILED = re.compile(
     r"^gl(Get|Is|Gen|Delete|RenderMode|FeedbackBuffer|SelectBuffer|ReadPixels|PixelStore|Finish|Flush|"
     r"ClientActiveTexture|AreTexturesResident|Map[A-Z]|Unmap|BufferData|BufferSubData|"
     r"CompileShader|LinkProgram|ShaderSource|CreateShader|CreateProgram|AttachShader|DetachShader|ValidateProgram|"
-    r"BindAttribLocation|Flush|VertexAttribPointer|EnableVertexAttribArray|DisableVertexAttribArray|"
+    r"BindAttribLocation|VertexAttribPointer|EnableVertexAttribArray|DisableVertexAttribArray|"
     r"PushClientAttrib|PopClientAttrib|ReadBuffer|"
     r"TexImage|TexSubImage|CompressedTex|CopyTex|DrawPixels|Bitmap|PolygonStipple|ColorTable|ColorSubTable|"
-    r"ConvolutionFilter|SeparableFilter|Histogram|Minmax|ResetHistogram|ResetMinmax|Map1|Map2|PixelMap|"
-    r"Lightf?v)")
-# Pointer-taking commands whose element count is known: compiled with their data copied.
-# name -> (element type, max count, count expression in terms of the arguments)
+    r"ConvolutionFilter|SeparableFilter|Histogram|Minmax|ResetHistogram|ResetMinmax|Map1|Map2|PixelMap)")
+# Pointer-taking commands of GL 1.0-2.1 whose element count is known: recorded with their data
+# copied (again only where glshim keeps the list). name -> (element type, max count, count expression)
 COPY_SIZES = {
     "glFogfv": ("GLfloat", 4, "pname == GL_FOG_COLOR ? 4 : 1"),
     "glFogiv": ("GLint", 4, "pname == GL_FOG_COLOR ? 4 : 1"),
@@ -46,92 +51,229 @@ COPY_SIZES = {
     "glRasterPos2fv": ("GLfloat", 2, "2"), "glRasterPos3fv": ("GLfloat", 3, "3"), "glRasterPos4fv": ("GLfloat", 4, "4"),
     "glRasterPos2dv": ("GLdouble", 2, "2"), "glRasterPos3dv": ("GLdouble", 3, "3"), "glRasterPos4dv": ("GLdouble", 4, "4"),
     "glRasterPos2iv": ("GLint", 2, "2"), "glRasterPos3iv": ("GLint", 3, "3"), "glRasterPos4iv": ("GLint", 4, "4"),
+    "glRasterPos2sv": ("GLshort", 2, "2"), "glRasterPos3sv": ("GLshort", 3, "3"), "glRasterPos4sv": ("GLshort", 4, "4"),
     "glPointParameterfv": ("GLfloat", 3, "pname == GL_POINT_DISTANCE_ATTENUATION ? 3 : 1"),
     "glPointParameteriv": ("GLint", 3, "pname == GL_POINT_DISTANCE_ATTENUATION ? 3 : 1"),
 }
 
-
-def prototypes():
-    seen = {}
-    for h in HEADERS:
-        text = open(h).read()
-        for m in re.finditer(r"GLAPI\s+([\w\s\*]+?)\s*(?:GLAPIENTRY|APIENTRY)\s+(gl\w+)\s*\(([^;]*?)\)\s*;", text):
-            ret, name, params = m.group(1).strip(), m.group(2), " ".join(m.group(3).split())
-            if name in seen or name.endswith(("ARB", "EXT", "NV", "ATI", "SGIS", "MESA", "APPLE", "IBM", "SUN",
-                                             "SGIX", "HP", "INTEL", "OES", "KHR", "AMD", "GREMEDY", "3DFX", "PGI",
-                                             "WIN", "INGR", "OML", "S3", "SGI", "REND", "QCOM", "OVR")):
-                continue
-            seen[name] = (ret, params)
-    return seen
+APIS = {
+    # name: (includes, prototype macros, name pattern, library named in errors)
+    "gl": (["GL/gl.h", "GL/glext.h"], ["GL_GLEXT_PROTOTYPES"], r"gl(?!X)[A-Z]\w*", None),
+    "glx": (["GL/glx.h", "GL/glxext.h"], ["GLX_GLXEXT_PROTOTYPES"], r"glX\w+", "libGL.so.1"),
+    "egl": (["EGL/egl.h", "EGL/eglext.h"], ["EGL_EGLEXT_PROTOTYPES"], r"egl[A-Z]\w*", "libEGL.so.1"),
+    "osmesa": (["GL/osmesa.h"], [], r"OSMesa\w+", "libOSMesa.so.8"),
+}
 
 
-def version_ok(name, text_index):
-    return True
+def preprocess(cxx, includes, macros):
+    src = "".join("#define %s 1\n" % m for m in macros) + "".join("#include <%s>\n" % h for h in includes)
+    p = subprocess.run([cxx, "-x", "c++", "-std=c++20", "-E", "-P", "-"], input=src, capture_output=True, text=True)
+    if p.returncode != 0:
+        sys.exit("gen_forwarders: the preprocessor failed on %s:\n%s" % (includes, p.stderr))
+    return p.stdout
 
 
-def main():
-    lib = sys.argv[1]
-    nm = subprocess.run(["nm", "-D", "--defined-only", lib], capture_output=True, text=True, check=True).stdout
-    owned = {line.split()[-1] for line in nm.splitlines() if line.split()[-1].startswith("gl")}
-    owned |= set(sys.argv[2:])  # further owned names not in that library yet
-    # Only the GL 1.0-2.1 core: gl.h's core block and glext.h's GL_VERSION_1_2..2_1 blocks.
-    core = set()
-    gl_h = open(HEADERS[0]).read()
-    for m in re.finditer(r"GLAPI\s+[\w\s\*]+?\s*GLAPIENTRY\s+(gl\w+)\s*\(", gl_h[: gl_h.find("GL_ARB_multitexture")]):
-        core.add(m.group(1))
-    ext = open(HEADERS[1]).read()
+def strip_attributes(text):
+    # __attribute__((...)) with nested parentheses
+    out, i = [], 0
+    while True:
+        j = text.find("__attribute__", i)
+        if j < 0:
+            out.append(text[i:])
+            break
+        out.append(text[i:j])
+        k = text.index("(", j)
+        depth = 0
+        while True:
+            if text[k] == "(":
+                depth += 1
+            elif text[k] == ")":
+                depth -= 1
+                if depth == 0:
+                    break
+            k += 1
+        i = k + 1
+    return "".join(out)
+
+
+def declarations(text, name_pattern):
+    """(return type, name, [params]) of every function declared at file scope."""
+    text = strip_attributes(text)
+    text = re.sub(r'extern\s+"C"\s*\{', "", text)
+    found = {}
+    for stmt in text.split(";"):
+        s = " ".join(stmt.replace("}", " ").replace("{", " ").split())
+        if not s or s.startswith("typedef") or "(" not in s:
+            continue
+        m = re.match(r"^(?:extern\s+)?(.+?)\b(%s)\s*\((.*)\)$" % name_pattern, s)
+        if not m:
+            continue
+        ret, name, params = m.group(1).strip(), m.group(2), m.group(3).strip()
+        if "(" in ret or "=" in s:
+            continue
+        if name in found:
+            continue
+        found[name] = (ret, split_params(params))
+    return found
+
+
+def split_params(params):
+    if params in ("", "void"):
+        return []
+    out, depth, cur = [], 0, ""
+    for ch in params:
+        if ch == "(":
+            depth += 1
+        elif ch == ")":
+            depth -= 1
+        if ch == "," and depth == 0:
+            out.append(cur.strip())
+            cur = ""
+        else:
+            cur += ch
+    out.append(cur.strip())
+    return out
+
+
+def named(params):
+    """Parameters with a name each (synthesised where a header leaves one out), and the names."""
+    types = {"void", "int", "unsigned", "long", "short", "char", "float", "double", "const", "Bool", "Display",
+             "GLXContext", "GLXDrawable", "GLXFBConfig", "Pixmap", "Window", "Font", "GLXPixmap", "GLXPbuffer",
+             "GLXWindow", "XVisualInfo", "Colormap", "Status", "int64_t", "int32_t", "uint64_t", "uint32_t"}
+    out, names = [], []
+    for k, p in enumerate(params):
+        m = re.search(r"(\w+)\s*(\[\s*\d*\s*\])?$", p)
+        last = m.group(1) if m else ""
+        if p.endswith("*") or not m or last in types or re.match(r"^(GL|EGL)\w+$", last) and len(p.split()) == 1 or \
+                (len(p.replace("*", " ").split()) == 1):
+            n = "a%d" % k
+            out.append(p + " " + n)
+            names.append(n)
+        else:
+            out.append(p)
+            names.append(last)
+    return out, names
+
+
+def gl_versions():
+    """GL 1.0-2.1 core names (compiled by glshim itself where it keeps lists), and core-profile names."""
+    gl_h = open("/usr/include/GL/gl.h").read()
+    core = set(re.findall(r"GLAPI\s+[\w\s\*]+?\s*GLAPIENTRY\s+(gl\w+)\s*\(", gl_h[: gl_h.find("GL_ARB_multitexture")]))
+    ext = open("/usr/include/GL/glext.h").read()
     for ver in ["1_2", "1_3", "1_4", "1_5", "2_0", "2_1"]:
         start = ext.find("#ifndef GL_VERSION_%s\n" % ver)
         end = ext.find("#endif /* GL_VERSION_%s */" % ver)
-        for m in re.finditer(r"APIENTRY\s+(gl\w+)\s*\(", ext[start:end]):
-            core.add(m.group(1))
-    protos = prototypes()
-    core_profile = set(re.findall(r"APIENTRY\s+(gl\w+)\s*\(", open(CORE_HEADER).read()))
+        core |= set(re.findall(r"APIENTRY\s+(gl\w+)\s*\(", ext[start:end]))
+    core_profile = set(re.findall(r"APIENTRY\s+(gl\w+)\s*\(", open("/usr/include/GL/glcorearb.h").read()))
+    return core, core_profile
+
+
+def gl_body(name, ret, plist, argnames, legacy, core_profile):
+    body = []
+    call_args = ", ".join(argnames)
+    if name in legacy and not NOT_COMPILED.match(name) and ret == "void":
+        # Where glshim keeps display lists itself (no driver lists below it), the command is
+        # recorded as a call of this entry point; the driver compiles it otherwise.
+        has_ptr = any("*" in p for p in plist)
+        cs = COPY_SIZES.get(name)
+        if has_ptr and cs:
+            t, n, cnt = cs
+            ptrarg = [a for a, p in zip(argnames, plist) if "*" in p][0]
+            rec_args = ", ".join("P_" if a == ptrarg else a for a in argnames)
+            body.append("    GLSHIM_COMPILE_FORWARDED_V(%s, %d, %s, %s, %s(%s));" % (t, n, cnt, ptrarg, name, rec_args))
+        elif has_ptr:
+            body.append("    glshim::forward::notCompiled(\"%s\");" % name)
+        else:
+            body.append("    GLSHIM_COMPILE_FORWARDED(%s(%s));" % (name, call_args))
+    flags = []
+    if INSIDE_OK.match(name):
+        flags.append("glshim::forward::kInsideBeginEnd")
+    if name.startswith("glRasterPos"):
+        flags.append("glshim::forward::kRasterPos")
+    if name in core_profile:
+        flags.append("glshim::forward::kCoreProfile")
+    fl = " | ".join(flags) if flags else "0u"
+    ret_default = "" if ret == "void" else " {}"
+    body.append("    if (!glshim::forward::beforeCall(%s, \"%s\")) return%s;" % (fl, name, ret_default))
+    body.append("    auto* fn_ = real_.get();")
+    body.append("    if (!fn_) return%s;" % ret_default)
+    body.append("    %sfn_(%s);" % ("" if ret == "void" else "return ", call_args))
+    return body
+
+
+def ws_body(name, ret, argnames, library):
+    ret_default = "" if ret == "void" else " {}"
+    return [
+        "    auto* fn_ = real_.get();",
+        "    if (!fn_) return glshim::forward::missingDriverFunction(\"%s\", \"%s\")%s;" % (name, library,
+                                                                                        "" if ret == "void" else ", decltype(fn_(%s)){}" % ", ".join(argnames)),
+        "    %sfn_(%s);" % ("" if ret == "void" else "return ", ", ".join(argnames)),
+    ]
+
+
+def generate(api, cxx, out_dir):
+    includes, macros, pattern, library = APIS[api]
+    decls = declarations(preprocess(cxx, includes, macros), pattern)
+    legacy, core_profile = gl_versions() if api == "gl" else (set(), set())
     out = []
-    out.append("// GENERATED by cmake/gen_forwarders.py from the GL headers: do not edit.")
-    out.append("// Forwarded GL entry points: display-list recording, Begin/End errors, then the driver (GL 2.1 §2.6.3, §5.4);")
-    out.append("// under the core backend only the commands glcorearb.h declares reach the driver (issue 4).")
-    out.append('#include "backends/forward/forwarding.hpp"')
+    out.append("// GENERATED at build time by cmake/gen_forwarders.py from the system's %s: do not edit." % " and ".join(includes))
+    out.append("// Weak exported forwarders; glshim's own definitions of a name replace them at link time.")
+    for m in macros:
+        out.append("#define %s 1" % m)
+    if api == "gl":
+        out.append('#include "backends/forward/forwarding.hpp"')
+    else:
+        out.append('#include "backends/forward/forwarding_ws.hpp"')
+    for h in includes:
+        out.append("#include <%s>" % h)
     out.append("")
     out.append("// clang-format off")
-    for name in sorted(core):
-        if name in owned or name not in protos:
-            continue
-        ret, params = protos[name]
-        plist = [] if params in ("void", "") else [p.strip() for p in params.split(",")]
-        argnames = []
-        for p in plist:
-            n = re.findall(r"(\w+)\s*(?:\[\d*\])?$", p)[0]
-            argnames.append(n)
-        call_args = ", ".join(argnames)
-        has_ptr = any("*" in p for p in plist)
+    table = []
+    for name in sorted(decls):
+        ret, params = decls[name]
+        plist, argnames = named(params)
         pfn = "%s (*)(%s)" % (ret, ", ".join(plist) if plist else "void")
-        body = []
-        body.append("    static glshim::forward::Proc<%s> real_(\"%s\");" % (pfn, name))
-        compiled = not NOT_COMPILED.match(name) and ret == "void"
-        if compiled and has_ptr:
-            cs = COPY_SIZES.get(name)
-            if cs:
-                t, n, cnt = cs
-                ptrarg = [a for a, p in zip(argnames, plist) if "*" in p][0]
-                rec_args = ", ".join("P_" if a == ptrarg else a for a in argnames)
-                body.append("    GLSHIM_COMPILE_V(%s, %d, %s, %s, %s(%s));" % (t, n, cnt, ptrarg, name, rec_args))
-            else:
-                body.append("    glshim::forward::notCompiled(\"%s\");" % name)
-        elif compiled:
-            body.append("    GLSHIM_COMPILE(%s(%s));" % (name, call_args))
-        if not INSIDE_OK.match(name):
-            body.append("    if (glshim::forward::illegalInsideBeginEnd()) return%s;" % ("" if ret == "void" else " {}"))
-        body.append("    auto* fn_ = real_.get();")
-        body.append("    if (!glshim::forward::beforeForwardedCall(%s, %s, \"%s\") || !fn_) return%s;"
-                    % ("true" if name.startswith("glRasterPos") else "false",
-                       "true" if name in core_profile else "false", name, "" if ret == "void" else " {}"))
-        body.append("    %sfn_(%s);" % ("" if ret == "void" else "return ", call_args))
-        out.append("GLSHIM_EXPORT %s %s(%s) {" % (ret, name, ", ".join(plist) if plist else "void"))
-        out.extend(body)
+        impl = "glshim_fwd_" + name
+        out.append('extern "C" {')
+        out.append("static %s %s(%s) {" % (ret, impl, ", ".join(plist) if plist else "void"))
+        out.append("    static constinit glshim::forward::Proc<%s> real_(\"%s\");" % (pfn, name))
+        if api == "gl":
+            out.extend(gl_body(name, ret, plist, argnames, legacy, core_profile))
+        else:
+            out.extend(ws_body(name, ret, argnames, library))
         out.append("}")
+        out.append("}")
+        out.append('extern "C" __attribute__((weak, alias("%s"), visibility("default"))) %s %s(%s);'
+                   % (impl, ret, name, ", ".join(plist) if plist else "void"))
+        table.append((name, impl))
+    # The forwarders by name, for get-proc-address: a name whose export is still the forwarder
+    # is not owned by glshim (api/interpose.cpp).
+    out.append("namespace glshim::forward {")
+    out.append("extern const ForwarderEntry k%sForwarders[];" % api.capitalize())
+    out.append("extern const std::size_t k%sForwarderCount;" % api.capitalize())
+    out.append("const ForwarderEntry k%sForwarders[] = {" % api.capitalize())
+    for name, impl in table:
+        out.append('    {"%s", reinterpret_cast<void*>(&%s)},' % (name, impl))
+    out.append("};")
+    out.append("const std::size_t k%sForwarderCount = %d;" % (api.capitalize(), len(table)))
+    out.append("}  // namespace glshim::forward")
     out.append("// clang-format on")
-    print("\n".join(out))
+    path = os.path.join(out_dir, "%s_forwarders.cpp" % api)
+    text = "\n".join(out) + "\n"
+    if not os.path.exists(path) or open(path).read() != text:
+        with open(path, "w") as f:
+            f.write(text)
+    return len(table)
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--cxx", required=True)
+    ap.add_argument("--out-dir", required=True)
+    args = ap.parse_args()
+    os.makedirs(args.out_dir, exist_ok=True)
+    for api in APIS:
+        generate(api, args.cxx, args.out_dir)
 
 
 if __name__ == "__main__":

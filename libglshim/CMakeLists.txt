@@ -20,7 +20,22 @@ set_target_properties(glshim_lighting PROPERTIES
   CXX_VISIBILITY_PRESET hidden
   VISIBILITY_INLINES_HIDDEN ON)
 
-add_library(glshim SHARED ${GLSHIM_SOURCES})
+# The forwarders: one weak exported wrapper per function the system's GL, GLX, EGL and OSMesa
+# headers declare (cmake/gen_forwarders.py); glshim's own definitions replace them at link time.
+set(GLSHIM_GENERATED_DIR ${CMAKE_CURRENT_BINARY_DIR}/generated)
+set(GLSHIM_FORWARDERS
+  ${GLSHIM_GENERATED_DIR}/gl_forwarders.cpp ${GLSHIM_GENERATED_DIR}/glx_forwarders.cpp
+  ${GLSHIM_GENERATED_DIR}/egl_forwarders.cpp ${GLSHIM_GENERATED_DIR}/osmesa_forwarders.cpp)
+add_custom_command(OUTPUT ${GLSHIM_FORWARDERS}
+  COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/cmake/gen_forwarders.py
+          --cxx ${CMAKE_CXX_COMPILER} --out-dir ${GLSHIM_GENERATED_DIR}
+  DEPENDS ${PROJECT_SOURCE_DIR}/cmake/gen_forwarders.py
+  COMMENT "Generating glshim's forwarders from the system's GL, GLX, EGL and OSMesa headers"
+  VERBATIM)
+# Thousands of small wrappers: no debug information needed to step through them.
+set_source_files_properties(${GLSHIM_FORWARDERS} PROPERTIES COMPILE_OPTIONS "-g0")
+
+add_library(glshim SHARED ${GLSHIM_SOURCES} ${GLSHIM_FORWARDERS})
 target_include_directories(glshim
   PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
@@ -37,10 +52,23 @@ target_link_options(glshim PRIVATE
   -Wl,--version-script=${GLSHIM_EXPORTS_MAP} -Wl,--no-undefined)
 set_property(TARGET glshim APPEND PROPERTY LINK_DEPENDS ${GLSHIM_EXPORTS_MAP})
 
+# The drop-in directory: the GL libraries' sonames resolving to glshim, for LD_LIBRARY_PATH use
+# (glshim then loads the vendor libraries by their real paths: backends/forward/driver_libraries.cpp).
+set(GLSHIM_DROPIN_NAMES libGL.so.1 libOpenGL.so.0 libGLX.so.0 libEGL.so.1 libOSMesa.so.8)
+set(GLSHIM_DROPIN_COMMANDS)
+foreach(n ${GLSHIM_DROPIN_NAMES})
+  list(APPEND GLSHIM_DROPIN_COMMANDS COMMAND ${CMAKE_COMMAND} -E create_symlink ../libglshim.so.${PROJECT_VERSION_MAJOR}
+       ${CMAKE_LIBRARY_OUTPUT_DIRECTORY}/dropin/${n})
+endforeach()
+add_custom_command(TARGET glshim POST_BUILD
+  COMMAND ${CMAKE_COMMAND} -E make_directory ${CMAKE_LIBRARY_OUTPUT_DIRECTORY}/dropin ${GLSHIM_DROPIN_COMMANDS}
+  VERBATIM)
+
 # glshim-run: preloads the library for an unchanged program (build tree and installed copies).
 # (the library is found relative to the script, so both trees can move)
 file(RELATIVE_PATH GLSHIM_RUN_LIBRARY ${CMAKE_RUNTIME_OUTPUT_DIRECTORY}
      ${CMAKE_LIBRARY_OUTPUT_DIRECTORY}/libglshim.so.${PROJECT_VERSION_MAJOR})
+file(RELATIVE_PATH GLSHIM_RUN_DROPIN ${CMAKE_RUNTIME_OUTPUT_DIRECTORY} ${CMAKE_LIBRARY_OUTPUT_DIRECTORY}/dropin)
 configure_file(glshim-run.in ${CMAKE_RUNTIME_OUTPUT_DIRECTORY}/glshim-run @ONLY
   FILE_PERMISSIONS OWNER_READ OWNER_WRITE OWNER_EXECUTE GROUP_READ GROUP_EXECUTE WORLD_READ WORLD_EXECUTE)
 
@@ -50,6 +78,11 @@ include(CMakePackageConfigHelpers)
 add_library(glshim::glshim ALIAS glshim)
 target_include_directories(glshim INTERFACE $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 install(TARGETS glshim EXPORT glshimTargets LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+foreach(n ${GLSHIM_DROPIN_NAMES})
+  install(CODE "file(MAKE_DIRECTORY \"\$ENV{DESTDIR}\${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_LIBDIR}/glshim/dropin\")
+    file(CREATE_LINK ../../libglshim.so.${PROJECT_VERSION_MAJOR}
+         \"\$ENV{DESTDIR}\${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_LIBDIR}/glshim/dropin/${n}\" SYMBOLIC)")
+endforeach()
 install(FILES ${PROJECT_SOURCE_DIR}/include/glshim/glshim.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/glshim)
 install(EXPORT glshimTargets NAMESPACE glshim:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/glshim)
 configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/glshimConfig.cmake.in
@@ -63,6 +96,7 @@ configure_file(${PROJECT_SOURCE_DIR}/cmake/glshim.pc.in ${CMAKE_CURRENT_BINARY_D
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/glshim.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
 file(RELATIVE_PATH GLSHIM_RUN_LIBRARY ${CMAKE_INSTALL_FULL_BINDIR}
      ${CMAKE_INSTALL_FULL_LIBDIR}/libglshim.so.${PROJECT_VERSION_MAJOR})
+file(RELATIVE_PATH GLSHIM_RUN_DROPIN ${CMAKE_INSTALL_FULL_BINDIR} ${CMAKE_INSTALL_FULL_LIBDIR}/glshim/dropin)
 configure_file(glshim-run.in ${CMAKE_CURRENT_BINARY_DIR}/glshim-run.installed @ONLY)
 install(PROGRAMS ${CMAKE_CURRENT_BINARY_DIR}/glshim-run.installed DESTINATION ${CMAKE_INSTALL_BINDIR} RENAME glshim-run)
 

@@ -115,6 +115,11 @@ GLSHIM_API int glshimReadPixels(int x, int y, int width, int height, unsigned ch
  * Returns 1 on success. */
 GLSHIM_API int glshimWritePNG(const char* path, int width, int height, const unsigned char* rgba);
 
+/* The driver's own definition of a GL, GLX, EGL or OSMesa function, bypassing glshim, or NULL:
+ * for tests and diagnostics that must see the driver's state as it is (a dlopen of a GL library
+ * answers glshim's own handle, whose functions are glshim's). */
+GLSHIM_API void* glshimDriverProcAddress(const char* name);
+
 /* "MAJOR.MINOR.PATCH". */
 GLSHIM_API const char* glshimVersion(void);
 

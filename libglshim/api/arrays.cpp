@@ -446,66 +446,95 @@ namespace gs = glshim::state;
 // ---- Array pointers (Table 2.4) ------------------------------------------------------------
 
 GLSHIM_EXPORT void glVertexPointer(GLint size, GLenum type, GLsizei stride, const GLvoid* ptr) {
+    GLSHIM_ENTRY(glVertexPointer, size, type, stride, ptr);
     arrayPointer(gs::kVertexArray, size, type, stride, ptr);
 }
 GLSHIM_EXPORT void glNormalPointer(GLenum type, GLsizei stride, const GLvoid* ptr) {
+    GLSHIM_ENTRY(glNormalPointer, type, stride, ptr);
     arrayPointer(gs::kNormalArray, 3, type, stride, ptr);
 }
 GLSHIM_EXPORT void glColorPointer(GLint size, GLenum type, GLsizei stride, const GLvoid* ptr) {
+    GLSHIM_ENTRY(glColorPointer, size, type, stride, ptr);
     arrayPointer(gs::kColorArray, size, type, stride, ptr);
 }
 GLSHIM_EXPORT void glSecondaryColorPointer(GLint size, GLenum type, GLsizei stride, const void* ptr) {
+    GLSHIM_ENTRY(glSecondaryColorPointer, size, type, stride, ptr);
     arrayPointer(gs::kSecondaryColorArray, size, type, stride, ptr);
 }
 GLSHIM_EXPORT void glIndexPointer(GLenum type, GLsizei stride, const GLvoid* ptr) {
+    GLSHIM_ENTRY(glIndexPointer, type, stride, ptr);
     arrayPointer(gs::kIndexArray, 1, type, stride, ptr);
 }
 GLSHIM_EXPORT void glTexCoordPointer(GLint size, GLenum type, GLsizei stride, const GLvoid* ptr) {
+    GLSHIM_ENTRY(glTexCoordPointer, size, type, stride, ptr);
     arrayPointer(gs::kTexCoordArray, size, type, stride, ptr);
 }
 GLSHIM_EXPORT void glFogCoordPointer(GLenum type, GLsizei stride, const void* ptr) {
+    GLSHIM_ENTRY(glFogCoordPointer, type, stride, ptr);
     arrayPointer(gs::kFogCoordArray, 1, type, stride, ptr);
 }
 GLSHIM_EXPORT void glEdgeFlagPointer(GLsizei stride, const GLvoid* ptr) {
+    GLSHIM_ENTRY(glEdgeFlagPointer, stride, ptr);
     arrayPointer(gs::kEdgeFlagArray, 1, GL_UNSIGNED_BYTE, stride, ptr);
 }
 
 // EXT_secondary_color, EXT_fog_coord and EXT_vertex_array names (the count is ignored, as Mesa does).
 GLSHIM_EXPORT void glSecondaryColorPointerEXT(GLint size, GLenum type, GLsizei stride, const void* ptr) {
+    GLSHIM_ENTRY(glSecondaryColorPointerEXT, size, type, stride, ptr);
     arrayPointer(gs::kSecondaryColorArray, size, type, stride, ptr);
 }
 GLSHIM_EXPORT void glFogCoordPointerEXT(GLenum type, GLsizei stride, const void* ptr) {
+    GLSHIM_ENTRY(glFogCoordPointerEXT, type, stride, ptr);
     arrayPointer(gs::kFogCoordArray, 1, type, stride, ptr);
 }
-GLSHIM_EXPORT void glVertexPointerEXT(GLint size, GLenum type, GLsizei stride, GLsizei, const void* ptr) {
+GLSHIM_EXPORT void glVertexPointerEXT(GLint size, GLenum type, GLsizei stride, GLsizei count, const void* ptr) {
+    GLSHIM_ENTRY(glVertexPointerEXT, size, type, stride, count, ptr);
     arrayPointer(gs::kVertexArray, size, type, stride, ptr);
 }
-GLSHIM_EXPORT void glNormalPointerEXT(GLenum type, GLsizei stride, GLsizei, const void* ptr) {
+GLSHIM_EXPORT void glNormalPointerEXT(GLenum type, GLsizei stride, GLsizei count, const void* ptr) {
+    GLSHIM_ENTRY(glNormalPointerEXT, type, stride, count, ptr);
     arrayPointer(gs::kNormalArray, 3, type, stride, ptr);
 }
-GLSHIM_EXPORT void glColorPointerEXT(GLint size, GLenum type, GLsizei stride, GLsizei, const void* ptr) {
+GLSHIM_EXPORT void glColorPointerEXT(GLint size, GLenum type, GLsizei stride, GLsizei count, const void* ptr) {
+    GLSHIM_ENTRY(glColorPointerEXT, size, type, stride, count, ptr);
     arrayPointer(gs::kColorArray, size, type, stride, ptr);
 }
-GLSHIM_EXPORT void glIndexPointerEXT(GLenum type, GLsizei stride, GLsizei, const void* ptr) {
+GLSHIM_EXPORT void glIndexPointerEXT(GLenum type, GLsizei stride, GLsizei count, const void* ptr) {
+    GLSHIM_ENTRY(glIndexPointerEXT, type, stride, count, ptr);
     arrayPointer(gs::kIndexArray, 1, type, stride, ptr);
 }
-GLSHIM_EXPORT void glTexCoordPointerEXT(GLint size, GLenum type, GLsizei stride, GLsizei, const void* ptr) {
+GLSHIM_EXPORT void glTexCoordPointerEXT(GLint size, GLenum type, GLsizei stride, GLsizei count, const void* ptr) {
+    GLSHIM_ENTRY(glTexCoordPointerEXT, size, type, stride, count, ptr);
     arrayPointer(gs::kTexCoordArray, size, type, stride, ptr);
 }
-GLSHIM_EXPORT void glEdgeFlagPointerEXT(GLsizei stride, GLsizei, const GLboolean* ptr) {
+GLSHIM_EXPORT void glEdgeFlagPointerEXT(GLsizei stride, GLsizei count, const GLboolean* ptr) {
+    GLSHIM_ENTRY(glEdgeFlagPointerEXT, stride, count, ptr);
     arrayPointer(gs::kEdgeFlagArray, 1, GL_UNSIGNED_BYTE, stride, ptr);
 }
 
 // ---- Client state --------------------------------------------------------------------------
 
-GLSHIM_EXPORT void glEnableClientState(GLenum cap) { setClientState(cap, true); }
-GLSHIM_EXPORT void glDisableClientState(GLenum cap) { setClientState(cap, false); }
+GLSHIM_EXPORT void glEnableClientState(GLenum cap) {
+    GLSHIM_ENTRY(glEnableClientState, cap);
+    setClientState(cap, true);
+}
+GLSHIM_EXPORT void glDisableClientState(GLenum cap) {
+    GLSHIM_ENTRY(glDisableClientState, cap);
+    setClientState(cap, false);
+}
 
-GLSHIM_EXPORT void glGetPointerv(GLenum pname, GLvoid** params) { getPointer(pname, params); }
-GLSHIM_EXPORT void glGetPointervEXT(GLenum pname, void** params) { getPointer(pname, params); }
+GLSHIM_EXPORT void glGetPointerv(GLenum pname, GLvoid** params) {
+    GLSHIM_ENTRY(glGetPointerv, pname, params);
+    getPointer(pname, params);
+}
+GLSHIM_EXPORT void glGetPointervEXT(GLenum pname, void** params) {
+    GLSHIM_ENTRY(glGetPointervEXT, pname, params);
+    getPointer(pname, params);
+}
 
 // §2.8: the command sequence InterleavedArrays stands for, with Table 2.5.
 GLSHIM_EXPORT void glInterleavedArrays(GLenum format, GLsizei stride, const GLvoid* pointer) {
+    GLSHIM_ENTRY(glInterleavedArrays, format, stride, pointer);
     Context* c = ctxOutsideBeginEnd();
     if (!c) return;
     if (stride < 0) return c->setError(GL_INVALID_VALUE);
@@ -534,6 +563,7 @@ GLSHIM_EXPORT void glInterleavedArrays(GLenum format, GLsizei stride, const GLvo
 // ---- Client attribute stack (§6.1.15) ------------------------------------------------------
 
 GLSHIM_EXPORT void glPushClientAttrib(GLbitfield mask) {
+    GLSHIM_ENTRY(glPushClientAttrib, mask);
     Context* c = ctxOutsideBeginEnd();
     if (!c) return;
     auto& stack = c->client.attribStack;
@@ -547,6 +577,7 @@ GLSHIM_EXPORT void glPushClientAttrib(GLbitfield mask) {
 }
 
 GLSHIM_EXPORT void glPopClientAttrib(void) {
+    GLSHIM_ENTRY(glPopClientAttrib);
     Context* c = ctxOutsideBeginEnd();
     if (!c) return;
     auto& stack = c->client.attribStack;
@@ -560,42 +591,57 @@ GLSHIM_EXPORT void glPopClientAttrib(void) {
 // ---- Transferring array elements and drawing -----------------------------------------------
 
 GLSHIM_EXPORT void glArrayElement(GLint i) {
+    GLSHIM_ENTRY(glArrayElement, i);
     const state::NonStopFloatingPoint nonStop;
     if (Context* c = ctx()) guarded(*c, [&] { arrayElement(*c, i); });  // legal between Begin and End
 }
 GLSHIM_EXPORT void glArrayElementEXT(GLint i) {
+    GLSHIM_ENTRY(glArrayElementEXT, i);
     const state::NonStopFloatingPoint nonStop;
     if (Context* c = ctx()) guarded(*c, [&] { arrayElement(*c, i); });
 }
 
-GLSHIM_EXPORT void glDrawArrays(GLenum mode, GLint first, GLsizei count) { drawArraysEntry(mode, first, count); }
-GLSHIM_EXPORT void glDrawArraysEXT(GLenum mode, GLint first, GLsizei count) { drawArraysEntry(mode, first, count); }
+GLSHIM_EXPORT void glDrawArrays(GLenum mode, GLint first, GLsizei count) {
+    GLSHIM_ENTRY(glDrawArrays, mode, first, count);
+    drawArraysEntry(mode, first, count);
+}
+GLSHIM_EXPORT void glDrawArraysEXT(GLenum mode, GLint first, GLsizei count) {
+    GLSHIM_ENTRY(glDrawArraysEXT, mode, first, count);
+    drawArraysEntry(mode, first, count);
+}
 
 GLSHIM_EXPORT void glDrawElements(GLenum mode, GLsizei count, GLenum type, const GLvoid* indices) {
+    GLSHIM_ENTRY(glDrawElements, mode, count, type, indices);
     drawElementsEntry(mode, count, type, indices);
 }
 
 GLSHIM_EXPORT void glDrawRangeElements(GLenum mode, GLuint start, GLuint end, GLsizei count, GLenum type,
                                        const GLvoid* indices) {
+    GLSHIM_ENTRY(glDrawRangeElements, mode, start, end, count, type, indices);
     drawRangeElementsEntry(mode, start, end, count, type, indices);
 }
 GLSHIM_EXPORT void glDrawRangeElementsEXT(GLenum mode, GLuint start, GLuint end, GLsizei count, GLenum type,
                                           const void* indices) {
+    GLSHIM_ENTRY(glDrawRangeElementsEXT, mode, start, end, count, type, indices);
     drawRangeElementsEntry(mode, start, end, count, type, indices);
 }
 
 GLSHIM_EXPORT void glMultiDrawArrays(GLenum mode, const GLint* first, const GLsizei* count, GLsizei drawcount) {
+    GLSHIM_ENTRY(glMultiDrawArrays, mode, first, count, drawcount);
     multiDrawArraysEntry(mode, first, count, drawcount);
 }
 GLSHIM_EXPORT void glMultiDrawArraysEXT(GLenum mode, const GLint* first, const GLsizei* count, GLsizei primcount) {
+    GLSHIM_ENTRY(glMultiDrawArraysEXT, mode, first, count, primcount);
     multiDrawArraysEntry(mode, first, count, primcount);
 }
 
 GLSHIM_EXPORT void glMultiDrawElements(GLenum mode, const GLsizei* count, GLenum type, const void* const* indices,
                                        GLsizei drawcount) {
+    GLSHIM_ENTRY(glMultiDrawElements, mode, count, type, indices, drawcount);
     multiDrawElementsEntry(mode, count, type, indices, drawcount);
 }
 GLSHIM_EXPORT void glMultiDrawElementsEXT(GLenum mode, const GLsizei* count, GLenum type, const void* const* indices,
                                           GLsizei primcount) {
+    GLSHIM_ENTRY(glMultiDrawElementsEXT, mode, count, type, indices, primcount);
     multiDrawElementsEntry(mode, count, type, indices, primcount);
 }

@@ -36,6 +36,7 @@ void restoreEnables(Context& c, const state::AttribEntry::Enables& e) {
 using namespace glshim::api;
 
 GLSHIM_EXPORT void glPushAttrib(GLbitfield mask) {
+    GLSHIM_ENTRY(glPushAttrib, mask);
     GLSHIM_COMPILE(glPushAttrib(mask));
     Context* c = ctxOutsideBeginEnd();
     if (!c) return;
@@ -62,6 +63,7 @@ GLSHIM_EXPORT void glPushAttrib(GLbitfield mask) {
 }
 
 GLSHIM_EXPORT void glPopAttrib(void) {
+    GLSHIM_ENTRY(glPopAttrib);
     GLSHIM_COMPILE(glPopAttrib());
     Context* c = ctxOutsideBeginEnd();
     if (!c) return;

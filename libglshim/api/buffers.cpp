@@ -273,25 +273,48 @@ using namespace glshim::api;
 // NOTE: buffer object commands are never compiled into display lists (§5.4).
 // The core names and the ARB_vertex_buffer_object aliases share one implementation.
 #define GLSHIM_BUFFER_ENTRY_POINTS(S)                                                               \
-    GLSHIM_EXPORT void glGenBuffers##S(GLsizei n, GLuint* buffers) { genBuffers(n, buffers); }      \
-    GLSHIM_EXPORT void glDeleteBuffers##S(GLsizei n, const GLuint* buffers) { deleteBuffers(n, buffers); } \
-    GLSHIM_EXPORT GLboolean glIsBuffer##S(GLuint buffer) { return isBuffer(buffer); }               \
-    GLSHIM_EXPORT void glBindBuffer##S(GLenum target, GLuint buffer) { bindBuffer(target, buffer); } \
+    GLSHIM_EXPORT void glGenBuffers##S(GLsizei n, GLuint* buffers) {                                \
+        GLSHIM_ENTRY(glGenBuffers##S, n, buffers);                                                  \
+        genBuffers(n, buffers);                                                                     \
+    }                                                                                               \
+    GLSHIM_EXPORT void glDeleteBuffers##S(GLsizei n, const GLuint* buffers) {                       \
+        GLSHIM_ENTRY(glDeleteBuffers##S, n, buffers);                                               \
+        deleteBuffers(n, buffers);                                                                  \
+    }                                                                                               \
+    GLSHIM_EXPORT GLboolean glIsBuffer##S(GLuint buffer) {                                          \
+        GLSHIM_ENTRY(glIsBuffer##S, buffer);                                                        \
+        return isBuffer(buffer);                                                                    \
+    }                                                                                               \
+    GLSHIM_EXPORT void glBindBuffer##S(GLenum target, GLuint buffer) {                              \
+        GLSHIM_ENTRY(glBindBuffer##S, target, buffer);                                              \
+        bindBuffer(target, buffer);                                                                 \
+    }                                                                                               \
     GLSHIM_EXPORT void glBufferData##S(GLenum target, GLsizeiptr size, const void* data, GLenum usage) { \
+        GLSHIM_ENTRY(glBufferData##S, target, size, data, usage);                                        \
         bufferData(target, size, data, usage);                                                      \
     }                                                                                               \
     GLSHIM_EXPORT void glBufferSubData##S(GLenum target, GLintptr offset, GLsizeiptr size, const void* data) { \
+        GLSHIM_ENTRY(glBufferSubData##S, target, offset, size, data);                                          \
         bufferSubData(target, offset, size, data);                                                  \
     }                                                                                               \
     GLSHIM_EXPORT void glGetBufferSubData##S(GLenum target, GLintptr offset, GLsizeiptr size, void* data) { \
+        GLSHIM_ENTRY(glGetBufferSubData##S, target, offset, size, data);                                    \
         getBufferSubData(target, offset, size, data);                                               \
     }                                                                                               \
-    GLSHIM_EXPORT void* glMapBuffer##S(GLenum target, GLenum access) { return mapBuffer(target, access); } \
-    GLSHIM_EXPORT GLboolean glUnmapBuffer##S(GLenum target) { return unmapBuffer(target); }         \
+    GLSHIM_EXPORT void* glMapBuffer##S(GLenum target, GLenum access) {                              \
+        GLSHIM_ENTRY(glMapBuffer##S, target, access);                                               \
+        return mapBuffer(target, access);                                                           \
+    }                                                                                               \
+    GLSHIM_EXPORT GLboolean glUnmapBuffer##S(GLenum target) {                                       \
+        GLSHIM_ENTRY(glUnmapBuffer##S, target);                                                     \
+        return unmapBuffer(target);                                                                 \
+    }                                                                                               \
     GLSHIM_EXPORT void glGetBufferParameteriv##S(GLenum target, GLenum pname, GLint* params) {      \
+        GLSHIM_ENTRY(glGetBufferParameteriv##S, target, pname, params);                             \
         getBufferParameteriv(target, pname, params);                                                \
     }                                                                                               \
     GLSHIM_EXPORT void glGetBufferPointerv##S(GLenum target, GLenum pname, void** params) {         \
+        GLSHIM_ENTRY(glGetBufferPointerv##S, target, pname, params);                                \
         getBufferPointerv(target, pname, params);                                                   \
     }
 

@@ -8,10 +8,33 @@
 #include <cstdint>
 #include <limits>
 
+#include "backends/forward/proc.hpp"
 #include "state/context.hpp"
 #include "state/fp_env.hpp"
 
 #define GLSHIM_EXPORT extern "C" __attribute__((visibility("default")))
+
+namespace glshim::api {
+// Called when a GL entry point runs on a thread where glshim has no context current: adopts the
+// driver context current on the thread, if any (then state::current() returns its glshim
+// state). True when the call must go to the driver untouched: the thread's current driver
+// context is one glshim does not serve (OpenGL ES, a core profile the program created).
+// False with nothing current at all: the call does nothing, as GL says (one warning). api/interpose.cpp.
+bool resolveNoContext(const char* entryPoint);
+}  // namespace glshim::api
+
+// The first statement of every GL entry point glshim owns: on a thread without a glshim context,
+// adopt the driver's current context, or hand the call to the driver as issued when that context
+// is one glshim does not serve.
+#define GLSHIM_ENTRY(name, ...)                                                                     \
+    do {                                                                                            \
+        if (__builtin_expect(::glshim::state::current() == nullptr, 0) &&                           \
+            ::glshim::api::resolveNoContext(#name)) {                                               \
+            static constinit ::glshim::forward::Proc<decltype(&::name)> driver_(#name);             \
+            if (auto* f_ = driver_.get()) return f_(__VA_ARGS__);                                   \
+            return decltype(::name(__VA_ARGS__))();                                                 \
+        }                                                                                           \
+    } while (0)
 
 namespace glshim::api {
 

@@ -93,13 +93,16 @@ void setEnable(GLenum cap, bool value) {
 using namespace glshim::api;
 
 GLSHIM_EXPORT void glEnable(GLenum cap) {
+    GLSHIM_ENTRY(glEnable, cap);
     GLSHIM_COMPILE(glEnable(cap));
     setEnable(cap, true); }
 GLSHIM_EXPORT void glDisable(GLenum cap) {
+    GLSHIM_ENTRY(glDisable, cap);
     GLSHIM_COMPILE(glDisable(cap));
     setEnable(cap, false); }
 
 GLSHIM_EXPORT GLboolean glIsEnabled(GLenum cap) {
+    GLSHIM_ENTRY(glIsEnabled, cap);
     Context* c = ctxOutsideBeginEnd();
     if (!c) return GL_FALSE;
     bool v = false;
@@ -113,6 +116,7 @@ GLSHIM_EXPORT GLboolean glIsEnabled(GLenum cap) {
 }
 
 GLSHIM_EXPORT void glFrontFace(GLenum mode) {
+    GLSHIM_ENTRY(glFrontFace, mode);
     GLSHIM_COMPILE(glFrontFace(mode));
     Context* c = ctxOutsideBeginEnd();
     if (!c) return;

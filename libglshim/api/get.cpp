@@ -143,12 +143,25 @@ void get(GLenum pname, T* out) {
 
 using namespace glshim::api;
 
-GLSHIM_EXPORT void glGetBooleanv(GLenum pname, GLboolean* data) { get(pname, data); }
-GLSHIM_EXPORT void glGetIntegerv(GLenum pname, GLint* data) { get(pname, data); }
-GLSHIM_EXPORT void glGetFloatv(GLenum pname, GLfloat* data) { get(pname, data); }
-GLSHIM_EXPORT void glGetDoublev(GLenum pname, GLdouble* data) { get(pname, data); }
+GLSHIM_EXPORT void glGetBooleanv(GLenum pname, GLboolean* data) {
+    GLSHIM_ENTRY(glGetBooleanv, pname, data);
+    get(pname, data);
+}
+GLSHIM_EXPORT void glGetIntegerv(GLenum pname, GLint* data) {
+    GLSHIM_ENTRY(glGetIntegerv, pname, data);
+    get(pname, data);
+}
+GLSHIM_EXPORT void glGetFloatv(GLenum pname, GLfloat* data) {
+    GLSHIM_ENTRY(glGetFloatv, pname, data);
+    get(pname, data);
+}
+GLSHIM_EXPORT void glGetDoublev(GLenum pname, GLdouble* data) {
+    GLSHIM_ENTRY(glGetDoublev, pname, data);
+    get(pname, data);
+}
 
 GLSHIM_EXPORT GLenum glGetError(void) {
+    GLSHIM_ENTRY(glGetError);
     Context* c = ctx();
     if (!c) return GL_NO_ERROR;
     if (c->insideBeginEnd) {

@@ -50,6 +50,7 @@ void vertexv(const T* v) {
 using namespace glshim::api;
 
 GLSHIM_EXPORT void glBegin(GLenum mode) {
+    GLSHIM_ENTRY(glBegin, mode);
     const state::NonStopFloatingPoint nonStop;
     if (Context* rc = ctx(); rc && recordBegin(*rc, mode)) return;
     Context* c = ctxOutsideBeginEnd();
@@ -61,6 +62,7 @@ GLSHIM_EXPORT void glBegin(GLenum mode) {
 }
 
 GLSHIM_EXPORT void glEnd(void) {
+    GLSHIM_ENTRY(glEnd);
     Context* c = ctx();
     if (!c) return;
     const state::NonStopFloatingPoint nonStop;
@@ -72,20 +74,32 @@ GLSHIM_EXPORT void glEnd(void) {
 
 #define GLSHIM_VERTEX_ENTRY_POINTS(suffix, T)                                                       \
     GLSHIM_EXPORT void glVertex2##suffix(T x, T y) {                                                \
+        GLSHIM_ENTRY(glVertex2##suffix, x, y);                                                      \
         const T v[2] = {x, y};                                                                      \
         vertexv<2>(v);                                                                              \
     }                                                                                               \
     GLSHIM_EXPORT void glVertex3##suffix(T x, T y, T z) {                                           \
+        GLSHIM_ENTRY(glVertex3##suffix, x, y, z);                                                   \
         const T v[3] = {x, y, z};                                                                   \
         vertexv<3>(v);                                                                              \
     }                                                                                               \
     GLSHIM_EXPORT void glVertex4##suffix(T x, T y, T z, T w) {                                      \
+        GLSHIM_ENTRY(glVertex4##suffix, x, y, z, w);                                                \
         const T v[4] = {x, y, z, w};                                                                \
         vertexv<4>(v);                                                                              \
     }                                                                                               \
-    GLSHIM_EXPORT void glVertex2##suffix##v(const T* v) { vertexv<2>(v); }                          \
-    GLSHIM_EXPORT void glVertex3##suffix##v(const T* v) { vertexv<3>(v); }                          \
-    GLSHIM_EXPORT void glVertex4##suffix##v(const T* v) { vertexv<4>(v); }
+    GLSHIM_EXPORT void glVertex2##suffix##v(const T* v) {                                           \
+        GLSHIM_ENTRY(glVertex2##suffix##v, v);                                                      \
+        vertexv<2>(v);                                                                              \
+    }                                                                                               \
+    GLSHIM_EXPORT void glVertex3##suffix##v(const T* v) {                                           \
+        GLSHIM_ENTRY(glVertex3##suffix##v, v);                                                      \
+        vertexv<3>(v);                                                                              \
+    }                                                                                               \
+    GLSHIM_EXPORT void glVertex4##suffix##v(const T* v) {                                           \
+        GLSHIM_ENTRY(glVertex4##suffix##v, v);                                                      \
+        vertexv<4>(v);                                                                              \
+    }
 
 GLSHIM_VERTEX_ENTRY_POINTS(s, GLshort)
 GLSHIM_VERTEX_ENTRY_POINTS(i, GLint)
@@ -97,6 +111,7 @@ GLSHIM_VERTEX_ENTRY_POINTS(d, GLdouble)
 // INVALID_OPERATION and ignored, rather than its glEnd closing the open primitive.
 #define GLSHIM_RECT_ENTRY_POINTS(suffix, T)                                                         \
     GLSHIM_EXPORT void glRect##suffix(T x1, T y1, T x2, T y2) {                                     \
+        GLSHIM_ENTRY(glRect##suffix, x1, y1, x2, y2);                                               \
         if (Context* c = ctx(); c && c->insideBeginEnd && !compiling(*c))                           \
             return c->setError(GL_INVALID_OPERATION);                                               \
         glBegin(GL_POLYGON);                                                                        \
@@ -107,6 +122,7 @@ GLSHIM_VERTEX_ENTRY_POINTS(d, GLdouble)
         glEnd();                                                                                    \
     }                                                                                               \
     GLSHIM_EXPORT void glRect##suffix##v(const T* v1, const T* v2) {                                \
+        GLSHIM_ENTRY(glRect##suffix##v, v1, v2);                                                    \
         Context* c = ctx();                                                                         \
         if (!c) return;                                                                             \
         if (!v1 || !v2) return nullArgument(*c);                                                    \

@@ -1,49 +1,118 @@
-// Interposition of the window-system entry points: per-driver-context glshim state on make-current
-// and destroy, and get-proc-address answering glshim's own entry points first (drop-in use).
+// Every way a program reaches GL goes through glshim: the window-system make-current and destroy
+// calls (per-driver-context glshim state), get-proc-address, dlopen of the GL libraries, and the
+// adoption of a driver context made current where glshim did not see it (drop-in use).
 #include <GL/gl.h>
 #include <dlfcn.h>
 
+#include <cstdio>
 #include <cstring>
+#include <string>
+#include <string_view>
+#include <unordered_map>
 #include <vector>
 
 #include "api/common.hpp"
 #include "backends/core33/selection.hpp"
+#include "backends/forward/driver_libraries.hpp"
 #include "backends/forward/forwarding.hpp"
 #include "state/handle.hpp"
 #include "state/log.hpp"
 
 namespace {
 
+using glshim::forward::Library;
+using glshim::forward::Platform;
 using glshim::forward::Proc;
 using VoidFn = void (*)();
 
-// glshim's own definition of `name`, if it exports one.
-void* ownSym(const char* name) {
-    static void* self = [] {
-        Dl_info info{};
-        if (!dladdr(reinterpret_cast<void*>(&ownSym), &info) || !info.dli_fname) return static_cast<void*>(nullptr);
-        return dlopen(info.dli_fname, RTLD_LAZY | RTLD_NOLOAD);
+// glshim's own handle, as a dlopen of its file gives it.
+void* selfHandle() {
+    static void* self = glshim::forward::realDlopen(glshim::forward::selfPath(), RTLD_LAZY | RTLD_NOLOAD);
+    return self;
+}
+
+// The forwarders glshim generated, by name: an export that is still one is not glshim's own.
+const std::unordered_map<std::string_view, void*>& forwarders() {
+    static const auto* table = [] {
+        auto* m = new std::unordered_map<std::string_view, void*>;
+        using namespace glshim::forward;
+        const std::pair<const ForwarderEntry*, std::size_t> all[] = {{kGlForwarders, kGlForwarderCount},
+                                                                     {kGlxForwarders, kGlxForwarderCount},
+                                                                     {kEglForwarders, kEglForwarderCount},
+                                                                     {kOsmesaForwarders, kOsmesaForwarderCount}};
+        for (const auto& [entries, n] : all)
+            for (std::size_t i = 0; i < n; ++i) m->emplace(entries[i].name, entries[i].fn);
+        return m;
     }();
-    if (!self || !name) return nullptr;
-    // Only GL entry points: the window-system names resolve to the driver's own.
-    if (std::strncmp(name, "gl", 2) != 0 || std::strncmp(name, "glX", 3) == 0) return nullptr;
-    return dlsym(self, name);
+    return *table;
+}
+
+bool glName(const char* name) {
+    return std::strncmp(name, "gl", 2) == 0 || std::strncmp(name, "egl", 3) == 0 || std::strncmp(name, "OSMesa", 6) == 0;
+}
+
+// What get-proc-address answers for `name`: glshim's function when glshim defines it, its
+// forwarder when the driver has the function (`driverHas`), else nullptr (the driver's answer).
+void* ownSym(const char* name, bool driverHas) {
+    if (!name || !glName(name) || !selfHandle()) return nullptr;
+    void* own = dlsym(selfHandle(), name);
+    if (!own) return nullptr;
+    const auto& fw = forwarders();
+    const auto it = fw.find(name);
+    const bool forwarder = it != fw.end() && it->second == own;
+    return !forwarder || driverHas ? own : nullptr;
+}
+
+const char* platformName(Platform p) {
+    switch (p) {
+        case Platform::OSMesa: return "OSMesa";
+        case Platform::GLX: return "GLX";
+        case Platform::EGL: return "EGL";
+        default: return "no";
+    }
 }
 
 // After the driver made `driverCtx` current (or released with nullptr), do the same for glshim.
-void afterMakeCurrent(const void* driverCtx) {
-    GlshimContext* h = glshim::state::contextForDriver(driverCtx);
+void afterMakeCurrent(const void* driverCtx, Platform platform, const char* via) {
+    bool foreign = false;
+    // The platform first: the questions contextForDriver asks the driver resolve GL names by it.
+    glshim::forward::setCurrentPlatform(driverCtx ? platform : Platform::None);
+    GlshimContext* h = glshim::state::contextForDriver(driverCtx, platformName(platform), via, &foreign);
+    glshim::state::setForeignCurrent(foreign);
     const bool fresh = h && h->impl.viewport.viewport == std::array<int, 4>{0, 0, 0, 0};
     glshim::state::makeCurrentHandle(h);
     if (fresh) {
         // The viewport starts as the drawable's size on first make-current (§2.11.1): ask the driver.
-        static Proc<void (*)(GLenum, GLint*)> getIntegerv("glGetIntegerv");
+        static constinit Proc<void (*)(GLenum, GLint*)> getIntegerv("glGetIntegerv");
         if (auto* f = getIntegerv.get()) {
             GLint vp[4] = {0, 0, 0, 0};
             f(GL_VIEWPORT, vp);
             h->impl.viewport.viewport = {vp[0], vp[1], vp[2], vp[3]};
         }
     }
+}
+
+// The driver context current on this thread, and its window system, from the libraries in the
+// process (none is loaded for the question).
+const void* driverCurrentContext(Platform* platform) {
+    using GetCurrent = void* (*)();
+    struct Probe {
+        const char* name;
+        Platform platform;
+    };
+    static const Probe kProbes[] = {
+        {"OSMesaGetCurrentContext", Platform::OSMesa}, {"glXGetCurrentContext", Platform::GLX},
+        {"eglGetCurrentContext", Platform::EGL}};
+    for (const Probe& p : kProbes) {
+        void* f = dlsym(RTLD_NEXT, p.name);
+        if (!f) f = glshim::forward::loadedSymbol(p.name);
+        if (!f) continue;
+        if (void* ctx = reinterpret_cast<GetCurrent>(f)()) {
+            *platform = p.platform;
+            return ctx;
+        }
+    }
+    return nullptr;
 }
 
 // OSMesa attribute names (GL/osmesa.h).
@@ -53,7 +122,7 @@ constexpr int kOsmesaFormat = 0x22, kOsmesaDepthBits = 0x30, kOsmesaStencilBits 
 using OSMesaCreateAttribs = void* (*)(const int*, void*);
 
 OSMesaCreateAttribs realCreateAttribs() {
-    static Proc<OSMesaCreateAttribs> real("OSMesaCreateContextAttribs");
+    static constinit Proc<OSMesaCreateAttribs> real("OSMesaCreateContextAttribs");
     return real.get();
 }
 
@@ -88,12 +157,59 @@ void* createCoreInstead(const std::vector<int>& pairs, void* sharelist) {
 
 bool coreRequested() { return glshim::backends::core33::backendFromEnvironment() == GLSHIM_BACKEND_CORE; }
 
+// The driver's get-proc-address answer for `name`.
+template <typename Gpa, typename Name>
+VoidFn driverProc(Proc<Gpa>& real, Name name) {
+    auto* f = real.get();
+    return f ? f(name) : nullptr;
+}
+
 }  // namespace
 
-// OSMesa (GL/osmesa.h): OSMesaContext is a pointer.
+namespace glshim::api {
+
+bool resolveNoContext(const char* entryPoint) {
+    if (state::foreignCurrent()) return true;
+    Platform platform = Platform::None;
+    const void* drv = driverCurrentContext(&platform);
+    if (!drv) {
+        state::warnOnce(std::string(entryPoint) +
+                        " was called with no GL context current: ignored (as are later calls without one)");
+        return false;
+    }
+    // NOTE: made current where glshim did not see it (a loader glshim does not interpose):
+    // the driver's context is adopted as if glshim had seen its make-current.
+    afterMakeCurrent(drv, platform, (std::string("adoption at ") + entryPoint).c_str());
+    return state::foreignCurrent();
+}
+
+}  // namespace glshim::api
+
+// ---- dlopen -----------------------------------------------------------------------------------
+
+// NOTE: a program (SDL, GLFW, waffle, Qt, libepoxy, glad) that dlopens a GL library gets glshim's
+// own handle, whose dlsym finds glshim's definition of every GL, GLX, EGL and OSMesa name (its
+// generated forwarders reach the real library, which is loaded and kept); every other file is the
+// system's dlopen.
+GLSHIM_EXPORT void* dlopen(const char* fileName, int flags) {
+    const Library lib = glshim::forward::libraryOfFileName(fileName);
+    void* real = glshim::forward::realDlopen(fileName, flags);
+    if (lib == Library::Count || !real) return real;
+    glshim::forward::noteProgramHandle(lib, real);
+    void* self = glshim::forward::realDlopen(glshim::forward::selfPath(), (flags & ~RTLD_NOLOAD) | RTLD_NOLOAD);
+    if (!self) return real;
+    glshim::state::logDebug(std::string("dlopen(\"") + fileName + "\") answered with glshim's own handle");
+    return self;
+}
+
+// ---- OSMesa (GL/osmesa.h): OSMesaContext is a pointer ------------------------------------------
+
 GLSHIM_EXPORT void* OSMesaCreateContextAttribs(const int* attribList, void* sharelist) {
     OSMesaCreateAttribs create = realCreateAttribs();
-    if (!create) return nullptr;
+    if (!create) {
+        glshim::forward::missingDriverFunction("OSMesaCreateContextAttribs", "libOSMesa.so.8");
+        return nullptr;
+    }
     std::vector<int> pairs;
     bool askedCore = false;
     for (const int* p = attribList; p && p[0] != 0; p += 2) {
@@ -102,9 +218,7 @@ GLSHIM_EXPORT void* OSMesaCreateContextAttribs(const int* attribList, void* shar
     }
     if (!askedCore && coreRequested())
         if (void* ctx = createCoreInstead(pairs, sharelist)) return ctx;
-    void* ctx = create(attribList, sharelist);
-    if (ctx && askedCore) glshim::state::requestDriverBackend(ctx, GLSHIM_BACKEND_CORE);
-    return ctx;
+    return create(attribList, sharelist);
 }
 
 GLSHIM_EXPORT void* OSMesaCreateContextExt(GLenum format, GLint depthBits, GLint stencilBits, GLint accumBits,
@@ -114,9 +228,13 @@ GLSHIM_EXPORT void* OSMesaCreateContextExt(GLenum format, GLint depthBits, GLint
                                         kOsmesaStencilBits, stencilBits};
         if (void* ctx = createCoreInstead(pairs, sharelist)) return ctx;
     }
-    static Proc<void* (*)(GLenum, GLint, GLint, GLint, void*)> real("OSMesaCreateContextExt");
+    static constinit Proc<void* (*)(GLenum, GLint, GLint, GLint, void*)> real("OSMesaCreateContextExt");
     auto* f = real.get();
-    return f ? f(format, depthBits, stencilBits, accumBits, sharelist) : nullptr;
+    if (!f) {
+        glshim::forward::missingDriverFunction("OSMesaCreateContextExt", "libOSMesa.so.8");
+        return nullptr;
+    }
+    return f(format, depthBits, stencilBits, accumBits, sharelist);
 }
 
 GLSHIM_EXPORT void* OSMesaCreateContext(GLenum format, void* sharelist) {
@@ -126,87 +244,123 @@ GLSHIM_EXPORT void* OSMesaCreateContext(GLenum format, void* sharelist) {
                                         kOsmesaStencilBits, 8};
         if (void* ctx = createCoreInstead(pairs, sharelist)) return ctx;
     }
-    static Proc<void* (*)(GLenum, void*)> real("OSMesaCreateContext");
+    static constinit Proc<void* (*)(GLenum, void*)> real("OSMesaCreateContext");
     auto* f = real.get();
-    return f ? f(format, sharelist) : nullptr;
+    if (!f) {
+        glshim::forward::missingDriverFunction("OSMesaCreateContext", "libOSMesa.so.8");
+        return nullptr;
+    }
+    return f(format, sharelist);
 }
 
 GLSHIM_EXPORT GLboolean OSMesaMakeCurrent(void* ctx, void* buffer, GLenum type, GLsizei width, GLsizei height) {
-    static Proc<GLboolean (*)(void*, void*, GLenum, GLsizei, GLsizei)> real("OSMesaMakeCurrent");
+    static constinit Proc<GLboolean (*)(void*, void*, GLenum, GLsizei, GLsizei)> real("OSMesaMakeCurrent");
     auto* f = real.get();
-    if (!f) return GL_FALSE;
+    if (!f) {
+        glshim::forward::missingDriverFunction("OSMesaMakeCurrent", "libOSMesa.so.8");
+        return GL_FALSE;
+    }
     const GLboolean ok = f(ctx, buffer, type, width, height);
-    if (ok) afterMakeCurrent(ctx);
+    if (ok) afterMakeCurrent(ctx, Platform::OSMesa, "OSMesaMakeCurrent");
     return ok;
 }
 
 GLSHIM_EXPORT void OSMesaDestroyContext(void* ctx) {
-    static Proc<void (*)(void*)> real("OSMesaDestroyContext");
+    static constinit Proc<void (*)(void*)> real("OSMesaDestroyContext");
     glshim::state::destroyContextForDriver(ctx);
     if (auto* f = real.get()) f(ctx);
 }
 
 GLSHIM_EXPORT VoidFn OSMesaGetProcAddress(const char* name) {
-    if (void* own = ownSym(name)) return reinterpret_cast<VoidFn>(own);
-    static Proc<VoidFn (*)(const char*)> real("OSMesaGetProcAddress");
-    auto* f = real.get();
-    return f ? f(name) : nullptr;
+    static constinit Proc<VoidFn (*)(const char*)> real("OSMesaGetProcAddress");
+    const VoidFn driver = driverProc(real, name);
+    if (void* own = ownSym(name, driver != nullptr)) return reinterpret_cast<VoidFn>(own);
+    return driver;
 }
 
-// GLX (GL/glx.h): Display* and GLXContext are pointers, GLXDrawable an XID, Bool an int.
+// ---- GLX (GL/glx.h): Display* and GLXContext are pointers, GLXDrawable an XID, Bool an int -----
+
 GLSHIM_EXPORT int glXMakeCurrent(void* dpy, unsigned long drawable, void* ctx) {
-    static Proc<int (*)(void*, unsigned long, void*)> real("glXMakeCurrent");
+    static constinit Proc<int (*)(void*, unsigned long, void*)> real("glXMakeCurrent");
     auto* f = real.get();
-    if (!f) return 0;
+    if (!f) {
+        glshim::forward::missingDriverFunction("glXMakeCurrent", "libGL.so.1");
+        return 0;
+    }
     const int ok = f(dpy, drawable, ctx);
-    if (ok) afterMakeCurrent(ctx);
+    if (ok) afterMakeCurrent(ctx, Platform::GLX, "glXMakeCurrent");
     return ok;
 }
 
 GLSHIM_EXPORT int glXMakeContextCurrent(void* dpy, unsigned long draw, unsigned long read, void* ctx) {
-    static Proc<int (*)(void*, unsigned long, unsigned long, void*)> real("glXMakeContextCurrent");
+    static constinit Proc<int (*)(void*, unsigned long, unsigned long, void*)> real("glXMakeContextCurrent");
     auto* f = real.get();
-    if (!f) return 0;
+    if (!f) {
+        glshim::forward::missingDriverFunction("glXMakeContextCurrent", "libGL.so.1");
+        return 0;
+    }
     const int ok = f(dpy, draw, read, ctx);
-    if (ok) afterMakeCurrent(ctx);
+    if (ok) afterMakeCurrent(ctx, Platform::GLX, "glXMakeContextCurrent");
+    return ok;
+}
+
+GLSHIM_EXPORT int glXMakeCurrentReadSGI(void* dpy, unsigned long draw, unsigned long read, void* ctx) {
+    static constinit Proc<int (*)(void*, unsigned long, unsigned long, void*)> real("glXMakeCurrentReadSGI");
+    auto* f = real.get();
+    if (!f) {
+        glshim::forward::missingDriverFunction("glXMakeCurrentReadSGI", "libGL.so.1");
+        return 0;
+    }
+    const int ok = f(dpy, draw, read, ctx);
+    if (ok) afterMakeCurrent(ctx, Platform::GLX, "glXMakeCurrentReadSGI");
     return ok;
 }
 
 GLSHIM_EXPORT void glXDestroyContext(void* dpy, void* ctx) {
-    static Proc<void (*)(void*, void*)> real("glXDestroyContext");
+    static constinit Proc<void (*)(void*, void*)> real("glXDestroyContext");
     glshim::state::destroyContextForDriver(ctx);
     if (auto* f = real.get()) f(dpy, ctx);
 }
 
 GLSHIM_EXPORT VoidFn glXGetProcAddressARB(const GLubyte* name) {
-    if (void* own = ownSym(reinterpret_cast<const char*>(name))) return reinterpret_cast<VoidFn>(own);
-    static Proc<VoidFn (*)(const GLubyte*)> real("glXGetProcAddressARB");
-    auto* f = real.get();
-    return f ? f(name) : nullptr;
+    static constinit Proc<VoidFn (*)(const GLubyte*)> real("glXGetProcAddressARB");
+    const VoidFn driver = driverProc(real, name);
+    if (void* own = ownSym(reinterpret_cast<const char*>(name), driver != nullptr)) return reinterpret_cast<VoidFn>(own);
+    return driver;
 }
 
 GLSHIM_EXPORT VoidFn glXGetProcAddress(const GLubyte* name) { return glXGetProcAddressARB(name); }
 
-// EGL (EGL/egl.h): EGLDisplay, EGLSurface and EGLContext are pointers, EGLBoolean an unsigned int.
+// ---- EGL (EGL/egl.h): EGLDisplay, EGLSurface and EGLContext are pointers, EGLBoolean an unsigned int
+
 GLSHIM_EXPORT unsigned int eglMakeCurrent(void* dpy, void* draw, void* read, void* ctx) {
-    static Proc<unsigned int (*)(void*, void*, void*, void*)> real("eglMakeCurrent");
+    static constinit Proc<unsigned int (*)(void*, void*, void*, void*)> real("eglMakeCurrent");
     auto* f = real.get();
-    if (!f) return 0;
+    if (!f) {
+        glshim::forward::missingDriverFunction("eglMakeCurrent", "libEGL.so.1");
+        return 0;
+    }
     const unsigned int ok = f(dpy, draw, read, ctx);
-    if (ok) afterMakeCurrent(ctx);
+    if (ok) afterMakeCurrent(ctx, Platform::EGL, "eglMakeCurrent");
     return ok;
 }
 
 GLSHIM_EXPORT unsigned int eglDestroyContext(void* dpy, void* ctx) {
-    static Proc<unsigned int (*)(void*, void*)> real("eglDestroyContext");
+    static constinit Proc<unsigned int (*)(void*, void*)> real("eglDestroyContext");
     glshim::state::destroyContextForDriver(ctx);
     auto* f = real.get();
     return f ? f(dpy, ctx) : 0;
 }
 
 GLSHIM_EXPORT VoidFn eglGetProcAddress(const char* name) {
-    if (void* own = ownSym(name)) return reinterpret_cast<VoidFn>(own);
-    static Proc<VoidFn (*)(const char*)> real("eglGetProcAddress");
-    auto* f = real.get();
-    return f ? f(name) : nullptr;
+    static constinit Proc<VoidFn (*)(const char*)> real("eglGetProcAddress");
+    const VoidFn driver = driverProc(real, name);
+    if (void* own = ownSym(name, driver != nullptr)) return reinterpret_cast<VoidFn>(own);
+    return driver;
+}
+
+// ---- glshim's own view of the driver -----------------------------------------------------------
+
+GLSHIM_EXPORT void* glshimDriverProcAddress(const char* name) {
+    return name ? glshim::forward::driverSym(name) : nullptr;
 }

@@ -185,29 +185,43 @@ void lightModel(GLenum pname, const void* params, bool scalar, bool isInt) {
 using namespace glshim::api;
 
 GLSHIM_EXPORT void glLightf(GLenum light, GLenum pname, GLfloat param) {
+    GLSHIM_ENTRY(glLightf, light, pname, param);
     GLSHIM_COMPILE(glLightf(light, pname, param));
     lightv(light, pname, &param, true); }
 GLSHIM_EXPORT void glLighti(GLenum light, GLenum pname, GLint param) {
+    GLSHIM_ENTRY(glLighti, light, pname, param);
     GLSHIM_COMPILE(glLighti(light, pname, param));
     lightiv(light, pname, &param, true); }
 GLSHIM_EXPORT void glLightfv(GLenum light, GLenum pname, const GLfloat* params) {
+    GLSHIM_ENTRY(glLightfv, light, pname, params);
     GLSHIM_COMPILE_V(GLfloat, 4, lightPnameSize(pname), params, glLightfv(light, pname, P_));
     lightv(light, pname, params, false); }
 GLSHIM_EXPORT void glLightiv(GLenum light, GLenum pname, const GLint* params) {
+    GLSHIM_ENTRY(glLightiv, light, pname, params);
     GLSHIM_COMPILE_V(GLint, 4, lightPnameSize(pname), params, glLightiv(light, pname, P_));
     lightiv(light, pname, params, false); }
-GLSHIM_EXPORT void glGetLightfv(GLenum light, GLenum pname, GLfloat* params) { getLight(light, pname, params); }
-GLSHIM_EXPORT void glGetLightiv(GLenum light, GLenum pname, GLint* params) { getLight(light, pname, params); }
+GLSHIM_EXPORT void glGetLightfv(GLenum light, GLenum pname, GLfloat* params) {
+    GLSHIM_ENTRY(glGetLightfv, light, pname, params);
+    getLight(light, pname, params);
+}
+GLSHIM_EXPORT void glGetLightiv(GLenum light, GLenum pname, GLint* params) {
+    GLSHIM_ENTRY(glGetLightiv, light, pname, params);
+    getLight(light, pname, params);
+}
 
 GLSHIM_EXPORT void glLightModelf(GLenum pname, GLfloat param) {
+    GLSHIM_ENTRY(glLightModelf, pname, param);
     GLSHIM_COMPILE(glLightModelf(pname, param));
     lightModel(pname, &param, true, false); }
 GLSHIM_EXPORT void glLightModeli(GLenum pname, GLint param) {
+    GLSHIM_ENTRY(glLightModeli, pname, param);
     GLSHIM_COMPILE(glLightModeli(pname, param));
     lightModel(pname, &param, true, true); }
 GLSHIM_EXPORT void glLightModelfv(GLenum pname, const GLfloat* params) {
+    GLSHIM_ENTRY(glLightModelfv, pname, params);
     GLSHIM_COMPILE_V(GLfloat, 4, lightModelSize(pname), params, glLightModelfv(pname, P_));
     lightModel(pname, params, false, false); }
 GLSHIM_EXPORT void glLightModeliv(GLenum pname, const GLint* params) {
+    GLSHIM_ENTRY(glLightModeliv, pname, params);
     GLSHIM_COMPILE_V(GLint, 4, lightModelSize(pname), params, glLightModeliv(pname, P_));
     lightModel(pname, params, false, true); }

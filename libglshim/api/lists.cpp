@@ -15,6 +15,7 @@ using state::DisplayList;
 using state::GeometryBlock;
 
 state::DisplayLists& L(Context& c) { return c.lists; }
+void freeDriverLists(Context& c);
 
 // Applies the attributes in `mask` of v to the current values, as the glNormal/glColor/… calls
 // the list recorded would.
@@ -97,6 +98,7 @@ void callList(Context& c, GLuint name) {
     ++lists.callDepth;
     for (const auto& cmd : keep->commands) cmd(c);
     --lists.callDepth;
+    freeDriverLists(c);
 }
 
 // Offset of list i of a glCallLists array of `type`, or false for an invalid type.
@@ -155,11 +157,58 @@ void callLists(Context& c, GLsizei n, GLenum type, const void* data) {
     }
 }
 
+// Frees the driver lists of deleted and replaced lists once no list executes.
+void freeDriverLists(Context& c) {
+    auto& lists = L(c);
+    if (lists.callDepth != 0 || lists.driverListsToFree.empty()) return;
+    if (c.backendImpl)
+        for (GLuint name : lists.driverListsToFree) c.backendImpl->deleteDriverList(name);
+    lists.driverListsToFree.clear();
+}
+
+// A list that goes away (deleted, or replaced by glEndList): its driver lists are freed with it.
+void dropList(Context& c, const std::shared_ptr<const DisplayList>& list) {
+    if (!list || list->driverLists.empty()) return;
+    auto& pending = L(c).driverListsToFree;
+    pending.insert(pending.end(), list->driverLists.begin(), list->driverLists.end());
+}
+
+// The driver list of one run of forwarded commands, executed in its place in the list.
+void replayDriverList(Context& c, GLuint name) {
+    backends::Backend* b = c.backendImpl.get();
+    if (!b || !b->forwards()) return;
+    const state::NonStopFloatingPoint nonStop;  // driverSync lights the raster position
+    b->sync(state::driverSync(c, false));
+    b->callDriverList(name);
+}
+
 }  // namespace
+
+void openDriverSegment(Context& c) {
+    auto& lists = L(c);
+    if (!compiling(c) || lists.openDriverList != 0 || !c.backendImpl) return;
+    if (lists.compilingMode == GL_COMPILE_AND_EXECUTE) {
+        const state::NonStopFloatingPoint nonStop;
+        c.backendImpl->sync(state::driverSync(c, false));  // the forwarded commands also execute now
+    }
+    const GLuint name = c.backendImpl->newDriverList(lists.compilingMode);
+    if (name == 0) return;
+    recordCommand(c, [name](Context& cc) { replayDriverList(cc, name); });
+    lists.compiling->driverLists.push_back(name);
+    lists.openDriverList = name;
+}
+
+void closeDriverSegment(Context& c) {
+    auto& lists = L(c);
+    if (lists.openDriverList == 0) return;
+    lists.openDriverList = 0;
+    if (c.backendImpl) c.backendImpl->endDriverList();
+}
 
 bool recordCommand(Context& c, std::function<void(Context&)> replay) {
     auto& lists = L(c);
     if (!compiling(c)) return false;
+    closeDriverSegment(c);
     if (lists.block) {
         // Attributes set before this command take effect before it, in order.
         GeometryBlock& b = *lists.block;
@@ -179,6 +228,7 @@ bool recordCommand(Context& c, std::function<void(Context&)> replay) {
 bool recordGeometry(Context& c, GLenum mode, const geometry::SoaBatch& vertices, unsigned explicitAttribs) {
     auto& lists = L(c);
     if (!compiling(c)) return false;
+    closeDriverSegment(c);
     if (lists.block) {
         // A draw call between Begin and End fails when the list runs.
         return recordCommand(c, [](Context& cc) { cc.setError(GL_INVALID_OPERATION); });
@@ -199,6 +249,7 @@ bool recordIndexedGeometry(Context& c, GLenum mode, const geometry::SoaBatch& un
                            const std::vector<std::uint32_t>& indices, unsigned explicitAttribs) {
     auto& lists = L(c);
     if (!compiling(c)) return false;
+    closeDriverSegment(c);
     if (lists.block) return recordCommand(c, [](Context& cc) { cc.setError(GL_INVALID_OPERATION); });
     struct Indexed {
         GLenum mode;
@@ -241,6 +292,7 @@ bool recordIndexedGeometry(Context& c, GLenum mode, const geometry::SoaBatch& un
 bool recordBegin(Context& c, GLenum mode) {
     auto& lists = L(c);
     if (!compiling(c)) return false;
+    closeDriverSegment(c);
     if (lists.block || mode > GL_POLYGON) {
         // Fails at execution (nested Begin, bad mode): keep it as a plain command.
         return recordCommand(c, [mode](Context&) { glBegin(mode); });
@@ -254,6 +306,7 @@ bool recordBegin(Context& c, GLenum mode) {
 bool recordEnd(Context& c) {
     auto& lists = L(c);
     if (!compiling(c)) return false;
+    closeDriverSegment(c);
     if (!lists.block) return recordCommand(c, [](Context&) { glEnd(); });
     std::shared_ptr<const GeometryBlock> block(lists.block.release());
     lists.compiling->commands.push_back([block](Context& cc) { replayBlock(cc, *block); });
@@ -264,6 +317,7 @@ bool recordAttribCompiling(Context& c, unsigned bit, const geometry::VertexIn& v
                            std::function<void(Context&)> replay) {
     auto& lists = L(c);
     if (!compiling(c)) return false;
+    closeDriverSegment(c);
     if (!lists.block) return recordCommand(c, std::move(replay));
     geometry::VertexIn& cur = lists.blockCurrent;
     if (bit & kAttrNormal) cur.normal = value.normal;
@@ -280,6 +334,7 @@ bool recordAttribCompiling(Context& c, unsigned bit, const geometry::VertexIn& v
 bool recordVertexCompiling(Context& c, const glm::vec4& position, std::function<void(Context&)> replay) {
     auto& lists = L(c);
     if (!compiling(c)) return false;
+    closeDriverSegment(c);
     if (!lists.block) return recordCommand(c, std::move(replay));  // a vertex outside Begin in this list
     geometry::VertexIn v = lists.blockCurrent;
     v.position = position;
@@ -295,6 +350,7 @@ bool recordVertexCompiling(Context& c, const glm::vec4& position, std::function<
 using namespace glshim::api;
 
 GLSHIM_EXPORT GLuint glGenLists(GLsizei range) {
+    GLSHIM_ENTRY(glGenLists, range);
     Context* c = ctxOutsideBeginEnd();
     if (!c) return 0;
     if (range < 0) {
@@ -331,6 +387,7 @@ GLSHIM_EXPORT GLuint glGenLists(GLsizei range) {
 }
 
 GLSHIM_EXPORT void glNewList(GLuint list, GLenum mode) {
+    GLSHIM_ENTRY(glNewList, list, mode);
     Context* c = ctxOutsideBeginEnd();
     if (!c) return;
     if (mode != GL_COMPILE && mode != GL_COMPILE_AND_EXECUTE) return c->setError(GL_INVALID_ENUM);
@@ -340,13 +397,16 @@ GLSHIM_EXPORT void glNewList(GLuint list, GLenum mode) {
     c->lists.compilingName = list;
     c->lists.compilingMode = mode;
     c->lists.block.reset();
+    c->lists.openDriverList = 0;
 }
 
 GLSHIM_EXPORT void glEndList(void) {
+    GLSHIM_ENTRY(glEndList);
     Context* c = ctx();
     if (!c) return;
     if (c->insideBeginEnd || !c->lists.compiling) return c->setError(GL_INVALID_OPERATION);
     auto& lists = c->lists;
+    closeDriverSegment(*c);
     if (lists.block) {
         // An unterminated glBegin: its primitive stays open when the list runs, for the
         // vertices and glEnd that follow it (another list, or immediate mode).
@@ -355,13 +415,17 @@ GLSHIM_EXPORT void glEndList(void) {
         lists.compiling->commands.push_back([block](Context& cc) { replayBlock(cc, *block); });
     }
     // NOTE: the list is replaced only now, so a list can call its old definition while compiling.
-    lists.lists[lists.compilingName] = std::move(lists.compiling);
+    auto& slot = lists.lists[lists.compilingName];
+    dropList(*c, slot);
+    slot = std::move(lists.compiling);
     lists.compiling.reset();
     lists.compilingName = 0;
     lists.compilingMode = 0;
+    freeDriverLists(*c);
 }
 
 GLSHIM_EXPORT void glCallList(GLuint list) {
+    GLSHIM_ENTRY(glCallList, list);
     const state::NonStopFloatingPoint nonStop;  // no FP trap inside glshim (state/fp_env.hpp)
     Context* c = ctx();  // legal between Begin and End
     if (!c) return;
@@ -370,6 +434,7 @@ GLSHIM_EXPORT void glCallList(GLuint list) {
 }
 
 GLSHIM_EXPORT void glCallLists(GLsizei n, GLenum type, const GLvoid* lists) {
+    GLSHIM_ENTRY(glCallLists, n, type, lists);
     const state::NonStopFloatingPoint nonStop;
     Context* c = ctx();
     if (!c) return;
@@ -397,6 +462,7 @@ GLSHIM_EXPORT void glCallLists(GLsizei n, GLenum type, const GLvoid* lists) {
 }
 
 GLSHIM_EXPORT void glListBase(GLuint base) {
+    GLSHIM_ENTRY(glListBase, base);
     Context* c = ctxOutsideBeginEnd();
     if (!c) return;
     if (recordCommand(*c, [base](Context&) { glListBase(base); })) return;
@@ -404,6 +470,7 @@ GLSHIM_EXPORT void glListBase(GLuint base) {
 }
 
 GLSHIM_EXPORT void glDeleteLists(GLuint list, GLsizei range) {
+    GLSHIM_ENTRY(glDeleteLists, list, range);
     Context* c = ctxOutsideBeginEnd();
     if (!c) return;
     if (range < 0) return c->setError(GL_INVALID_VALUE);
@@ -413,10 +480,14 @@ GLSHIM_EXPORT void glDeleteLists(GLuint list, GLsizei range) {
     auto& lists = c->lists.lists;
     const GLuint room = 0xFFFFFFFFu - list;
     const GLuint last = static_cast<GLuint>(range - 1) > room ? 0xFFFFFFFFu : list + static_cast<GLuint>(range - 1);
-    lists.erase(lists.lower_bound(list), lists.upper_bound(last));
+    const auto from = lists.lower_bound(list), to = lists.upper_bound(last);
+    for (auto it = from; it != to; ++it) dropList(*c, it->second);
+    lists.erase(from, to);
+    freeDriverLists(*c);
 }
 
 GLSHIM_EXPORT GLboolean glIsList(GLuint list) {
+    GLSHIM_ENTRY(glIsList, list);
     Context* c = ctxOutsideBeginEnd();
     if (!c) return GL_FALSE;
     return c->lists.lists.count(list) ? GL_TRUE : GL_FALSE;

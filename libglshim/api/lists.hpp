@@ -29,6 +29,14 @@ bool recordGeometry(Context& c, GLenum mode, const geometry::SoaBatch& vertices,
 bool recordIndexedGeometry(Context& c, GLenum mode, const geometry::SoaBatch& unique,
                            const std::vector<std::uint32_t>& indices, unsigned explicitAttribs);
 
+// Forward backend: while a list is being compiled, the commands glshim forwards are compiled by
+// the driver into a list of its own, one per run of them between glshim's commands, which the
+// list executes in its place. openDriverSegment starts a run (after bringing the driver's state
+// up to date under GL_COMPILE_AND_EXECUTE, where the commands execute too); every command glshim
+// records ends it (closeDriverSegment).
+void openDriverSegment(Context& c);
+void closeDriverSegment(Context& c);
+
 // True while compiling (glNewList … glEndList), except while a called list executes.
 // Inline: every immediate-mode call asks.
 inline bool compiling(const Context& c) { return c.lists.compiling != nullptr && c.lists.callDepth == 0; }

@@ -128,21 +128,32 @@ void applyColorMaterial(Context& c) {
 using namespace glshim::api;
 
 GLSHIM_EXPORT void glMaterialf(GLenum face, GLenum pname, GLfloat param) {
+    GLSHIM_ENTRY(glMaterialf, face, pname, param);
     GLSHIM_COMPILE(glMaterialf(face, pname, param));
     material(face, pname, &param, true); }
 GLSHIM_EXPORT void glMateriali(GLenum face, GLenum pname, GLint param) {
+    GLSHIM_ENTRY(glMateriali, face, pname, param);
     GLSHIM_COMPILE(glMateriali(face, pname, param));
     material(face, pname, &param, true); }
 GLSHIM_EXPORT void glMaterialfv(GLenum face, GLenum pname, const GLfloat* params) {
+    GLSHIM_ENTRY(glMaterialfv, face, pname, params);
     GLSHIM_COMPILE_V(GLfloat, 4, materialPnameSize(pname), params, glMaterialfv(face, pname, P_));
     material(face, pname, params, false); }
 GLSHIM_EXPORT void glMaterialiv(GLenum face, GLenum pname, const GLint* params) {
+    GLSHIM_ENTRY(glMaterialiv, face, pname, params);
     GLSHIM_COMPILE_V(GLint, 4, materialPnameSize(pname), params, glMaterialiv(face, pname, P_));
     material(face, pname, params, false); }
-GLSHIM_EXPORT void glGetMaterialfv(GLenum face, GLenum pname, GLfloat* params) { getMaterial(face, pname, params); }
-GLSHIM_EXPORT void glGetMaterialiv(GLenum face, GLenum pname, GLint* params) { getMaterial(face, pname, params); }
+GLSHIM_EXPORT void glGetMaterialfv(GLenum face, GLenum pname, GLfloat* params) {
+    GLSHIM_ENTRY(glGetMaterialfv, face, pname, params);
+    getMaterial(face, pname, params);
+}
+GLSHIM_EXPORT void glGetMaterialiv(GLenum face, GLenum pname, GLint* params) {
+    GLSHIM_ENTRY(glGetMaterialiv, face, pname, params);
+    getMaterial(face, pname, params);
+}
 
 GLSHIM_EXPORT void glColorMaterial(GLenum face, GLenum mode) {
+    GLSHIM_ENTRY(glColorMaterial, face, mode);
     GLSHIM_COMPILE(glColorMaterial(face, mode));
     Context* c = ctxOutsideBeginEnd();
     if (!c) return;
@@ -154,6 +165,7 @@ GLSHIM_EXPORT void glColorMaterial(GLenum face, GLenum mode) {
 }
 
 GLSHIM_EXPORT void glShadeModel(GLenum mode) {
+    GLSHIM_ENTRY(glShadeModel, mode);
     GLSHIM_COMPILE(glShadeModel(mode));
     Context* c = ctxOutsideBeginEnd();
     if (!c) return;

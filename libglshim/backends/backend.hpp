@@ -146,6 +146,16 @@ public:
     // True when popAttrib restores the driver's enables itself; otherwise glshim re-issues the
     // recorded enables a pop changed.
     virtual bool restoresOwnAttribs() const { return false; }
+
+    // Backends over a driver with display lists (forward): the driver compiles the commands glshim
+    // forwards into lists of its own, one per run of forwarded commands between glshim's own
+    // (api/lists.cpp). newDriverList starts one (glNewList with `mode`) and returns its name (0:
+    // none); endDriverList ends it; callDriverList executes one; deleteDriverList frees one.
+    virtual bool compilesLists() const { return false; }
+    virtual GLuint newDriverList(GLenum) { return 0; }
+    virtual void endDriverList() {}
+    virtual void callDriverList(GLuint) {}
+    virtual void deleteDriverList(GLuint) {}
 };
 
 }  // namespace glshim::backends

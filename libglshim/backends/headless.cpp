@@ -8,7 +8,9 @@
 #include <cstdio>
 #include <vector>
 
-#include "backends/forward/forwarding.hpp"
+#include "backends/forward/driver_libraries.hpp"
+#include "backends/forward/proc.hpp"
+#include "api/common.hpp"
 #include "state/handle.hpp"
 #include "state/log.hpp"
 
@@ -30,8 +32,7 @@ struct OSMesa {
 const OSMesa& osmesa() {
     static const OSMesa o = [] {
         OSMesa r;
-        void* h = dlopen("libOSMesa.so.8", RTLD_NOW | RTLD_GLOBAL);
-        if (!h) h = dlopen("libOSMesa.so", RTLD_NOW | RTLD_GLOBAL);
+        void* h = forward::systemLibrary(forward::Library::OSMesa);
         if (!h) return r;
         r.createAttribs = reinterpret_cast<OSMesa::CreateAttribs>(dlsym(h, "OSMesaCreateContextAttribs"));
         r.makeCurrent = reinterpret_cast<OSMesa::MakeCurrent>(dlsym(h, "OSMesaMakeCurrent"));
@@ -72,6 +73,7 @@ GlshimContext* createHeadlessContext(const GlshimContextDesc& desc) {
     auto* buffer = new std::vector<unsigned char>(static_cast<std::size_t>(w) * static_cast<std::size_t>(h) * 4);
     GlshimContext* handle = state::newContext(core ? GLSHIM_BACKEND_CORE : GLSHIM_BACKEND_FORWARD);
     handle->onMakeCurrent = [osctx, buffer, w, h] {
+        forward::setCurrentPlatform(forward::Platform::OSMesa);
         osmesa().makeCurrent(osctx, buffer->data(), GL_UNSIGNED_BYTE, w, h);
     };
     handle->onDestroy = [osctx, buffer] {
@@ -85,10 +87,10 @@ GlshimContext* createHeadlessContext(const GlshimContextDesc& desc) {
 }  // namespace glshim::backends
 
 GLSHIM_EXPORT int glshimReadPixels(int x, int y, int width, int height, unsigned char* rgba) {
-    static glshim::forward::Proc<void (*)(GLint, GLint, GLsizei, GLsizei, GLenum, GLenum, void*)> readPixels(
+    static constinit glshim::forward::Proc<void (*)(GLint, GLint, GLsizei, GLsizei, GLenum, GLenum, void*)> readPixels(
         "glReadPixels");
-    static glshim::forward::Proc<void (*)(GLenum, GLint)> pixelStorei("glPixelStorei");
-    static glshim::forward::Proc<void (*)()> finish("glFinish");
+    static constinit glshim::forward::Proc<void (*)(GLenum, GLint)> pixelStorei("glPixelStorei");
+    static constinit glshim::forward::Proc<void (*)()> finish("glFinish");
     if (!rgba || width <= 0 || height <= 0 || !readPixels.get() || !pixelStorei.get()) return 0;
     if (auto* f = finish.get()) f();
     pixelStorei.get()(GL_PACK_ALIGNMENT, 1);

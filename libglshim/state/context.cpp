@@ -5,6 +5,7 @@ namespace glshim::state {
 
 namespace detail {
 __thread Context* tCurrentContext __attribute__((tls_model("initial-exec"))) = nullptr;
+__thread bool tForeignCurrent __attribute__((tls_model("initial-exec"))) = false;
 }
 
 Context::Context(GlshimBackend b) : backend(b) {

@@ -168,10 +168,15 @@ namespace detail {
 // for its dispatch pointer). __thread rather than thread_local: a pointer needs no dynamic
 // initialisation, and an extern thread_local is read through an initialisation check.
 extern __thread Context* tCurrentContext __attribute__((tls_model("initial-exec"), visibility("hidden")));
+// The calling thread's current driver context is one glshim does not serve (OpenGL ES, a core
+// profile the program created): glshim's entry points hand every call to the driver as issued.
+extern __thread bool tForeignCurrent __attribute__((tls_model("initial-exec"), visibility("hidden")));
 }  // namespace detail
 
 // The calling thread's current context (thread-local), or nullptr.
 inline Context* current() { return detail::tCurrentContext; }
 void setCurrent(Context* ctx);
+inline bool foreignCurrent() { return detail::tForeignCurrent; }
+inline void setForeignCurrent(bool foreign) { detail::tForeignCurrent = foreign; }
 
 }  // namespace glshim::state

@@ -46,6 +46,8 @@ struct GeometryBlock {
 struct DisplayList {
     // Each element is a command replayed in order; geometry blocks replay in batch form.
     std::vector<std::function<void(Context&)>> commands;
+    // The driver's own lists holding the runs of forwarded commands (api/lists.cpp), freed with it.
+    std::vector<GLuint> driverLists;
 };
 
 struct DisplayLists {
@@ -61,6 +63,11 @@ struct DisplayLists {
     std::uint8_t blockAttribs = 0;         // attributes set since the last vertex or command
 
     int callDepth = 0;  // glCallList nesting during execution
+
+    // The driver list the forwarded commands go into while compiling (0: none open), and driver
+    // lists of deleted or replaced lists, freed once no list executes (callDepth 0).
+    GLuint openDriverList = 0;
+    std::vector<GLuint> driverListsToFree;
 };
 
 }  // namespace glshim::state

@@ -13,6 +13,7 @@
 #include "backends/core33/core_backend.hpp"
 #include "backends/core33/selection.hpp"
 #include "backends/forward/forward_backend.hpp"
+#include "state/log.hpp"
 
 namespace glshim::state {
 
@@ -31,6 +32,7 @@ struct Registry {
     std::set<GlshimContext*> live;
     std::map<const void*, GlshimContext*> byDriver;
     std::map<const void*, GlshimBackend> requested;  // backends chosen when glshim created the driver context
+    std::set<const void*> foreign;  // driver contexts glshim passes through
 };
 
 Registry& registry() {
@@ -56,11 +58,12 @@ void printStats(const GlshimContext* h) {
     const geometry::Stats& s = h->impl.pipeline.stats;
     std::fprintf(stderr,
                  "glshim stats: context %p backend %s vertices_lit %llu batches %llu vertices_submitted %llu "
-                 "primitives %llu draws %llu kernel_keys %zu lighting_ms %.3f\n",
+                 "primitives %llu draws %llu kernel_keys %zu lighting_ms %.3f%s%s\n",
                  static_cast<const void*>(h), backendName(h->impl.backend),
                  static_cast<unsigned long long>(s.verticesLit), static_cast<unsigned long long>(s.lightingBatches),
                  static_cast<unsigned long long>(s.verticesSubmitted), static_cast<unsigned long long>(s.primitives),
-                 static_cast<unsigned long long>(s.draws), s.kernelKeys.size(), s.lightingSeconds * 1e3);
+                 static_cast<unsigned long long>(s.draws), s.kernelKeys.size(), s.lightingSeconds * 1e3,
+                 h->origin.empty() ? "" : " origin ", h->origin.c_str());
 }
 
 void printAllStats() {
@@ -147,7 +150,8 @@ GlshimContext* newContext(GlshimBackend backend) {
     return h;
 }
 
-GlshimContext* contextForDriver(const void* driverContext) {
+GlshimContext* contextForDriver(const void* driverContext, const char* platform, const char* via, bool* foreign) {
+    *foreign = false;
     if (!driverContext) return nullptr;
     Registry& r = registry();
     std::optional<GlshimBackend> requested;
@@ -155,11 +159,27 @@ GlshimContext* contextForDriver(const void* driverContext) {
         std::lock_guard<std::mutex> lock(r.mutex);
         const auto it = r.byDriver.find(driverContext);
         if (it != r.byDriver.end()) return it->second;
+        if (r.foreign.count(driverContext)) {
+            *foreign = true;
+            return nullptr;
+        }
         const auto req = r.requested.find(driverContext);
         if (req != r.requested.end()) requested = req->second;
     }
     // NOTE: called right after the driver made driverContext current, so its profile can be asked.
-    GlshimContext* h = newContext(backends::core33::chooseForCurrentDriverContext(requested));
+    const backends::core33::DriverContextChoice choice = backends::core33::chooseForCurrentDriverContext(requested);
+    char origin[512];
+    std::snprintf(origin, sizeof origin, "%s context %p (%s), reached through %s", platform, driverContext,
+                  choice.description.c_str(), via);
+    logInfo(origin);
+    if (!choice.backend) {
+        std::lock_guard<std::mutex> lock(r.mutex);
+        r.foreign.insert(driverContext);
+        *foreign = true;
+        return nullptr;
+    }
+    GlshimContext* h = newContext(*choice.backend);
+    h->origin = origin;
     std::lock_guard<std::mutex> lock(r.mutex);
     r.byDriver[driverContext] = h;
     return h;
@@ -178,6 +198,7 @@ void destroyContextForDriver(const void* driverContext) {
         Registry& r = registry();
         std::lock_guard<std::mutex> lock(r.mutex);
         r.requested.erase(driverContext);
+        r.foreign.erase(driverContext);
         const auto it = r.byDriver.find(driverContext);
         if (it == r.byDriver.end()) return;
         h = it->second;

@@ -3,6 +3,7 @@
 
 #include <functional>
 #include <memory>
+#include <string>
 
 #include "glshim/glshim.h"
 #include "state/context.hpp"
@@ -15,7 +16,7 @@ struct GlshimContext {
     glshim::state::Context impl;
     std::function<void()> onDestroy;      // releases what the context owns outside glshim (a driver context)
     std::function<void()> onMakeCurrent;  // makes that driver context current too
-    const char* label = "null";      // for GLSHIM_STATS
+    std::string origin;  // what the context is and how glshim reached it (GLSHIM_LOG=info, GLSHIM_STATS)
     // Threads it is current on, and a destruction waiting for them (state::destroyHandle);
     // both guarded by the context registry's mutex.
     int currentThreads = 0;
@@ -33,8 +34,10 @@ void destroyHandle(GlshimContext* handle);
 
 // glshim's state for a driver context (GLX, EGL, OSMesa), created on first use (the driver
 // context current) with the backend requestDriverBackend named, else by its profile and
-// GLSHIM_BACKEND (core33/selection.hpp); nullptr key gives nullptr.
-GlshimContext* contextForDriver(const void* driverContext);
+// GLSHIM_BACKEND (core33/selection.hpp). nullptr for a nullptr key, and for a context glshim does
+// not serve (*foreign is then true: every call on it goes to the driver as issued).
+// `platform` and `via` say how glshim reached it (GLSHIM_LOG=info, GLSHIM_STATS).
+GlshimContext* contextForDriver(const void* driverContext, const char* platform, const char* via, bool* foreign);
 // Remembers the backend glshim chose when it created driverContext (interposed OSMesa creation).
 void requestDriverBackend(const void* driverContext, GlshimBackend backend);
 void destroyContextForDriver(const void* driverContext);

@@ -2,7 +2,6 @@
 // what you touch), checked by asking the driver itself (OSMesa's own entry points).
 #include <GL/gl.h>
 #include <GL/glext.h>
-#include <dlfcn.h>
 #include <gtest/gtest.h>
 
 #include <array>
@@ -22,17 +21,21 @@ struct Driver {
     void (*enable)(GLenum) = nullptr;
 };
 
+// The driver's own entry points (a dlopen of OSMesa would answer glshim's handle).
+template <typename F>
+F proc(const char* name) {
+    return reinterpret_cast<F>(glshimDriverProcAddress(name));
+}
+
 Driver driver() {
     Driver d;
-    void* h = dlopen("libOSMesa.so.8", RTLD_LAZY | RTLD_NOLOAD);
-    if (!h) return d;
-    d.isEnabled = reinterpret_cast<GLboolean (*)(GLenum)>(dlsym(h, "glIsEnabled"));
-    d.getIntegerv = reinterpret_cast<void (*)(GLenum, GLint*)>(dlsym(h, "glGetIntegerv"));
-    d.getFloatv = reinterpret_cast<void (*)(GLenum, GLfloat*)>(dlsym(h, "glGetFloatv"));
-    d.getPointerv = reinterpret_cast<void (*)(GLenum, void**)>(dlsym(h, "glGetPointerv"));
-    d.enableClientState = reinterpret_cast<void (*)(GLenum)>(dlsym(h, "glEnableClientState"));
-    d.normalPointer = reinterpret_cast<void (*)(GLenum, GLsizei, const void*)>(dlsym(h, "glNormalPointer"));
-    d.enable = reinterpret_cast<void (*)(GLenum)>(dlsym(h, "glEnable"));
+    d.isEnabled = proc<GLboolean (*)(GLenum)>("glIsEnabled");
+    d.getIntegerv = proc<void (*)(GLenum, GLint*)>("glGetIntegerv");
+    d.getFloatv = proc<void (*)(GLenum, GLfloat*)>("glGetFloatv");
+    d.getPointerv = proc<void (*)(GLenum, void**)>("glGetPointerv");
+    d.enableClientState = proc<void (*)(GLenum)>("glEnableClientState");
+    d.normalPointer = proc<void (*)(GLenum, GLsizei, const void*)>("glNormalPointer");
+    d.enable = proc<void (*)(GLenum)>("glEnable");
     return d;
 }
 

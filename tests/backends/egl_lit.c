@@ -52,8 +52,13 @@ int main(void) {
     glReadPixels(16, 16, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, px);
     printf("pixel %d %d %d\n", px[0], px[1], px[2]);
 
+    /* Under glshim a dlopen of the GL library answers glshim's own handle: glshim names the
+     * driver's function itself. */
+    void* (*driverProc)(const char*) = (void* (*)(const char*))dlsym(RTLD_DEFAULT, "glshimDriverProcAddress");
     void* gl = dlopen("libOpenGL.so.0", RTLD_LAZY | RTLD_NOLOAD);
-    GLboolean (*driverIsEnabled)(GLenum) = gl ? (GLboolean (*)(GLenum))dlsym(gl, "glIsEnabled") : NULL;
+    GLboolean (*driverIsEnabled)(GLenum) =
+        driverProc ? (GLboolean (*)(GLenum))driverProc("glIsEnabled")
+                   : gl ? (GLboolean (*)(GLenum))dlsym(gl, "glIsEnabled") : NULL;
     printf("driver_lighting %d\n", driverIsEnabled ? driverIsEnabled(GL_LIGHTING) : -1);
     printf("program_lighting %d\n", glIsEnabled(GL_LIGHTING));
     void (*p)(void) = eglGetProcAddress("glLightfv");

@@ -35,8 +35,13 @@ int main(void) {
     printf("pixel %d %d %d\n", px[0], px[1], px[2]);
 
     /* What the driver itself has enabled: its own glIsEnabled, not the program's view. */
+    /* Under glshim a dlopen of the GL library answers glshim's own handle: glshim names the
+     * driver's function itself. */
+    void* (*driverProc)(const char*) = (void* (*)(const char*))dlsym(RTLD_DEFAULT, "glshimDriverProcAddress");
     void* gl = dlopen("libGL.so.1", RTLD_LAZY | RTLD_NOLOAD);
-    GLboolean (*driverIsEnabled)(GLenum) = gl ? (GLboolean (*)(GLenum))dlsym(gl, "glIsEnabled") : NULL;
+    GLboolean (*driverIsEnabled)(GLenum) =
+        driverProc ? (GLboolean (*)(GLenum))driverProc("glIsEnabled")
+                   : gl ? (GLboolean (*)(GLenum))dlsym(gl, "glIsEnabled") : NULL;
     printf("driver_lighting %d\n", driverIsEnabled ? driverIsEnabled(GL_LIGHTING) : -1);
     printf("program_lighting %d\n", glIsEnabled(GL_LIGHTING));
     void (*p)(void) = glXGetProcAddressARB((const GLubyte*)"glLightfv");

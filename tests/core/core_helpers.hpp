@@ -19,19 +19,17 @@ namespace glshim::test {
 
 inline constexpr int kSize = 128;
 
-// OSMesa itself, so a test can look at (and change) driver state behind glshim's back.
+// OSMesa itself is in the process (the tests' contexts are OSMesa's).
 inline void* osmesaLibrary() {
-    static void* h = [] {
-        void* lib = dlopen("libOSMesa.so.8", RTLD_NOW | RTLD_GLOBAL);
-        return lib ? lib : dlopen("libOSMesa.so", RTLD_NOW | RTLD_GLOBAL);
-    }();
+    static void* h = dlopen("libOSMesa.so.8", RTLD_NOW | RTLD_GLOBAL);
     return h;
 }
 
+// The driver's own entry point, so a test can look at (and change) driver state behind glshim's
+// back: a dlopen'ed GL library answers glshim's own handle, so ask glshim for the driver's.
 template <typename F>
 F driverProc(const char* name) {
-    void* lib = osmesaLibrary();
-    return lib ? reinterpret_cast<F>(dlsym(lib, name)) : nullptr;
+    return osmesaLibrary() ? reinterpret_cast<F>(glshimDriverProcAddress(name)) : nullptr;
 }
 
 inline GLint driverInt(GLenum pname) {

@@ -45,15 +45,31 @@ protected:
     void TearDown() override { unsetenv("GLSHIM_BACKEND"); }
 };
 
-TEST_F(Selection, AppCoreContextGetsTheCoreBackend) {
-    const int attribs[] = {OSMESA_FORMAT, OSMESA_RGBA, OSMESA_DEPTH_BITS, 24, OSMESA_PROFILE, OSMESA_CORE_PROFILE,
-                           OSMESA_CONTEXT_MAJOR_VERSION, 3, OSMESA_CONTEXT_MINOR_VERSION, 3, 0};
-    OSMesaContext ctx = OSMesaCreateContextAttribs(attribs, nullptr);
-    ASSERT_NE(ctx, nullptr);
-    bool core = false;
-    const Image img = renderInto(ctx, sceneTwoSidedBowl, &core);
-    EXPECT_TRUE(core);
-    expectSameAsForward(img, sceneTwoSidedBowl, "app core context");
+// A core-profile context the program asked for is a modern program's: glshim passes every call
+// through, whatever GLSHIM_BACKEND says, and the driver answers as it would without glshim.
+TEST_F(Selection, AppCoreContextIsPassedThrough) {
+    for (const char* env : {"", "core", "forward"}) {
+        SCOPED_TRACE(env);
+        if (*env) setenv("GLSHIM_BACKEND", env, 1);
+        const int attribs[] = {OSMESA_FORMAT, OSMESA_RGBA, OSMESA_DEPTH_BITS, 24, OSMESA_PROFILE, OSMESA_CORE_PROFILE,
+                               OSMESA_CONTEXT_MAJOR_VERSION, 3, OSMESA_CONTEXT_MINOR_VERSION, 3, 0};
+        OSMesaContext ctx = OSMesaCreateContextAttribs(attribs, nullptr);
+        ASSERT_NE(ctx, nullptr);
+        std::vector<unsigned char> buffer(static_cast<std::size_t>(kSize) * kSize * 4);
+        ASSERT_EQ(OSMesaMakeCurrent(ctx, buffer.data(), GL_UNSIGNED_BYTE, kSize, kSize), GL_TRUE);
+        EXPECT_TRUE(coreProfile());
+        EXPECT_EQ(glshimGetCurrentContext(), nullptr) << "glshim tracks no state for it";
+        // A core driver rejects fixed function: the program sees the driver's own answers.
+        glEnable(GL_LIGHTING);
+        EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_INVALID_ENUM));
+        glBegin(GL_TRIANGLES);
+        EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_INVALID_OPERATION));
+        EXPECT_EQ(std::string(reinterpret_cast<const char*>(glGetString(GL_VERSION))).find("Core Profile") != std::string::npos,
+                  true);
+        OSMesaMakeCurrent(nullptr, nullptr, GL_UNSIGNED_BYTE, 0, 0);
+        OSMesaDestroyContext(ctx);
+        unsetenv("GLSHIM_BACKEND");
+    }
 }
 
 TEST_F(Selection, EnvironmentCoreTurnsCompatibilityCreationIntoCore) {

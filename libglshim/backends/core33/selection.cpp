@@ -9,7 +9,7 @@
 #include <cstring>
 #include <string>
 
-#include "backends/forward/forwarding.hpp"
+#include "backends/forward/proc.hpp"
 #include "state/log.hpp"
 
 namespace glshim::backends::core33 {
@@ -19,22 +19,43 @@ namespace {
 struct Profile {
     int major = 0, minor = 0;
     bool core = false;
+    bool es = false;
+    bool compatibility = true;  // GL 3.1 offers it only with ARB_compatibility
+    std::string version;
     bool atLeast(int maj, int min) const { return major > maj || (major == maj && minor >= min); }
 };
 
-// The current driver context's version and profile; 0.0 when it cannot be asked (or is GL ES).
+// The current driver context's version and profile; 0.0 when it cannot be asked.
 Profile currentProfile() {
-    static forward::Proc<const GLubyte* (*)(GLenum)> getString("glGetString");
-    static forward::Proc<void (*)(GLenum, GLint*)> getIntegerv("glGetIntegerv");
+    static constinit forward::Proc<const GLubyte* (*)(GLenum)> getString("glGetString");
+    static constinit forward::Proc<const GLubyte* (*)(GLenum, GLuint)> getStringi("glGetStringi");
+    static constinit forward::Proc<void (*)(GLenum, GLint*)> getIntegerv("glGetIntegerv");
     Profile p;
     auto* gs = getString.get();
     const char* version = gs ? reinterpret_cast<const char*>(gs(GL_VERSION)) : nullptr;
-    if (!version || std::sscanf(version, "%d.%d", &p.major, &p.minor) != 2) return Profile{};
+    if (!version) return Profile{};
+    p.version = version;
+    const char* numbers = version;
+    if (std::strncmp(version, "OpenGL ES", 9) == 0) {
+        p.es = true;
+        numbers = std::strpbrk(version, "0123456789");
+        if (!numbers) return p;
+    }
+    if (std::sscanf(numbers, "%d.%d", &p.major, &p.minor) != 2) return Profile{};
+    if (p.es) return p;
     // NOTE: CONTEXT_PROFILE_MASK exists from GL 3.2 on; asking an older context raises an error.
     if (p.atLeast(3, 2) && getIntegerv.get()) {
         GLint mask = 0;
         getIntegerv.get()(GL_CONTEXT_PROFILE_MASK, &mask);
         p.core = (mask & GL_CONTEXT_CORE_PROFILE_BIT) != 0;
+    } else if (p.major == 3 && p.minor == 1 && getIntegerv.get() && getStringi.get()) {
+        GLint n = 0;
+        getIntegerv.get()(GL_NUM_EXTENSIONS, &n);
+        p.compatibility = false;
+        for (GLint i = 0; i < n && !p.compatibility; ++i) {
+            const GLubyte* e = getStringi.get()(GL_EXTENSIONS, static_cast<GLuint>(i));
+            p.compatibility = e && std::strcmp(reinterpret_cast<const char*>(e), "GL_ARB_compatibility") == 0;
+        }
     }
     return p;
 }
@@ -50,23 +71,40 @@ std::optional<GlshimBackend> backendFromEnvironment() {
     return std::nullopt;
 }
 
-GlshimBackend chooseForCurrentDriverContext(std::optional<GlshimBackend> requested) {
+DriverContextChoice chooseForCurrentDriverContext(std::optional<GlshimBackend> requested) {
     const Profile p = currentProfile();
-    const std::optional<GlshimBackend> env = backendFromEnvironment();
-    if (p.core) {
-        // A core context has no fixed-function pipeline for the forward backend to draw with.
-        if (env == GLSHIM_BACKEND_FORWARD || requested == GLSHIM_BACKEND_FORWARD)
-            state::warnOnce("GLSHIM_BACKEND=forward on a core-profile context: the forward backend needs a "
-                            "compatibility context; using the core backend");
-        return GLSHIM_BACKEND_CORE;
+    DriverContextChoice c;
+    c.description = p.version.empty() ? std::string("no GL_VERSION") : "\"" + p.version + "\"";
+    if (p.version.empty()) return c;  // nothing glshim can serve
+    if (p.es) {
+        c.description += ", OpenGL ES: passed through";
+        return c;
     }
+    if (p.core || !p.compatibility) {
+        // A core-profile context glshim made itself (GLSHIM_BACKEND=core) is the core backend's;
+        // one the program asked for is a modern program's, with no fixed function to emulate.
+        if (requested == GLSHIM_BACKEND_CORE) {
+            c.backend = GLSHIM_BACKEND_CORE;
+            c.description += ", core profile glshim created: core backend";
+        } else {
+            c.description += ", core profile the program created: passed through";
+        }
+        return c;
+    }
+    const std::optional<GlshimBackend> env = backendFromEnvironment();
     const std::optional<GlshimBackend> want = requested ? requested : env;
     if (want == GLSHIM_BACKEND_CORE) {
-        if (p.atLeast(3, 3)) return GLSHIM_BACKEND_CORE;
+        if (p.atLeast(3, 3)) {
+            c.backend = GLSHIM_BACKEND_CORE;
+            c.description += ", compatibility profile: core backend (GLSHIM_BACKEND=core)";
+            return c;
+        }
         state::warnOnce("GLSHIM_BACKEND=core needs GL 3.3; this context offers " + std::to_string(p.major) + "." +
                         std::to_string(p.minor) + ": using the forward backend");
     }
-    return GLSHIM_BACKEND_FORWARD;
+    c.backend = GLSHIM_BACKEND_FORWARD;
+    c.description += ", compatibility profile: forward backend";
+    return c;
 }
 
 }  // namespace glshim::backends::core33

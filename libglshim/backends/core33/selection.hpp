@@ -2,6 +2,7 @@
 #pragma once
 
 #include <optional>
+#include <string>
 
 #include "glshim/glshim.h"
 
@@ -10,10 +11,16 @@ namespace glshim::backends::core33 {
 // GLSHIM_BACKEND read now: forward or core; nullopt when unset (or not one of those, after a warning).
 std::optional<GlshimBackend> backendFromEnvironment();
 
-// The backend for the driver context current on this thread, made current for the first time.
-// `requested`: what glshim decided when it created that context itself (interposed creation).
-// Core-profile contexts get the core backend, others the forward backend unless GLSHIM_BACKEND=core
-// and the context offers GL 3.3.
-GlshimBackend chooseForCurrentDriverContext(std::optional<GlshimBackend> requested);
+// What glshim does with the driver context current on this thread, made current for the first
+// time: `backend`, or nullopt when glshim does not serve it and passes every call through (an
+// OpenGL ES context; a core profile, or GL 3.1 without ARB_compatibility, that the program
+// created). `requested`: what glshim decided when it created that context itself (interposed
+// creation). Compatibility contexts get the forward backend unless GLSHIM_BACKEND=core and the
+// context offers GL 3.3. `description` says what the context is, for GLSHIM_LOG=info.
+struct DriverContextChoice {
+    std::optional<GlshimBackend> backend;
+    std::string description;
+};
+DriverContextChoice chooseForCurrentDriverContext(std::optional<GlshimBackend> requested);
 
 }  // namespace glshim::backends::core33

@@ -38,6 +38,11 @@ struct Driver {
     Proc<void (*)(const GLfloat*)> texCoord4fv{"glTexCoord4fv"};
     Proc<void (*)(GLboolean)> edgeFlag{"glEdgeFlag"};
     Proc<void (*)(GLenum, GLint, GLsizei)> drawArrays{"glDrawArrays"};
+    Proc<GLuint (*)(GLsizei)> genLists{"glGenLists"};
+    Proc<void (*)(GLuint, GLenum)> newList{"glNewList"};
+    Proc<void (*)()> endList{"glEndList"};
+    Proc<void (*)(GLuint)> callList{"glCallList"};
+    Proc<void (*)(GLuint, GLsizei)> deleteLists{"glDeleteLists"};
 };
 
 Driver& driver() {
@@ -240,6 +245,31 @@ void ForwardBackend::popAttrib() {
     // The driver restored its copies of state glshim syncs (viewport, front face, colors):
     // sync them again before the next use.
     synced_ = false;
+}
+
+bool ForwardBackend::compilesLists() const {
+    Driver& d = driver();
+    return d.genLists.get() && d.newList.get() && d.endList.get() && d.callList.get() && d.deleteLists.get();
+}
+
+GLuint ForwardBackend::newDriverList(GLenum mode) {
+    Driver& d = driver();
+    if (!compilesLists()) return 0;
+    const GLuint name = d.genLists.get()(1);
+    if (name != 0) d.newList.get()(name, mode);
+    return name;
+}
+
+void ForwardBackend::endDriverList() {
+    if (auto* f = driver().endList.get()) f();
+}
+
+void ForwardBackend::callDriverList(GLuint name) {
+    if (auto* f = driver().callList.get()) f(name);
+}
+
+void ForwardBackend::deleteDriverList(GLuint name) {
+    if (auto* f = driver().deleteLists.get()) f(name, 1);
 }
 
 GLenum ForwardBackend::takeError() {

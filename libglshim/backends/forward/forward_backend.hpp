@@ -22,6 +22,11 @@ public:
     void pushAttrib(GLbitfield mask) override;
     void popAttrib() override;
     bool restoresOwnAttribs() const override { return true; }
+    bool compilesLists() const override;
+    GLuint newDriverList(GLenum mode) override;
+    void endDriverList() override;
+    void callDriverList(GLuint name) override;
+    void deleteDriverList(GLuint name) override;
 
 private:
     void loadMatrices(const glm::mat4& modelview, const glm::mat4& projection);

@@ -1,14 +1,16 @@
-// Resolution of the driver's entry points and the per-call hooks of forwarded commands (GL 2.1 §2.6.3).
+// Resolution of the driver's entry points and the per-call hook of forwarded commands (GL 2.1 §2.6.3, §5.4).
 #include "backends/forward/forwarding.hpp"
 
 #include <dlfcn.h>
 
 #include <cstdio>
+#include <cstring>
 #include <mutex>
 #include <set>
 #include <string>
 
 #include "backends/core33/legacy_features.hpp"
+#include "backends/forward/driver_libraries.hpp"
 #include "state/context.hpp"
 #include "state/fp_env.hpp"
 #include "state/log.hpp"
@@ -19,49 +21,83 @@ namespace {
 
 using GetProc = void* (*)(const char*);
 
-GetProc realGetProc(const char* name) { return reinterpret_cast<GetProc>(dlsym(RTLD_NEXT, name)); }
+// A symbol of glshim's own (glshim's handle may answer where the program dlopened glshim as a GL
+// library): never the driver's.
+bool isOwn(void* p) {
+    Dl_info info{};
+    static const void* selfBase = [] {
+        Dl_info self{};
+        return dladdr(reinterpret_cast<void*>(&isOwn), &self) ? self.dli_fbase : nullptr;
+    }();
+    return p && dladdr(p, &info) && info.dli_fbase == selfBase;
+}
 
 }  // namespace
 
 void* driverSym(const char* name) {
-    if (void* p = dlsym(RTLD_NEXT, name)) return p;
+    if (void* p = dlsym(RTLD_NEXT, name); p && !isOwn(p)) return p;
+    if (void* p = librarySymbol(name)) return p;
     // Entry points a driver only hands out through its get-proc-address.
     static const char* const kGetProcs[] = {"OSMesaGetProcAddress", "glXGetProcAddressARB", "eglGetProcAddress"};
+    const bool windowSystem = std::strncmp(name, "glX", 3) == 0 || std::strncmp(name, "egl", 3) == 0 ||
+                              std::strncmp(name, "OSMesa", 6) == 0;
     for (const char* gp : kGetProcs) {
-        if (GetProc f = realGetProc(gp)) {
-            if (void* p = f(name)) return p;
-        }
+        // A GL name from the get-proc-address of the current platform's library first.
+        void* f = dlsym(RTLD_NEXT, gp);
+        if (!f || isOwn(f)) f = loadedSymbol(gp);
+        if (!f) continue;
+        if (windowSystem && std::strncmp(name, gp, 3) != 0) continue;
+        if (void* p = reinterpret_cast<GetProc>(f)(name); p && !isOwn(p)) return p;
     }
     return nullptr;
 }
 
-bool illegalInsideBeginEnd() {
-    state::Context* c = state::current();
-    if (c && c->insideBeginEnd) {
-        c->setError(GL_INVALID_OPERATION);
-        return true;
-    }
-    return false;
+void missingDriverFunction(const char* name, const char* library) {
+    // One line per name (the library itself, when missing, was named by systemLibrary already).
+    static std::mutex m;
+    static std::set<std::string> seen;
+    std::lock_guard<std::mutex> lock(m);
+    if (!seen.insert(name).second) return;
+    std::fprintf(stderr, "glshim: error: %s is not provided by %s (or %s is missing): the call does nothing\n", name,
+                 library, library);
 }
 
-bool beforeForwardedCall(bool rasterPos, bool coreOk, const char* name) {
+bool beforeCall(unsigned flags, const char* name) {
     state::Context* c = state::current();
-    if (!c) return true;  // a context glshim does not track: pass straight through
+    if (!c) {
+        // Not glshim's context: a driver context glshim does not serve goes as issued; one made
+        // current behind glshim's back is adopted; with none current the call does nothing.
+        if (api::resolveNoContext(name)) return true;
+        c = state::current();
+        if (!c) return false;
+    }
+    if (c->insideBeginEnd && !(flags & kInsideBeginEnd)) {
+        c->setError(GL_INVALID_OPERATION);
+        return false;
+    }
     if (!c->backendImpl || !c->backendImpl->forwards()) return false;
-    if (!coreOk && c->backend == GLSHIM_BACKEND_CORE) {
+    if (!(flags & kCoreProfile) && c->backend == GLSHIM_BACKEND_CORE) {
         // NOTE: a core driver would raise GL_INVALID_OPERATION (or crash on a missing entry);
         // the program asked for fixed-function behaviour glshim does not emulate: say so once.
         backends::core33::dropLegacyCommand(name);
         return false;
     }
-    const state::NonStopFloatingPoint nonStop;  // driverSync lights the raster position
-    c->backendImpl->sync(state::driverSync(*c, rasterPos));
+    if (api::compiling(*c) && c->backendImpl->compilesLists()) {
+        // The driver compiles the command (or executes it, as §5.4 says for the commands lists
+        // do not hold) into its own list, in order among glshim's commands.
+        api::openDriverSegment(*c);
+        return true;
+    }
+    const state::NonStopFloatingPoint nonStop;    // driverSync lights the raster position
+    c->backendImpl->sync(state::driverSync(*c, (flags & kRasterPos) != 0));
     return true;
 }
 
+bool compilesInGlshim(state::Context& c) { return !(c.backendImpl && c.backendImpl->compilesLists()); }
+
 void notCompiled(const char* name) {
     state::Context* c = state::current();
-    if (!c || !api::compiling(*c)) return;
+    if (!c || !api::compiling(*c) || !compilesInGlshim(*c)) return;
     state::warnOnce(std::string(name) + " is not recorded in display lists; it executes immediately");
 }
 

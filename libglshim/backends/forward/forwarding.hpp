@@ -1,49 +1,75 @@
-// Reaching the driver below glshim: symbol resolution (dlsym RTLD_NEXT, then the driver's
-// get-proc-address) and the hooks every forwarded entry point runs (GL 2.1 §2.6.3, §5.4).
+// Reaching the driver below glshim: the hook every generated GL forwarder runs before it calls the
+// driver (GL 2.1 §2.6.3 errors between Begin and End, §5.4 display lists, context adoption).
 #pragma once
 
 #include <GL/gl.h>
 #include <GL/glext.h>
 
-#include <atomic>
+#include <array>
 
 #include "api/common.hpp"
 #include "api/lists.hpp"
+#include "backends/forward/proc.hpp"
 
 namespace glshim::forward {
 
-// The driver's definition of a GL (or window-system) function, or nullptr.
-void* driverSym(const char* name);
-
-// A driver entry point, resolved on first use and cached once found.
-template <typename F>
-class Proc {
-public:
-    explicit Proc(const char* name) : name_(name) {}
-    F get() {
-        F f = fn_.load(std::memory_order_acquire);
-        if (!f) {
-            f = reinterpret_cast<F>(driverSym(name_));
-            if (f) fn_.store(f, std::memory_order_release);
-        }
-        return f;
-    }
-
-private:
-    const char* name_;
-    std::atomic<F> fn_{nullptr};
+// What a generated forwarder tells beforeCall about its command.
+enum CallFlags : unsigned {
+    kInsideBeginEnd = 1u << 0,  // legal between glBegin and glEnd
+    kRasterPos = 1u << 1,       // sets the raster position from the current color (lit when lighting is on)
+    kCoreProfile = 1u << 2,     // declared by glcorearb.h: exists in the core profile
 };
 
-// Records GL_INVALID_OPERATION and returns true when a glBegin is open in the current context.
-bool illegalInsideBeginEnd();
+// Decides whether the forwarded command `name` reaches the driver now. True: call the driver (a
+// context glshim does not serve is current, or none at all, or glshim's context forwards and the
+// driver's state glshim owns is in step, or the driver compiles the command into the display list
+// being compiled). False: the command is an error between glBegin and glEnd, or the context's
+// backend has no driver, or the core backend drops a command the core profile lacks (one warning
+// per feature).
+bool beforeCall(unsigned flags, const char* name);
 
-// Brings the driver's transform state up to date before the forwarded call `name`; returns false
-// when the call must not reach a driver: the current glshim context has no backend over a driver,
-// or its backend is core and the command does not exist in the core profile (!coreOk: dropped
-// with one warning per feature).
-bool beforeForwardedCall(bool rasterPos, bool coreOk, const char* name);
+// True when glshim keeps the display list being compiled itself (no driver lists below it) and
+// records forwarded commands as calls of their entry points.
+bool compilesInGlshim(state::Context& c);
 
-// Warns once that `name` executes immediately even while a display list is compiled.
+// Warns once that `name` executes immediately even while glshim compiles a display list.
 void notCompiled(const char* name);
 
+// Every forwarder glshim generates, by name (gl, glx, egl, osmesa), for get-proc-address.
+extern const ForwarderEntry kGlForwarders[];
+extern const std::size_t kGlForwarderCount;
+extern const ForwarderEntry kGlxForwarders[];
+extern const std::size_t kGlxForwarderCount;
+extern const ForwarderEntry kEglForwarders[];
+extern const std::size_t kEglForwarderCount;
+extern const ForwarderEntry kOsmesaForwarders[];
+extern const std::size_t kOsmesaForwarderCount;
+
 }  // namespace glshim::forward
+
+// Where glshim keeps the list being compiled (compilesInGlshim), records `call` (re-issuing this
+// entry point with by-value arguments) and returns under GL_COMPILE.
+#define GLSHIM_COMPILE_FORWARDED(call)                                                              \
+    do {                                                                                            \
+        if (::glshim::state::Context* rc_ = ::glshim::state::current();                             \
+            rc_ && ::glshim::api::compiling(*rc_) && ::glshim::forward::compilesInGlshim(*rc_)) {   \
+            if (::glshim::api::recordCommand(*rc_, [=](::glshim::state::Context&) { call; })) return; \
+        }                                                                                           \
+    } while (0)
+
+// As GLSHIM_COMPILE_FORWARDED for a v-form: copies `count` (≤ N) elements of `ptr` now; `call` uses P_.
+#define GLSHIM_COMPILE_FORWARDED_V(T, N, count, ptr, call)                                          \
+    do {                                                                                            \
+        if (::glshim::state::Context* rc_ = ::glshim::state::current();                             \
+            rc_ && ::glshim::api::compiling(*rc_) && ::glshim::forward::compilesInGlshim(*rc_)) {   \
+            std::array<T, N> a_{};                                                                  \
+            const bool has_ = (ptr) != nullptr;                                                     \
+            const int n_ = (count);                                                                 \
+            for (int k_ = 0; has_ && k_ < n_ && k_ < (N); ++k_) a_[static_cast<std::size_t>(k_)] = (ptr)[k_]; \
+            if (::glshim::api::recordCommand(*rc_, [=](::glshim::state::Context&) {                 \
+                    const T* P_ = has_ ? a_.data() : nullptr;                                       \
+                    call;                                                                           \
+                }))                                                                                 \
+                return;                                                                             \
+        }                                                                                           \
+    } while (0)
