@@ -2,6 +2,7 @@
 #include "api/array_fetch.hpp"
 
 #include <algorithm>
+#include <utility>
 #include <cstring>
 #include <type_traits>
 
@@ -10,6 +11,7 @@
 #endif
 
 #include "api/convert.hpp"
+#include "backends/forward/driver_arrays.hpp"
 #include "api/lists.hpp"
 
 namespace glshim::api {
@@ -17,10 +19,11 @@ namespace {
 
 using state::ArrayState;
 
-GLenum resolveArray(const Context& c, const ArrayState& a, ResolvedArray& r) {
-    r.size = a.size;
+GLenum resolveArray(const Context& c, const ArrayState& a, ResolvedArray& r, BufferMaps* maps) {
+    r.bgra = a.size == GL_BGRA;
+    r.size = r.bgra ? 4 : a.size;
     r.type = a.type;
-    const std::size_t element = static_cast<std::size_t>(a.size) * typeSize(a.type);
+    const std::size_t element = packedType(a.type) ? 4 : static_cast<std::size_t>(r.size) * typeSize(a.type);
     r.stride = a.stride != 0 ? static_cast<std::size_t>(a.stride) : element;
     if (a.orphaned) return GL_INVALID_OPERATION;
     if (a.buffer == 0) {
@@ -29,22 +32,97 @@ GLenum resolveArray(const Context& c, const ArrayState& a, ResolvedArray& r) {
         r.count = kUnlimitedElements;
         return GL_NO_ERROR;
     }
-    const auto it = c.client.buffers.find(a.buffer);
-    if (it == c.client.buffers.end()) return GL_INVALID_OPERATION;
-    const state::BufferObject& b = it->second;
-    // NOTE: the GL may not source data from a mapped buffer object (§2.9).
-    if (b.mapped) return GL_INVALID_OPERATION;
+    const std::uint8_t* data = nullptr;
+    std::size_t size = 0;
+    if (const auto it = c.client.buffers.find(a.buffer); it != c.client.buffers.end()) {
+        // glshim's own buffer objects (no driver below it).
+        const state::BufferObject& b = it->second;
+        // NOTE: the GL may not source data from a mapped buffer object (§2.9).
+        if (b.mapped) return GL_INVALID_OPERATION;
+        data = b.data.data();
+        size = b.data.size();
+    } else if (maps) {
+        bool busy = false;
+        data = maps->map(a.buffer, &size, &busy);
+        if (busy) return GL_INVALID_OPERATION;
+        if (!data) size = 0;
+    } else {
+        return GL_INVALID_OPERATION;
+    }
     // The pointer is an offset into the buffer (§2.9.1).
     const std::uintptr_t offset = reinterpret_cast<std::uintptr_t>(a.pointer);
-    const std::size_t size = b.data.size();
-    r.base = b.data.data();
-    if (offset > size || size - offset < element) {
+    r.base = data;
+    if (!data || offset > size || size - offset < element) {
         r.count = 0;
     } else {
         r.base += offset;
         r.count = (size - offset - element) / r.stride + 1;
     }
     return GL_NO_ERROR;
+}
+
+// IEEE half to float (GL 3.0 §2.1.1), without F16C.
+float halfToFloat(std::uint16_t h) {
+    const std::uint32_t sign = static_cast<std::uint32_t>(h & 0x8000u) << 16;
+    const std::uint32_t exp = (h >> 10) & 0x1Fu, mant = h & 0x3FFu;
+    std::uint32_t bits;
+    if (exp == 0) {
+        if (mant == 0) {
+            bits = sign;
+        } else {  // subnormal: normalise
+            int e = -1;
+            std::uint32_t m = mant;
+            do {
+                ++e;
+                m <<= 1;
+            } while (!(m & 0x400u));
+            bits = sign | static_cast<std::uint32_t>(127 - 15 - e) << 23 | (m & 0x3FFu) << 13;
+        }
+    } else if (exp == 31) {
+        bits = sign | 0x7F800000u | mant << 13;  // Inf, NaN
+    } else {
+        bits = sign | (exp + 127 - 15) << 23 | mant << 13;
+    }
+    float f;
+    std::memcpy(&f, &bits, sizeof f);
+    return f;
+}
+
+// One component of a packed 2_10_10_10 word: field k (x, y, z: 10 bits; w: 2 bits).
+float packedComponent(std::uint32_t word, int k, bool isSigned, bool normalized) {
+    const int bits = k == 3 ? 2 : 10;
+    const std::uint32_t raw = (word >> (10 * k)) & ((1u << bits) - 1u);
+    if (!isSigned) return normalized ? static_cast<float>(raw) / static_cast<float>((1u << bits) - 1u) : static_cast<float>(raw);
+    const int v = static_cast<int>(raw << (32 - bits)) >> (32 - bits);  // sign-extend
+    if (!normalized) return static_cast<float>(v);
+    // NOTE: the GL 4.2 rule (the driver's, a 4.2+ context): max(c / (2^(b−1) − 1), −1).
+    const float m = static_cast<float>((1 << (bits - 1)) - 1);
+    return std::max(static_cast<float>(v) / m, -1.0f);
+}
+
+// Arrays of types that need more than a cast: half floats, packed words, BGRA order.
+template <bool Normalized>
+void gatherOther(const ResolvedArray& a, const std::uint32_t* idx, std::uint64_t first, std::size_t n, float* const* dst) {
+    for (std::size_t i = 0; i < n; ++i) {
+        const std::uint64_t e = idx ? idx[i] : first + i;
+        const std::uint8_t* p = a.base + e * a.stride;
+        float v[4] = {0, 0, 0, 1};
+        if (packedType(a.type)) {
+            std::uint32_t w;
+            std::memcpy(&w, p, sizeof w);
+            for (int k = 0; k < 4; ++k) v[k] = packedComponent(w, k, a.type == GL_INT_2_10_10_10_REV, Normalized);
+        } else if (a.type == GL_HALF_FLOAT) {
+            for (int k = 0; k < a.size; ++k) {
+                std::uint16_t h;
+                std::memcpy(&h, p + 2 * k, sizeof h);
+                v[k] = halfToFloat(h);
+            }
+        } else {  // GL_BGRA of unsigned bytes
+            for (int k = 0; k < 4; ++k) v[k] = Normalized ? conv(p[k]) : static_cast<float>(p[k]);
+        }
+        if (a.bgra) std::swap(v[0], v[2]);
+        for (int k = 0; k < a.size; ++k) dst[k][i] = v[k];
+    }
 }
 
 template <typename T, bool Normalized, std::size_t Size, bool Indexed>
@@ -110,6 +188,7 @@ void gatherTyped(const ResolvedArray& a, const std::uint32_t* idx, std::uint64_t
 // Components [0, a.size) of n elements into dst[k]; Normalized: Table 2.9, else direct.
 template <bool Normalized>
 void gather(const ResolvedArray& a, const std::uint32_t* idx, std::uint64_t first, std::size_t n, float* const* dst) {
+    if (a.bgra || a.type == GL_HALF_FLOAT || packedType(a.type)) return gatherOther<Normalized>(a, idx, first, n, dst);
     switch (a.type) {
         case GL_BYTE: return gatherTyped<GLbyte, Normalized>(a, idx, first, n, dst);
         case GL_UNSIGNED_BYTE: return gatherTyped<GLubyte, Normalized>(a, idx, first, n, dst);
@@ -144,12 +223,38 @@ void attribute(bool enabled, const ResolvedArray& a, const std::uint32_t* idx, s
 
 }  // namespace
 
+bool packedType(GLenum type) { return type == GL_INT_2_10_10_10_REV || type == GL_UNSIGNED_INT_2_10_10_10_REV; }
+
+const std::uint8_t* BufferMaps::map(GLuint name, std::size_t* size, bool* busy) {
+    for (const Entry& e : entries_)
+        if (e.name == name) {
+            *size = e.size;
+            *busy = e.busy;
+            return e.data;
+        }
+    Entry e{name, nullptr, 0, false};
+    if (backend_) e.data = backend_->mapBuffer(name, &e.size, &e.busy);
+    entries_.push_back(e);
+    *size = e.size;
+    *busy = e.busy;
+    return e.data;
+}
+
+void BufferMaps::release() {
+    for (const Entry& e : entries_)
+        if (e.data && backend_) backend_->unmapBuffer(e.name);
+    entries_.clear();
+}
+
 std::size_t typeSize(GLenum type) {
     switch (type) {
         case GL_BYTE:
         case GL_UNSIGNED_BYTE: return 1;
         case GL_SHORT:
-        case GL_UNSIGNED_SHORT: return 2;
+        case GL_UNSIGNED_SHORT:
+        case GL_HALF_FLOAT: return 2;
+        case GL_INT_2_10_10_10_REV:
+        case GL_UNSIGNED_INT_2_10_10_10_REV: return 4;
         case GL_INT:
         case GL_UNSIGNED_INT:
         case GL_FLOAT: return 4;
@@ -158,7 +263,54 @@ std::size_t typeSize(GLenum type) {
     }
 }
 
-GLenum resolveSources(const Context& c, DrawSources& out) {
+void refreshArrays(Context& c) {
+    using Q = forward::DriverArrayQuery;
+    // Table 6.6–6.8 queries per ArrayKind; 0 where the value is implied.
+    static const Q kQueries[state::kArrayKinds] = {
+        {GL_VERTEX_ARRAY, GL_VERTEX_ARRAY_SIZE, GL_VERTEX_ARRAY_TYPE, GL_VERTEX_ARRAY_STRIDE,
+         GL_VERTEX_ARRAY_BUFFER_BINDING, GL_VERTEX_ARRAY_POINTER},
+        {GL_NORMAL_ARRAY, 0, GL_NORMAL_ARRAY_TYPE, GL_NORMAL_ARRAY_STRIDE, GL_NORMAL_ARRAY_BUFFER_BINDING,
+         GL_NORMAL_ARRAY_POINTER},
+        {GL_COLOR_ARRAY, GL_COLOR_ARRAY_SIZE, GL_COLOR_ARRAY_TYPE, GL_COLOR_ARRAY_STRIDE,
+         GL_COLOR_ARRAY_BUFFER_BINDING, GL_COLOR_ARRAY_POINTER},
+        {GL_SECONDARY_COLOR_ARRAY, GL_SECONDARY_COLOR_ARRAY_SIZE, GL_SECONDARY_COLOR_ARRAY_TYPE,
+         GL_SECONDARY_COLOR_ARRAY_STRIDE, GL_SECONDARY_COLOR_ARRAY_BUFFER_BINDING, GL_SECONDARY_COLOR_ARRAY_POINTER},
+        {GL_INDEX_ARRAY, 0, GL_INDEX_ARRAY_TYPE, GL_INDEX_ARRAY_STRIDE, GL_INDEX_ARRAY_BUFFER_BINDING,
+         GL_INDEX_ARRAY_POINTER},
+        {GL_TEXTURE_COORD_ARRAY, GL_TEXTURE_COORD_ARRAY_SIZE, GL_TEXTURE_COORD_ARRAY_TYPE,
+         GL_TEXTURE_COORD_ARRAY_STRIDE, GL_TEXTURE_COORD_ARRAY_BUFFER_BINDING, GL_TEXTURE_COORD_ARRAY_POINTER},
+        {GL_FOG_COORD_ARRAY, 0, GL_FOG_COORD_ARRAY_TYPE, GL_FOG_COORD_ARRAY_STRIDE, GL_FOG_COORD_ARRAY_BUFFER_BINDING,
+         GL_FOG_COORD_ARRAY_POINTER},
+        {GL_EDGE_FLAG_ARRAY, 0, 0, GL_EDGE_FLAG_ARRAY_STRIDE, GL_EDGE_FLAG_ARRAY_BUFFER_BINDING,
+         GL_EDGE_FLAG_ARRAY_POINTER},
+    };
+    state::VertexArrayGroup& g = c.client.vertexArray;
+    const unsigned stale = c.client.staleArrays;
+    c.client.staleArrays = 0;
+    auto read = [&](int kind, GLuint unit, ArrayState& a) {
+        if (!(stale & state::staleBit(kind, unit))) return;
+        forward::DriverArrayState d;
+        d.size = a.size;
+        d.type = a.type;
+        if (!forward::readDriverArray(kQueries[kind], kind == state::kTexCoordArray ? static_cast<int>(unit) : -1,
+                                      g.clientActiveTexture, d))
+            return;
+        // NOTE: a deleted buffer leaves its offset as a pointer: it stays refused (ArrayState::orphaned).
+        const bool stillOrphaned = a.orphaned && d.buffer == 0 && d.pointer == a.pointer;
+        a.enabled = d.enabled;
+        a.size = d.size;
+        a.type = d.type;
+        a.stride = d.stride;
+        a.pointer = d.pointer;
+        a.buffer = d.buffer;
+        a.orphaned = stillOrphaned;
+    };
+    for (int kind = 0; kind < state::kArrayKinds; ++kind) read(kind, 0, g.arrays[static_cast<std::size_t>(kind)]);
+    for (GLuint u = 1; u < state::kMaxTextureCoords; ++u) read(state::kTexCoordArray, u, g.texCoord(u));
+}
+
+GLenum resolveSources(Context& c, DrawSources& out, BufferMaps* maps) {
+    if (c.client.staleArrays && c.backend == GLSHIM_BACKEND_FORWARD && c.backendImpl) refreshArrays(c);
     const auto& arrays = c.client.vertexArray.arrays;
     out = DrawSources{};
     struct Slot {
@@ -178,7 +330,7 @@ GLenum resolveSources(const Context& c, DrawSources& out) {
     for (const Slot& s : slots) {
         const ArrayState& a = arrays[static_cast<std::size_t>(s.kind)];
         if (!a.enabled) continue;
-        if (const GLenum err = resolveArray(c, a, *s.dst)) return err;
+        if (const GLenum err = resolveArray(c, a, *s.dst, maps)) return err;
         out.limit = std::min(out.limit, s.dst->count);
         if (s.kind == state::kVertexArray)
             out.vertex = true;
@@ -298,7 +450,7 @@ geometry::SoaView gatherColumns(const Context& c, const DrawSources& s, const st
         std::vector<float>* const cols[4] = {&out.px, &out.py, &out.pz, &out.pw};
         if (s.vertex && only.inPlace && packedFloats(s.position, 4, idx)) {
             v.position = inPlace<4>(s.position, first);
-        } else if (s.vertex && !only.positionXyz) {
+        } else if (s.vertex && !only.positionXyz && !packedType(s.position.type)) {
             if (out.pw.size() < n) out.pw.resize(n);
             float* w = out.pw.data();
             if (s.position.size < 4) {

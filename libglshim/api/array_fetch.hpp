@@ -7,20 +7,48 @@
 #include <vector>
 
 #include "api/common.hpp"
+#include "backends/backend.hpp"
 #include "geometry/vertex.hpp"
 
 namespace glshim::api {
 
 inline constexpr std::uint64_t kUnlimitedElements = std::numeric_limits<std::uint64_t>::max();
 
-// Bytes of one component of `type` (0 for a type no array accepts).
+// Bytes of one component of `type` (0 for a type no array accepts; a packed type's whole element).
 std::size_t typeSize(GLenum type);
+// A type whose element is one packed 32-bit word (GL 3.3 INT_2_10_10_10_REV and its unsigned form).
+bool packedType(GLenum type);
+
+// The driver's buffer objects mapped for reading during one draw (backends over a driver), let go
+// of by release() (before the driver draws from them, GL 2.1 §2.9) or at destruction.
+class BufferMaps {
+public:
+    explicit BufferMaps(backends::Backend* backend) : backend_(backend) {}
+    ~BufferMaps() { release(); }
+    BufferMaps(const BufferMaps&) = delete;
+    BufferMaps& operator=(const BufferMaps&) = delete;
+    // Buffer `name`'s contents (nullptr: none, or *busy: the program has it mapped).
+    const std::uint8_t* map(GLuint name, std::size_t* size, bool* busy);
+    void release();
+    bool holding() const { return !entries_.empty(); }
+
+private:
+    struct Entry {
+        GLuint name;
+        const std::uint8_t* data;
+        std::size_t size;
+        bool busy;
+    };
+    backends::Backend* backend_;
+    std::vector<Entry> entries_;
+};
 
 // An enabled array resolved for one draw.
 struct ResolvedArray {
     const std::uint8_t* base = nullptr;  // element 0
     std::size_t stride = 0;              // effective stride in bytes
-    int size = 0;
+    int size = 0;                        // components (4 for GL_BGRA)
+    bool bgra = false;                   // size GL_BGRA: components stored as b, g, r, a (ARB_vertex_array_bgra)
     GLenum type = GL_FLOAT;
     // Elements that may be read: what fits in the buffer object for a buffer-backed array;
     // unlimited for client memory (glshim cannot know its extent).
@@ -35,9 +63,15 @@ struct DrawSources {
     std::uint64_t limit = kUnlimitedElements;  // indices below this are readable in every array
 };
 
-// Resolves the enabled arrays. Returns GL_NO_ERROR, or GL_INVALID_OPERATION when an array
-// sources a mapped buffer object (§2.9), a deleted one, or a NULL client pointer (a glshim guard).
-GLenum resolveSources(const Context& c, DrawSources& out);
+// Resolves the enabled arrays (on the forward backend, as the driver holds them: refreshArrays).
+// Returns GL_NO_ERROR, or GL_INVALID_OPERATION when an array sources a mapped buffer object
+// (§2.9), a deleted one, or a NULL client pointer (a glshim guard). Buffer objects of a backend over
+// a driver are mapped through `maps` (required there).
+GLenum resolveSources(Context& c, DrawSources& out, BufferMaps* maps);
+
+// The forward backend keeps the program's client arrays in the driver: glshim's copy of the ones
+// that changed since (Context::client.staleArrays) is read back from it.
+void refreshArrays(Context& c);
 
 // Fills `out` with n vertices, element indices[i] (or first + i when indices is null) of the
 // enabled arrays, converted as §2.8 says; disabled arrays give the current values.

@@ -8,11 +8,28 @@
 
 #include "api/array_fetch.hpp"
 #include "api/lists.hpp"
+#include "api/passthrough.hpp"
+#include "backends/forward/forwarding.hpp"
+#include "backends/forward/passthrough.hpp"
 
 namespace glshim::api {
 namespace {
 
 using state::ArrayState;
+
+// NOTE: on the forward backend the driver keeps the program's client arrays (those of every
+// vertex array object): glshim's copy is read back from it where it changed (refreshArrays), so
+// a draw glshim does not light reaches the driver with the arrays the program gave.
+bool driverArrays(const Context& c) { return c.backend == GLSHIM_BACKEND_FORWARD && c.backendImpl; }
+
+// The arrays a client-array command may change, as stale bits (kind −1: all of them).
+void markStale(Context& c, int kind) {
+    c.client.staleArrays |= kind < 0 ? state::kAllArraysStale : state::staleBit(kind, c.client.vertexArray.clientActiveTexture);
+}
+
+void freshArrays(Context& c) {
+    if (c.client.staleArrays && driverArrays(c)) refreshArrays(c);
+}
 
 // Recommendations only (glGet MAX_ELEMENTS_VERTICES / _INDICES): glshim draws any count.
 constexpr int kMaxElementsVertices = 65536;
@@ -57,12 +74,18 @@ bool legalSize(int kind, GLint size) {
 
 // Records a pointer with the ARRAY_BUFFER binding of this moment (§2.9.1).
 void setPointer(Context& c, int kind, GLint size, GLenum type, GLsizei stride, const void* ptr) {
-    ArrayState& a = c.client.vertexArray.arrays[static_cast<std::size_t>(kind)];
+    ArrayState& a = c.client.vertexArray.array(kind);
     a.size = size;
     a.type = type;
     a.stride = stride;
     a.pointer = ptr;
     a.buffer = c.client.vertexArray.arrayBuffer;
+    if (c.backendImpl && c.backendImpl->forwards()) {
+        // The driver's binding (its buffer objects), as the core backend's arrays record it.
+        GLint name = 0;
+        c.backendImpl->getIntegerv(GL_ARRAY_BUFFER_BINDING, &name);
+        a.buffer = static_cast<GLuint>(name);
+    }
     a.orphaned = false;
 }
 
@@ -112,7 +135,7 @@ void setClientState(GLenum cap, bool value) {
     if (!c) return;
     const int kind = clientCap(cap);
     if (kind < 0) return c->setError(GL_INVALID_ENUM);
-    c->client.vertexArray.arrays[static_cast<std::size_t>(kind)].enabled = value;
+    c->client.vertexArray.array(kind).enabled = value;
 }
 
 void getPointer(GLenum pname, void** params) {
@@ -121,7 +144,7 @@ void getPointer(GLenum pname, void** params) {
     const int kind = pointerPname(pname);
     if (kind < 0) return c->setError(GL_INVALID_ENUM);
     if (!params) return c->setError(GL_INVALID_VALUE);
-    *params = const_cast<void*>(c->client.vertexArray.arrays[static_cast<std::size_t>(kind)].pointer);
+    *params = const_cast<void*>(c->client.vertexArray.array(kind).pointer);
 }
 
 // Table 2.5: one interleaved format.
@@ -185,9 +208,11 @@ void guarded(Context& c, F&& body) {
 // DrawArrays once its arguments are valid (count ≥ 0, first ≥ 0, mode valid).
 void drawArrays(Context& c, GLenum mode, GLint first, GLsizei count) {
     // NOTE: without the vertex array no primitives are generated (§2.8), and nothing is read.
+    freshArrays(c);
     if (count == 0 || !vertexArrayEnabled(c)) return;
+    BufferMaps maps(c.backendImpl.get());
     DrawSources s;
-    if (const GLenum err = resolveSources(c, s)) return drawError(c, err);
+    if (const GLenum err = resolveSources(c, s, &maps)) return drawError(c, err);
     const std::uint64_t base = static_cast<std::uint64_t>(first);
     const std::size_t n = static_cast<std::size_t>(count);
     if (base + n - 1 >= s.limit) return drawError(c, GL_INVALID_OPERATION);  // past a buffer's end
@@ -195,6 +220,7 @@ void drawArrays(Context& c, GLenum mode, GLint first, GLsizei count) {
         // Dereferenced now; the list keeps the vertices (§5.4).
         geometry::SoaBatch batch;
         gatherVertices(c, s, nullptr, base, n, batch);
+        maps.release();
         if (recordGeometry(c, mode, batch, s.attribs)) return;
         return c.pipeline.drawBatch(c, mode, batch);
     }
@@ -202,61 +228,80 @@ void drawArrays(Context& c, GLenum mode, GLint first, GLsizei count) {
     thread_local geometry::SoaBatch columns;
     if (c.pipeline.drawsDirect(c, mode, n)) {
         // The driver reads the program's own arrays; glshim only lights (backends::DirectDraw).
-        auto client = [&](const ResolvedArray& a) {
-            backends::ClientArray r;
-            r.pointer = a.base + base * a.stride;
-            r.size = a.size;
-            r.type = a.type;
-            r.stride = static_cast<GLsizei>(a.stride);
-            return r;
-        };
         backends::DirectDraw d;
         d.mode = mode;
+        d.first = static_cast<std::size_t>(base);
         d.count = n;
-        d.position = client(s.position);
-        if (s.attribs & kAttrTexCoord) d.texCoord = client(s.texCoord);
-        d.currentTexCoord = c.current.texCoord;
-        if (s.attribs & kAttrEdgeFlag) {
-            d.edgeFlag = reinterpret_cast<const GLboolean*>(s.edgeFlag.base + base * s.edgeFlag.stride);
-            d.edgeFlagStride = static_cast<GLsizei>(s.edgeFlag.stride);
-        }
-        d.currentEdgeFlag = d.programEdgeFlag = c.current.edgeFlag;
-        return c.pipeline.drawDirect(c, d, [&](std::size_t at, std::size_t m, bool xyz) {
-            return gatherColumns(c, s, nullptr, base + at, m, columns, {xyz, true, false});
-        });
+        d.programEdgeFlag = c.current.edgeFlag;
+        return c.pipeline.drawDirect(
+            c, d,
+            [&](std::size_t at, std::size_t m, bool xyz) {
+                // The buffers are mapped again for each part (released before the driver draws it).
+                if (!maps.holding()) resolveSources(c, s, &maps);
+                return gatherColumns(c, s, nullptr, base + at, m, columns, {xyz, true, false});
+            },
+            [&] { maps.release(); });
     }
-    if (n <= kStreamVertices) return c.pipeline.drawBatch(c, mode, gatherColumns(c, s, nullptr, base, n, columns));
+    if (n <= kStreamVertices) {
+        const geometry::SoaView v = gatherColumns(c, s, nullptr, base, n, columns);
+        maps.release();
+        return c.pipeline.drawBatch(c, mode, v);
+    }
     // Long draws stream through one bounded chunk; the pipeline still sees one primitive sequence.
     c.pipeline.begin(c, mode);
     for (std::size_t done = 0; done < n;) {
         const std::size_t m = std::min(kStreamVertices, n - done);
-        c.pipeline.submit(c, gatherColumns(c, s, nullptr, base + done, m, columns));
+        if (!maps.holding()) resolveSources(c, s, &maps);
+        const geometry::SoaView v = gatherColumns(c, s, nullptr, base + done, m, columns);
+        maps.release();
+        c.pipeline.submit(c, v);
         done += m;
     }
     c.pipeline.end(c);
 }
 
+// The program's element array buffer: glshim's own, or (backends over a driver) the driver's
+// binding of the current vertex array object.
+GLuint elementArrayBuffer(Context& c) {
+    if (!c.backendImpl || !c.backendImpl->forwards()) return c.client.vertexArray.elementArrayBuffer;
+    GLint name = 0;
+    c.backendImpl->getIntegerv(GL_ELEMENT_ARRAY_BUFFER_BINDING, &name);
+    return static_cast<GLuint>(name);
+}
+
 // DrawElements once its arguments are valid (count ≥ 0, mode and type valid).
 void drawElements(Context& c, GLenum mode, GLsizei count, GLenum type, const void* indices) {
+    freshArrays(c);
     if (count == 0 || !vertexArrayEnabled(c)) return;
     const std::size_t n = static_cast<std::size_t>(count);
     const std::size_t bytes = n * indexSize(type);
-    const void* src = indices;
-    if (const GLuint name = c.client.vertexArray.elementArrayBuffer) {
+    std::vector<std::uint32_t> idx(n);
+    std::uint32_t maxIndex = 0;
+    BufferMaps maps(c.backendImpl.get());
+    if (const GLuint name = elementArrayBuffer(c)) {
         // The indices pointer is an offset into the element array buffer (§2.9.2).
-        const auto it = c.client.buffers.find(name);
-        if (it == c.client.buffers.end() || it->second.mapped) return drawError(c, GL_INVALID_OPERATION);
-        const std::vector<std::uint8_t>& data = it->second.data;
+        const std::uint8_t* data = nullptr;
+        std::size_t size = 0;
+        if (const auto it = c.client.buffers.find(name); it != c.client.buffers.end()) {
+            if (it->second.mapped) return drawError(c, GL_INVALID_OPERATION);
+            data = it->second.data.data();
+            size = it->second.data.size();
+        } else {
+            bool busy = false;
+            data = maps.map(name, &size, &busy);
+            if (busy) return drawError(c, GL_INVALID_OPERATION);
+        }
         const std::uintptr_t offset = reinterpret_cast<std::uintptr_t>(indices);
-        if (offset > data.size() || data.size() - offset < bytes) return drawError(c, GL_INVALID_OPERATION);
-        src = data.data() + offset;
+        if (!data || offset > size || size - offset < bytes) return drawError(c, GL_INVALID_OPERATION);
+        maxIndex = readIndices(type, data + offset, n, idx.data());
+        maps.release();
     } else if (!indices) {
         return drawError(c, GL_INVALID_VALUE);  // a glshim guard, as for NULL v-form pointers
+    } else {
+        maxIndex = readIndices(type, indices, n, idx.data());
     }
     DrawSources s;
-    if (const GLenum err = resolveSources(c, s)) return drawError(c, err);
-    std::vector<std::uint32_t> idx(n);
-    const std::uint32_t maxIndex = readIndices(type, src, n, idx.data());
+    if (const GLenum err = resolveSources(c, s, &maps)) return drawError(c, err);
     if (maxIndex >= s.limit) return drawError(c, GL_INVALID_OPERATION);  // an index past a buffer's end
     geometry::SoaBatch batch;
     // Each referenced vertex is fetched and lit once; primitives follow the remapped indices.
@@ -264,12 +309,14 @@ void drawElements(Context& c, GLenum mode, GLsizei count, GLenum type, const voi
     compactIndices(idx, unique);
     if (compiling(c)) {
         gatherVertices(c, s, unique.data(), 0, unique.size(), batch);
+        maps.release();
         // A list keeps the draw in the same form, so its replays light each vertex once too.
         if (recordIndexedGeometry(c, mode, batch, idx, s.attribs)) return;
         return c.pipeline.drawIndexed(c, mode, batch, idx.data(), idx.size());
     }
-    c.pipeline.drawIndexed(c, mode, gatherColumns(c, s, unique.data(), 0, unique.size(), batch), idx.data(),
-                           idx.size());
+    const geometry::SoaView v = gatherColumns(c, s, unique.data(), 0, unique.size(), batch);
+    maps.release();
+    c.pipeline.drawIndexed(c, mode, v, idx.data(), idx.size());
 }
 
 // The attributes of `mask` from v become current, as glNormal/glColor/… would set them.
@@ -284,14 +331,23 @@ void applyAttribs(Context& c, const geometry::VertexIn& v, unsigned mask) {
 void arrayElement(Context& c, GLint i) {
     // NOTE: glshim guard: a negative index would read before the array (the spec says nothing).
     if (i < 0) return drawError(c, GL_INVALID_VALUE);
+    BufferMaps maps(c.backendImpl.get());
     DrawSources s;
-    if (const GLenum err = resolveSources(c, s)) return drawError(c, err);
+    if (const GLenum err = resolveSources(c, s, &maps)) return drawError(c, err);
     if (!s.vertex && s.attribs == 0) return;
     if (static_cast<std::uint64_t>(i) >= s.limit) return drawError(c, GL_INVALID_OPERATION);
     thread_local geometry::SoaBatch one;  // reused: glArrayElement is called once per vertex
     gatherVertices(c, s, nullptr, static_cast<std::uint64_t>(i), 1, one);
+    maps.release();
     const geometry::VertexIn v = one.at(0);
     const unsigned attribs = s.attribs;
+    if (c.passthroughBegin && !compiling(c)) {
+        // The driver's own glArrayElement (every array it holds); glshim's current values follow.
+        flushPassthroughAttributes(c);
+        applyAttribs(c, v, attribs);
+        c.currentWritten &= ~attribs;  // the driver's element sets them itself
+        return forward::driverArrayElement(i);
+    }
     if (compiling(c)) {
         // Compiled as the commands it issues, with the array data dereferenced now (§2.8, §5.4).
         bool skip = false;
@@ -380,12 +436,13 @@ void multiDrawElementsEntry(GLenum mode, const GLsizei* count, GLenum type, cons
 
 bool queryClientEnable(const Context& c, GLenum cap, bool* value) {
     const int kind = clientCap(cap);
-    if (kind < 0) return false;
-    *value = c.client.vertexArray.arrays[static_cast<std::size_t>(kind)].enabled;
+    if (kind < 0 || driverArrays(c)) return false;  // the driver's arrays answer themselves
+    *value = c.client.vertexArray.array(kind).enabled;
     return true;
 }
 
 bool queryClientArrays(const Context& c, GLenum pname, double* out, int* count) {
+    if (driverArrays(c)) return false;  // the driver's arrays answer themselves
     bool enabled = false;
     if (queryClientEnable(c, pname, &enabled)) {
         out[0] = enabled ? 1.0 : 0.0;
@@ -393,7 +450,12 @@ bool queryClientArrays(const Context& c, GLenum pname, double* out, int* count) 
         return true;
     }
     const state::VertexArrayGroup& g = c.client.vertexArray;
-    auto A = [&](int kind) -> const ArrayState& { return g.arrays[static_cast<std::size_t>(kind)]; };
+    auto A = [&](int kind) -> const ArrayState& { return g.array(kind); };
+    // Buffer objects of a backend over a driver are the driver's: it answers for their bindings.
+    const bool driverBuffers = c.backendImpl && c.backendImpl->forwards();
+    if (driverBuffers && (pname == GL_ARRAY_BUFFER_BINDING || pname == GL_ELEMENT_ARRAY_BUFFER_BINDING ||
+                          pname == GL_PIXEL_PACK_BUFFER_BINDING || pname == GL_PIXEL_UNPACK_BUFFER_BINDING))
+        return false;
     double v = 0.0;
     switch (pname) {
         case GL_VERTEX_ARRAY_SIZE: v = A(state::kVertexArray).size; break;
@@ -427,6 +489,7 @@ bool queryClientArrays(const Context& c, GLenum pname, double* out, int* count) 
         case GL_ELEMENT_ARRAY_BUFFER_BINDING: v = g.elementArrayBuffer; break;
         case GL_PIXEL_PACK_BUFFER_BINDING: v = c.client.pixelStore.packBuffer; break;
         case GL_PIXEL_UNPACK_BUFFER_BINDING: v = c.client.pixelStore.unpackBuffer; break;
+        case GL_CLIENT_ACTIVE_TEXTURE: v = GL_TEXTURE0 + g.clientActiveTexture; break;
         case GL_CLIENT_ATTRIB_STACK_DEPTH: v = static_cast<double>(c.client.attribStack.size()); break;
         case GL_MAX_CLIENT_ATTRIB_STACK_DEPTH: v = state::kMaxClientAttribStackDepth; break;
         case GL_MAX_ELEMENTS_VERTICES: v = kMaxElementsVertices; break;
@@ -442,73 +505,113 @@ bool queryClientArrays(const Context& c, GLenum pname, double* out, int* count) 
 
 using namespace glshim::api;
 namespace gs = glshim::state;
+namespace fw = glshim::forward;
+
+// On the forward backend a client-array command goes to the driver as issued; glshim's copy of
+// the arrays it may change is read back from the driver before glshim next reads them.
+#define GLSHIM_DRIVER_ARRAYS(kind, name, ...)                                                       \
+    do {                                                                                            \
+        if (Context* dc_ = ctx(); dc_ && driverArrays(*dc_)) {                                      \
+            if (!fw::beforeCall(0u, #name)) return;                                                 \
+            markStale(*dc_, kind);                                                                  \
+            GLSHIM_CALL_DRIVER(name, __VA_ARGS__);                                                  \
+        }                                                                                           \
+    } while (0)
+
+// A draw glshim does not light (the vertex stage is the program's, or lighting is off on the
+// forward backend) reaches the driver as issued, after the driver's copy of glshim's state is
+// brought up to date. While a list is compiled, glshim keeps the draw (it may light it later).
+#define GLSHIM_PASS_DRAW(name, ...)                                                                 \
+    do {                                                                                            \
+        if (Context* pc_ = ctx(); pc_ && !compiling(*pc_) && passThrough(*pc_)) {                   \
+            if (!fw::beforeCall(fw::kCoreProfile, #name)) return;                                   \
+            syncForPassThrough(*pc_);                                                               \
+            GLSHIM_CALL_DRIVER(name, __VA_ARGS__);                                                  \
+        }                                                                                           \
+    } while (0)
 
 // ---- Array pointers (Table 2.4) ------------------------------------------------------------
 
 GLSHIM_EXPORT void glVertexPointer(GLint size, GLenum type, GLsizei stride, const GLvoid* ptr) {
     GLSHIM_ENTRY(glVertexPointer, size, type, stride, ptr);
+    GLSHIM_DRIVER_ARRAYS(gs::kVertexArray, glVertexPointer, size, type, stride, ptr);
     arrayPointer(gs::kVertexArray, size, type, stride, ptr);
 }
 GLSHIM_EXPORT void glNormalPointer(GLenum type, GLsizei stride, const GLvoid* ptr) {
     GLSHIM_ENTRY(glNormalPointer, type, stride, ptr);
+    GLSHIM_DRIVER_ARRAYS(gs::kNormalArray, glNormalPointer, type, stride, ptr);
     arrayPointer(gs::kNormalArray, 3, type, stride, ptr);
 }
 GLSHIM_EXPORT void glColorPointer(GLint size, GLenum type, GLsizei stride, const GLvoid* ptr) {
     GLSHIM_ENTRY(glColorPointer, size, type, stride, ptr);
+    GLSHIM_DRIVER_ARRAYS(gs::kColorArray, glColorPointer, size, type, stride, ptr);
     arrayPointer(gs::kColorArray, size, type, stride, ptr);
 }
 GLSHIM_EXPORT void glSecondaryColorPointer(GLint size, GLenum type, GLsizei stride, const void* ptr) {
     GLSHIM_ENTRY(glSecondaryColorPointer, size, type, stride, ptr);
+    GLSHIM_DRIVER_ARRAYS(gs::kSecondaryColorArray, glSecondaryColorPointer, size, type, stride, ptr);
     arrayPointer(gs::kSecondaryColorArray, size, type, stride, ptr);
 }
 GLSHIM_EXPORT void glIndexPointer(GLenum type, GLsizei stride, const GLvoid* ptr) {
     GLSHIM_ENTRY(glIndexPointer, type, stride, ptr);
+    GLSHIM_DRIVER_ARRAYS(gs::kIndexArray, glIndexPointer, type, stride, ptr);
     arrayPointer(gs::kIndexArray, 1, type, stride, ptr);
 }
 GLSHIM_EXPORT void glTexCoordPointer(GLint size, GLenum type, GLsizei stride, const GLvoid* ptr) {
     GLSHIM_ENTRY(glTexCoordPointer, size, type, stride, ptr);
+    GLSHIM_DRIVER_ARRAYS(gs::kTexCoordArray, glTexCoordPointer, size, type, stride, ptr);
     arrayPointer(gs::kTexCoordArray, size, type, stride, ptr);
 }
 GLSHIM_EXPORT void glFogCoordPointer(GLenum type, GLsizei stride, const void* ptr) {
     GLSHIM_ENTRY(glFogCoordPointer, type, stride, ptr);
+    GLSHIM_DRIVER_ARRAYS(gs::kFogCoordArray, glFogCoordPointer, type, stride, ptr);
     arrayPointer(gs::kFogCoordArray, 1, type, stride, ptr);
 }
 GLSHIM_EXPORT void glEdgeFlagPointer(GLsizei stride, const GLvoid* ptr) {
     GLSHIM_ENTRY(glEdgeFlagPointer, stride, ptr);
+    GLSHIM_DRIVER_ARRAYS(gs::kEdgeFlagArray, glEdgeFlagPointer, stride, ptr);
     arrayPointer(gs::kEdgeFlagArray, 1, GL_UNSIGNED_BYTE, stride, ptr);
 }
 
 // EXT_secondary_color, EXT_fog_coord and EXT_vertex_array names (the count is ignored, as Mesa does).
 GLSHIM_EXPORT void glSecondaryColorPointerEXT(GLint size, GLenum type, GLsizei stride, const void* ptr) {
     GLSHIM_ENTRY(glSecondaryColorPointerEXT, size, type, stride, ptr);
+    GLSHIM_DRIVER_ARRAYS(gs::kSecondaryColorArray, glSecondaryColorPointerEXT, size, type, stride, ptr);
     arrayPointer(gs::kSecondaryColorArray, size, type, stride, ptr);
 }
 GLSHIM_EXPORT void glFogCoordPointerEXT(GLenum type, GLsizei stride, const void* ptr) {
     GLSHIM_ENTRY(glFogCoordPointerEXT, type, stride, ptr);
+    GLSHIM_DRIVER_ARRAYS(gs::kFogCoordArray, glFogCoordPointerEXT, type, stride, ptr);
     arrayPointer(gs::kFogCoordArray, 1, type, stride, ptr);
 }
 GLSHIM_EXPORT void glVertexPointerEXT(GLint size, GLenum type, GLsizei stride, GLsizei count, const void* ptr) {
     GLSHIM_ENTRY(glVertexPointerEXT, size, type, stride, count, ptr);
+    GLSHIM_DRIVER_ARRAYS(gs::kVertexArray, glVertexPointerEXT, size, type, stride, count, ptr);
     arrayPointer(gs::kVertexArray, size, type, stride, ptr);
 }
 GLSHIM_EXPORT void glNormalPointerEXT(GLenum type, GLsizei stride, GLsizei count, const void* ptr) {
     GLSHIM_ENTRY(glNormalPointerEXT, type, stride, count, ptr);
+    GLSHIM_DRIVER_ARRAYS(gs::kNormalArray, glNormalPointerEXT, type, stride, count, ptr);
     arrayPointer(gs::kNormalArray, 3, type, stride, ptr);
 }
 GLSHIM_EXPORT void glColorPointerEXT(GLint size, GLenum type, GLsizei stride, GLsizei count, const void* ptr) {
     GLSHIM_ENTRY(glColorPointerEXT, size, type, stride, count, ptr);
+    GLSHIM_DRIVER_ARRAYS(gs::kColorArray, glColorPointerEXT, size, type, stride, count, ptr);
     arrayPointer(gs::kColorArray, size, type, stride, ptr);
 }
 GLSHIM_EXPORT void glIndexPointerEXT(GLenum type, GLsizei stride, GLsizei count, const void* ptr) {
     GLSHIM_ENTRY(glIndexPointerEXT, type, stride, count, ptr);
+    GLSHIM_DRIVER_ARRAYS(gs::kIndexArray, glIndexPointerEXT, type, stride, count, ptr);
     arrayPointer(gs::kIndexArray, 1, type, stride, ptr);
 }
 GLSHIM_EXPORT void glTexCoordPointerEXT(GLint size, GLenum type, GLsizei stride, GLsizei count, const void* ptr) {
     GLSHIM_ENTRY(glTexCoordPointerEXT, size, type, stride, count, ptr);
+    GLSHIM_DRIVER_ARRAYS(gs::kTexCoordArray, glTexCoordPointerEXT, size, type, stride, count, ptr);
     arrayPointer(gs::kTexCoordArray, size, type, stride, ptr);
 }
 GLSHIM_EXPORT void glEdgeFlagPointerEXT(GLsizei stride, GLsizei count, const GLboolean* ptr) {
     GLSHIM_ENTRY(glEdgeFlagPointerEXT, stride, count, ptr);
+    GLSHIM_DRIVER_ARRAYS(gs::kEdgeFlagArray, glEdgeFlagPointerEXT, stride, count, ptr);
     arrayPointer(gs::kEdgeFlagArray, 1, GL_UNSIGNED_BYTE, stride, ptr);
 }
 
@@ -516,19 +619,60 @@ GLSHIM_EXPORT void glEdgeFlagPointerEXT(GLsizei stride, GLsizei count, const GLb
 
 GLSHIM_EXPORT void glEnableClientState(GLenum cap) {
     GLSHIM_ENTRY(glEnableClientState, cap);
+    GLSHIM_DRIVER_ARRAYS(clientCap(cap), glEnableClientState, cap);
     setClientState(cap, true);
 }
 GLSHIM_EXPORT void glDisableClientState(GLenum cap) {
     GLSHIM_ENTRY(glDisableClientState, cap);
+    GLSHIM_DRIVER_ARRAYS(clientCap(cap), glDisableClientState, cap);
     setClientState(cap, false);
 }
 
+// The client texture unit pointer and client-state commands for texture coordinates name (§2.8).
+GLSHIM_EXPORT void glClientActiveTexture(GLenum texture) {
+    GLSHIM_ENTRY(glClientActiveTexture, texture);
+    Context* c = ctx();
+    if (c && driverArrays(*c)) {
+        if (!fw::beforeCall(0u, "glClientActiveTexture")) return;
+        static constinit fw::Proc<void (*)(GLenum)> driverFn("glClientActiveTexture");
+        if (auto* f = driverFn.get()) f(texture);
+        // Kept as the driver accepted it (its own range).
+        GLint unit = GL_TEXTURE0;
+        c->backendImpl->getIntegerv(GL_CLIENT_ACTIVE_TEXTURE, &unit);
+        c->client.vertexArray.clientActiveTexture = static_cast<GLuint>(unit - GL_TEXTURE0) < gs::kMaxTextureCoords
+                                                        ? static_cast<GLuint>(unit - GL_TEXTURE0)
+                                                        : 0;
+        return;
+    }
+    c = ctxOutsideBeginEnd();
+    if (!c) return;
+    if (texture < GL_TEXTURE0 || texture >= GL_TEXTURE0 + gs::kMaxTextureCoords) return c->setError(GL_INVALID_ENUM);
+    c->client.vertexArray.clientActiveTexture = texture - GL_TEXTURE0;
+}
+GLSHIM_EXPORT void glClientActiveTextureARB(GLenum texture) { glClientActiveTexture(texture); }
+
+// Vertex array objects (GL 3.0 §2.10): each holds its own client arrays, which the driver keeps.
+#define GLSHIM_VERTEX_ARRAY_COMMAND(name, params, ...)                                              \
+    GLSHIM_EXPORT void name params {                                                                \
+        GLSHIM_ENTRY(name, __VA_ARGS__);                                                            \
+        Context* c = ctx();                                                                         \
+        if (!fw::beforeCall(fw::kCoreProfile, #name)) return;                                       \
+        if (c) markStale(*c, -1);                                                                   \
+        GLSHIM_CALL_DRIVER(name, __VA_ARGS__);                                                      \
+    }
+GLSHIM_VERTEX_ARRAY_COMMAND(glBindVertexArray, (GLuint array), array)
+GLSHIM_VERTEX_ARRAY_COMMAND(glBindVertexArrayAPPLE, (GLuint array), array)
+GLSHIM_VERTEX_ARRAY_COMMAND(glDeleteVertexArrays, (GLsizei n, const GLuint* arrays), n, arrays)
+GLSHIM_VERTEX_ARRAY_COMMAND(glDeleteVertexArraysAPPLE, (GLsizei n, const GLuint* arrays), n, arrays)
+
 GLSHIM_EXPORT void glGetPointerv(GLenum pname, GLvoid** params) {
     GLSHIM_ENTRY(glGetPointerv, pname, params);
+    GLSHIM_DRIVER_ARRAYS(0, glGetPointerv, pname, params);
     getPointer(pname, params);
 }
 GLSHIM_EXPORT void glGetPointervEXT(GLenum pname, void** params) {
     GLSHIM_ENTRY(glGetPointervEXT, pname, params);
+    GLSHIM_DRIVER_ARRAYS(0, glGetPointervEXT, pname, params);
     getPointer(pname, params);
 }
 
@@ -543,6 +687,23 @@ GLSHIM_EXPORT void glInterleavedArrays(GLenum format, GLsizei stride, const GLvo
         if (f.format == format) fmt = &f;
     if (!fmt) return c->setError(GL_INVALID_ENUM);
     const GLsizei str = stride != 0 ? stride : fmt->s;
+    if (driverArrays(*c)) {
+        // The same commands for the driver, as the spec defines them (Mesa's own
+        // glInterleavedArrays leaves the secondary color and fog coordinate arrays enabled).
+        glDisableClientState(GL_EDGE_FLAG_ARRAY);
+        glDisableClientState(GL_INDEX_ARRAY);
+        glDisableClientState(GL_SECONDARY_COLOR_ARRAY);
+        glDisableClientState(GL_FOG_COORD_ARRAY);
+        (fmt->et ? glEnableClientState : glDisableClientState)(GL_TEXTURE_COORD_ARRAY);
+        if (fmt->et) glTexCoordPointer(fmt->st, GL_FLOAT, str, pointer);
+        (fmt->ec ? glEnableClientState : glDisableClientState)(GL_COLOR_ARRAY);
+        if (fmt->ec) glColorPointer(fmt->sc, fmt->tc, str, offsetPointer(pointer, fmt->pc));
+        (fmt->en ? glEnableClientState : glDisableClientState)(GL_NORMAL_ARRAY);
+        if (fmt->en) glNormalPointer(GL_FLOAT, str, offsetPointer(pointer, fmt->pn));
+        glEnableClientState(GL_VERTEX_ARRAY);
+        glVertexPointer(fmt->sv, GL_FLOAT, str, offsetPointer(pointer, fmt->pv));
+        return;
+    }
     auto& arrays = c->client.vertexArray.arrays;
     // NOTE: GL 2.1 also disables the secondary color and fog coordinate arrays here; Mesa only
     // disables the edge flag and index arrays.
@@ -550,7 +711,7 @@ GLSHIM_EXPORT void glInterleavedArrays(GLenum format, GLsizei stride, const GLvo
     arrays[gs::kIndexArray].enabled = false;
     arrays[gs::kSecondaryColorArray].enabled = false;
     arrays[gs::kFogCoordArray].enabled = false;
-    arrays[gs::kTexCoordArray].enabled = fmt->et;
+    c->client.vertexArray.array(gs::kTexCoordArray).enabled = fmt->et;
     if (fmt->et) setPointer(*c, gs::kTexCoordArray, fmt->st, GL_FLOAT, str, pointer);
     arrays[gs::kColorArray].enabled = fmt->ec;
     if (fmt->ec) setPointer(*c, gs::kColorArray, fmt->sc, fmt->tc, str, offsetPointer(pointer, fmt->pc));
@@ -564,6 +725,7 @@ GLSHIM_EXPORT void glInterleavedArrays(GLenum format, GLsizei stride, const GLvo
 
 GLSHIM_EXPORT void glPushClientAttrib(GLbitfield mask) {
     GLSHIM_ENTRY(glPushClientAttrib, mask);
+    GLSHIM_DRIVER_ARRAYS(0, glPushClientAttrib, mask);
     Context* c = ctxOutsideBeginEnd();
     if (!c) return;
     auto& stack = c->client.attribStack;
@@ -578,6 +740,17 @@ GLSHIM_EXPORT void glPushClientAttrib(GLbitfield mask) {
 
 GLSHIM_EXPORT void glPopClientAttrib(void) {
     GLSHIM_ENTRY(glPopClientAttrib);
+    if (Context* dc = ctx(); dc && driverArrays(*dc)) {
+        if (!fw::beforeCall(0u, "glPopClientAttrib")) return;
+        static constinit fw::Proc<void (*)()> driverFn("glPopClientAttrib");
+        if (auto* f = driverFn.get()) f();
+        markStale(*dc, -1);
+        GLint unit = GL_TEXTURE0;
+        dc->backendImpl->getIntegerv(GL_CLIENT_ACTIVE_TEXTURE, &unit);
+        dc->client.vertexArray.clientActiveTexture =
+            static_cast<GLuint>(unit - GL_TEXTURE0) < gs::kMaxTextureCoords ? static_cast<GLuint>(unit - GL_TEXTURE0) : 0;
+        return;
+    }
     Context* c = ctxOutsideBeginEnd();
     if (!c) return;
     auto& stack = c->client.attribStack;
@@ -603,45 +776,54 @@ GLSHIM_EXPORT void glArrayElementEXT(GLint i) {
 
 GLSHIM_EXPORT void glDrawArrays(GLenum mode, GLint first, GLsizei count) {
     GLSHIM_ENTRY(glDrawArrays, mode, first, count);
+    GLSHIM_PASS_DRAW(glDrawArrays, mode, first, count);
     drawArraysEntry(mode, first, count);
 }
 GLSHIM_EXPORT void glDrawArraysEXT(GLenum mode, GLint first, GLsizei count) {
     GLSHIM_ENTRY(glDrawArraysEXT, mode, first, count);
+    GLSHIM_PASS_DRAW(glDrawArraysEXT, mode, first, count);
     drawArraysEntry(mode, first, count);
 }
 
 GLSHIM_EXPORT void glDrawElements(GLenum mode, GLsizei count, GLenum type, const GLvoid* indices) {
     GLSHIM_ENTRY(glDrawElements, mode, count, type, indices);
+    GLSHIM_PASS_DRAW(glDrawElements, mode, count, type, indices);
     drawElementsEntry(mode, count, type, indices);
 }
 
 GLSHIM_EXPORT void glDrawRangeElements(GLenum mode, GLuint start, GLuint end, GLsizei count, GLenum type,
                                        const GLvoid* indices) {
     GLSHIM_ENTRY(glDrawRangeElements, mode, start, end, count, type, indices);
+    GLSHIM_PASS_DRAW(glDrawRangeElements, mode, start, end, count, type, indices);
     drawRangeElementsEntry(mode, start, end, count, type, indices);
 }
 GLSHIM_EXPORT void glDrawRangeElementsEXT(GLenum mode, GLuint start, GLuint end, GLsizei count, GLenum type,
                                           const void* indices) {
     GLSHIM_ENTRY(glDrawRangeElementsEXT, mode, start, end, count, type, indices);
+    GLSHIM_PASS_DRAW(glDrawRangeElementsEXT, mode, start, end, count, type, indices);
     drawRangeElementsEntry(mode, start, end, count, type, indices);
 }
 
 GLSHIM_EXPORT void glMultiDrawArrays(GLenum mode, const GLint* first, const GLsizei* count, GLsizei drawcount) {
     GLSHIM_ENTRY(glMultiDrawArrays, mode, first, count, drawcount);
+    GLSHIM_PASS_DRAW(glMultiDrawArrays, mode, first, count, drawcount);
     multiDrawArraysEntry(mode, first, count, drawcount);
 }
 GLSHIM_EXPORT void glMultiDrawArraysEXT(GLenum mode, const GLint* first, const GLsizei* count, GLsizei primcount) {
     GLSHIM_ENTRY(glMultiDrawArraysEXT, mode, first, count, primcount);
+    GLSHIM_PASS_DRAW(glMultiDrawArraysEXT, mode, first, count, primcount);
     multiDrawArraysEntry(mode, first, count, primcount);
 }
 
 GLSHIM_EXPORT void glMultiDrawElements(GLenum mode, const GLsizei* count, GLenum type, const void* const* indices,
                                        GLsizei drawcount) {
     GLSHIM_ENTRY(glMultiDrawElements, mode, count, type, indices, drawcount);
+    GLSHIM_PASS_DRAW(glMultiDrawElements, mode, count, type, indices, drawcount);
     multiDrawElementsEntry(mode, count, type, indices, drawcount);
 }
 GLSHIM_EXPORT void glMultiDrawElementsEXT(GLenum mode, const GLsizei* count, GLenum type, const void* const* indices,
                                           GLsizei primcount) {
     GLSHIM_ENTRY(glMultiDrawElementsEXT, mode, count, type, indices, primcount);
+    GLSHIM_PASS_DRAW(glMultiDrawElementsEXT, mode, count, type, indices, primcount);
     multiDrawElementsEntry(mode, count, type, indices, primcount);
 }

@@ -5,6 +5,8 @@
 #include <stdexcept>
 
 #include "api/arrays.hpp"
+#include "backends/forward/forwarding.hpp"
+#include "backends/forward/passthrough.hpp"
 
 namespace glshim::api {
 
@@ -271,50 +273,92 @@ void getBufferPointerv(GLenum target, GLenum pname, void** params) {
 using namespace glshim::api;
 
 // NOTE: buffer object commands are never compiled into display lists (§5.4).
+// On a backend over a driver (forward, core) the program's buffer objects are the driver's: every
+// command, every target, reaches it as issued; glshim maps a buffer only to read what it lights
+// (backends::DriverBuffers).
+#define GLSHIM_DRIVER_BUFFERS(name, ...)                                                            \
+    do {                                                                                            \
+        if (Context* dc_ = ctx(); dc_ && dc_->backendImpl && dc_->backendImpl->forwards()) {        \
+            if (!glshim::forward::beforeCall(glshim::forward::kCoreProfile, #name))                 \
+                return decltype(::name(__VA_ARGS__))();                                             \
+            GLSHIM_CALL_DRIVER(name, __VA_ARGS__);                                                  \
+        }                                                                                           \
+    } while (0)
+
+namespace glshim::api {
+namespace {
+// A deleted buffer's name in glshim's copy of the driver's arrays: refused from then on, as for
+// glshim's own buffers (state::ArrayState::orphaned), until the pointer is specified again.
+void orphanDriverArrays(Context* c, GLsizei n, const GLuint* names) {
+    if (!c || !names || n <= 0) return;
+    auto orphan = [&](state::ArrayState& a) {
+        for (GLsizei i = 0; i < n; ++i)
+            if (a.buffer != 0 && a.buffer == names[i]) a.orphaned = true;
+    };
+    for (state::ArrayState& a : c->client.vertexArray.arrays) orphan(a);
+    for (state::ArrayState& a : c->client.vertexArray.unitTexCoords) orphan(a);
+}
+}  // namespace
+}  // namespace glshim::api
+
 // The core names and the ARB_vertex_buffer_object aliases share one implementation.
 #define GLSHIM_BUFFER_ENTRY_POINTS(S)                                                               \
     GLSHIM_EXPORT void glGenBuffers##S(GLsizei n, GLuint* buffers) {                                \
         GLSHIM_ENTRY(glGenBuffers##S, n, buffers);                                                  \
+        GLSHIM_DRIVER_BUFFERS(glGenBuffers##S, n, buffers);                                         \
         genBuffers(n, buffers);                                                                     \
     }                                                                                               \
     GLSHIM_EXPORT void glDeleteBuffers##S(GLsizei n, const GLuint* buffers) {                       \
         GLSHIM_ENTRY(glDeleteBuffers##S, n, buffers);                                               \
+        if (Context* oc_ = ctx(); oc_ && oc_->backendImpl && oc_->backendImpl->forwards() &&        \
+                                  !oc_->insideBeginEnd)                                             \
+            orphanDriverArrays(oc_, n, buffers);                                                    \
+        GLSHIM_DRIVER_BUFFERS(glDeleteBuffers##S, n, buffers);                                      \
         deleteBuffers(n, buffers);                                                                  \
     }                                                                                               \
     GLSHIM_EXPORT GLboolean glIsBuffer##S(GLuint buffer) {                                          \
         GLSHIM_ENTRY(glIsBuffer##S, buffer);                                                        \
+        GLSHIM_DRIVER_BUFFERS(glIsBuffer##S, buffer);                                               \
         return isBuffer(buffer);                                                                    \
     }                                                                                               \
     GLSHIM_EXPORT void glBindBuffer##S(GLenum target, GLuint buffer) {                              \
         GLSHIM_ENTRY(glBindBuffer##S, target, buffer);                                              \
+        GLSHIM_DRIVER_BUFFERS(glBindBuffer##S, target, buffer);                                     \
         bindBuffer(target, buffer);                                                                 \
     }                                                                                               \
     GLSHIM_EXPORT void glBufferData##S(GLenum target, GLsizeiptr size, const void* data, GLenum usage) { \
-        GLSHIM_ENTRY(glBufferData##S, target, size, data, usage);                                        \
+        GLSHIM_ENTRY(glBufferData##S, target, size, data, usage);                                   \
+        GLSHIM_DRIVER_BUFFERS(glBufferData##S, target, size, data, usage);                          \
         bufferData(target, size, data, usage);                                                      \
     }                                                                                               \
     GLSHIM_EXPORT void glBufferSubData##S(GLenum target, GLintptr offset, GLsizeiptr size, const void* data) { \
-        GLSHIM_ENTRY(glBufferSubData##S, target, offset, size, data);                                          \
+        GLSHIM_ENTRY(glBufferSubData##S, target, offset, size, data);                               \
+        GLSHIM_DRIVER_BUFFERS(glBufferSubData##S, target, offset, size, data);                      \
         bufferSubData(target, offset, size, data);                                                  \
     }                                                                                               \
     GLSHIM_EXPORT void glGetBufferSubData##S(GLenum target, GLintptr offset, GLsizeiptr size, void* data) { \
-        GLSHIM_ENTRY(glGetBufferSubData##S, target, offset, size, data);                                    \
+        GLSHIM_ENTRY(glGetBufferSubData##S, target, offset, size, data);                            \
+        GLSHIM_DRIVER_BUFFERS(glGetBufferSubData##S, target, offset, size, data);                   \
         getBufferSubData(target, offset, size, data);                                               \
     }                                                                                               \
     GLSHIM_EXPORT void* glMapBuffer##S(GLenum target, GLenum access) {                              \
         GLSHIM_ENTRY(glMapBuffer##S, target, access);                                               \
+        GLSHIM_DRIVER_BUFFERS(glMapBuffer##S, target, access);                                      \
         return mapBuffer(target, access);                                                           \
     }                                                                                               \
     GLSHIM_EXPORT GLboolean glUnmapBuffer##S(GLenum target) {                                       \
         GLSHIM_ENTRY(glUnmapBuffer##S, target);                                                     \
+        GLSHIM_DRIVER_BUFFERS(glUnmapBuffer##S, target);                                            \
         return unmapBuffer(target);                                                                 \
     }                                                                                               \
     GLSHIM_EXPORT void glGetBufferParameteriv##S(GLenum target, GLenum pname, GLint* params) {      \
         GLSHIM_ENTRY(glGetBufferParameteriv##S, target, pname, params);                             \
+        GLSHIM_DRIVER_BUFFERS(glGetBufferParameteriv##S, target, pname, params);                    \
         getBufferParameteriv(target, pname, params);                                                \
     }                                                                                               \
     GLSHIM_EXPORT void glGetBufferPointerv##S(GLenum target, GLenum pname, void** params) {         \
         GLSHIM_ENTRY(glGetBufferPointerv##S, target, pname, params);                                \
+        GLSHIM_DRIVER_BUFFERS(glGetBufferPointerv##S, target, pname, params);                       \
         getBufferPointerv(target, pname, params);                                                   \
     }
 

@@ -28,8 +28,9 @@ bool resolveNoContext(const char* entryPoint);
 // is one glshim does not serve.
 #define GLSHIM_ENTRY(name, ...)                                                                     \
     do {                                                                                            \
-        if (__builtin_expect(::glshim::state::current() == nullptr, 0) &&                           \
-            ::glshim::api::resolveNoContext(#name)) {                                               \
+        if (::glshim::state::Context* ec_ = ::glshim::state::current(); __builtin_expect(ec_ != nullptr, 1)) { \
+            ++ec_->stateEpoch;                                                                      \
+        } else if (::glshim::api::resolveNoContext(#name)) {                                        \
             static constinit ::glshim::forward::Proc<decltype(&::name)> driver_(#name);             \
             if (auto* f_ = driver_.get()) return f_(__VA_ARGS__);                                   \
             return decltype(::name(__VA_ARGS__))();                                                 \

@@ -57,6 +57,9 @@ bool queryEnable(Context& c, GLenum cap, bool* value) {
         *value = *owned;
         return true;
     }
+    // NOTE: on the forward backend every other capability is the driver's (per texture unit
+    // where GL says so): it answers.
+    if (c.backend == GLSHIM_BACKEND_FORWARD && c.backendImpl) return false;
     bool initial = false;
     if (!otherCapInitial(cap, &initial)) return false;
     const auto it = c.other.caps.find(cap);
@@ -78,6 +81,8 @@ void setEnable(GLenum cap, bool value) {
     }
     bool initial = false;
     const bool forwards = c->backendImpl && c->backendImpl->forwards();
+    if (cap == GL_VERTEX_PROGRAM_ARB) c->shader.vertexProgramEnabled = value;  // the vertex stage is the program's
+    if (forwards && c->backend == GLSHIM_BACKEND_FORWARD) return c->backendImpl->enableCap(cap, value);
     if (!otherCapInitial(cap, &initial)) {
         // Unknown to glshim: the driver's to accept or reject.
         if (forwards) return c->backendImpl->enableCap(cap, value);

@@ -1,6 +1,8 @@
 // Immediate mode: glBegin / glEnd and glVertex*, GL 2.1 §2.6 (Begin/End), §2.7 (vertex specification).
 #include "api/common.hpp"
 #include "api/lists.hpp"
+#include "api/passthrough.hpp"
+#include "backends/forward/passthrough.hpp"
 #include "geometry/pipeline_vertex.hpp"
 
 #include <type_traits>
@@ -8,7 +10,57 @@
 namespace glshim::api {
 
 // The vertex that a glVertex call specifies now: current values sampled (§2.7).
-void submitVertex(Context& c, const glm::vec4& position) { c.pipeline.vertex(c, position); }
+void submitVertex(Context& c, const glm::vec4& position) {
+    if (c.passthroughBegin) return passthroughVertex(c, position);
+    c.pipeline.vertex(c, position);
+}
+
+void beginPassthrough(Context& c, GLenum mode) {
+    c.insideBeginEnd = true;
+    c.beginMode = mode;
+    c.passthroughBegin = true;
+    c.passthroughMaterialDirty = false;
+    syncForPassThrough(c);  // the current values, the matrices and what shaders read
+    c.currentWritten = 0;
+    forward::driverBegin(mode);
+}
+
+void flushPassthroughAttributes(Context& c) {
+    if (const unsigned bits = c.currentWritten) {
+        const state::CurrentGroup& cur = c.current;
+        if (bits & kAttrNormal) forward::driverNormal(cur.normal);
+        if (bits & kAttrColor) forward::driverColor(cur.color);
+        if (bits & kAttrSecondaryColor) forward::driverSecondaryColor(cur.secondaryColor);
+        if (bits & kAttrTexCoord) forward::driverTexCoord(cur.texCoord);
+        if (bits & kAttrEdgeFlag) forward::driverEdgeFlag(cur.edgeFlag);
+        c.currentWritten = 0;
+    }
+    if (c.passthroughMaterialDirty) {
+        // NOTE: glMaterial is legal between glBegin and glEnd; a shader reads it per vertex.
+        c.passthroughMaterialDirty = false;
+        for (int f = 0; f < 2; ++f) {
+            const state::Material& m = c.lighting.material[static_cast<std::size_t>(f)];
+            const GLenum face = f == 0 ? GL_FRONT : GL_BACK;
+            forward::driverMaterial(face, GL_AMBIENT, &m.ambient[0]);
+            forward::driverMaterial(face, GL_DIFFUSE, &m.diffuse[0]);
+            forward::driverMaterial(face, GL_SPECULAR, &m.specular[0]);
+            forward::driverMaterial(face, GL_EMISSION, &m.emission[0]);
+            forward::driverMaterial(face, GL_SHININESS, &m.shininess);
+        }
+    }
+}
+
+void passthroughVertex(Context& c, const glm::vec4& position) {
+    flushPassthroughAttributes(c);
+    forward::driverVertex(position);
+}
+
+void endPassthrough(Context& c) {
+    flushPassthroughAttributes(c);
+    forward::driverEnd();
+    c.passthroughBegin = false;
+    c.insideBeginEnd = false;
+}
 
 namespace {
 
@@ -38,6 +90,7 @@ void vertexv(const T* v) {
             if (!c->insideBeginEnd) return;  // as in vertexvConverted
             glm::vec4 p(0.0f, 0.0f, 0.0f, 1.0f);
             for (int k = 0; k < N; ++k) p[k] = v[k];
+            if (c->passthroughBegin) return passthroughVertex(*c, p);
             return c->pipeline.vertex(*c, p);
         }
     }
@@ -55,7 +108,12 @@ GLSHIM_EXPORT void glBegin(GLenum mode) {
     if (Context* rc = ctx(); rc && recordBegin(*rc, mode)) return;
     Context* c = ctxOutsideBeginEnd();
     if (!c) return;
-    if (mode > GL_POLYGON) return c->setError(GL_INVALID_ENUM);
+    // NOTE: where glshim does not light, the driver's own immediate mode takes the primitive
+    // (GL 3.2's adjacency modes too, which the driver accepts or rejects).
+    const bool adjacency = mode >= GL_LINES_ADJACENCY && mode <= GL_TRIANGLE_STRIP_ADJACENCY;
+    if (mode > GL_POLYGON && !adjacency) return c->setError(GL_INVALID_ENUM);
+    if (passThrough(*c)) return beginPassthrough(*c, mode);
+    if (adjacency) return c->setError(GL_INVALID_ENUM);
     c->insideBeginEnd = true;
     c->beginMode = mode;
     c->pipeline.begin(*c, mode);
@@ -68,6 +126,7 @@ GLSHIM_EXPORT void glEnd(void) {
     const state::NonStopFloatingPoint nonStop;
     if (recordEnd(*c)) return;
     if (!c->insideBeginEnd) return c->setError(GL_INVALID_OPERATION);
+    if (c->passthroughBegin) return endPassthrough(*c);
     c->pipeline.end(*c);
     c->insideBeginEnd = false;
 }

@@ -6,6 +6,7 @@
 #include <cstring>
 #include <new>
 
+#include "api/passthrough.hpp"
 #include "state/display_lists.hpp"
 
 namespace glshim::api {
@@ -33,6 +34,8 @@ void replayBlock(Context& c, const GeometryBlock& b) {
     const bool begins = !c.insideBeginEnd;
     if (c.insideBeginEnd) {
         c.setError(GL_INVALID_OPERATION);  // the recorded glBegin fails; its vertices join the open one
+    } else if (passThrough(c)) {
+        beginPassthrough(c, b.mode);  // the driver's own immediate mode takes the block
     } else {
         c.insideBeginEnd = true;
         c.beginMode = b.mode;
@@ -40,7 +43,7 @@ void replayBlock(Context& c, const GeometryBlock& b) {
     }
     // A whole block (no glMaterial or other command inside, closed by its own glEnd) lights the
     // same way every time its inputs are the same: the pipeline may reuse its lit colors.
-    const bool reusable = begins && b.markers.empty() && b.ended;
+    const bool reusable = begins && !c.passthroughBegin && b.markers.empty() && b.ended;
     if (reusable) {
         // The current normal and color matter only if the first vertex does not set them (later
         // vertices inherit what the block set before them).
@@ -78,7 +81,9 @@ void replayBlock(Context& c, const GeometryBlock& b) {
     for (; m < b.markers.size(); ++m) b.markers[m].second(c);
     applyAttribs(c, b.tail, b.tailAttribs);
     if (!b.ended) return;  // the primitive stays open for what follows the list
-    if (c.insideBeginEnd) {
+    if (c.insideBeginEnd && c.passthroughBegin) {
+        endPassthrough(c);
+    } else if (c.insideBeginEnd) {
         c.pipeline.end(c);
         c.pipeline.endReuse();
         c.insideBeginEnd = false;
@@ -180,6 +185,7 @@ void replayDriverList(Context& c, GLuint name) {
     const state::NonStopFloatingPoint nonStop;  // driverSync lights the raster position
     b->sync(state::driverSync(c, false));
     b->callDriverList(name);
+    shaderStateChanged(c);  // the list may bind a program
 }
 
 }  // namespace
@@ -261,6 +267,16 @@ bool recordIndexedGeometry(Context& c, GLenum mode, const geometry::SoaBatch& un
     lists.compiling->commands.push_back([rec](Context& cc) {
         if (cc.insideBeginEnd) return cc.setError(GL_INVALID_OPERATION);
         if (rec->indices.empty()) return;
+        if (passThrough(cc)) {
+            // The driver's immediate mode takes the recorded array elements, in order.
+            beginPassthrough(cc, rec->mode);
+            for (const std::uint32_t i : rec->indices) {
+                const geometry::VertexIn v = rec->unique.at(i);
+                applyAttribs(cc, v, rec->attribs);
+                passthroughVertex(cc, v.position);
+            }
+            return endPassthrough(cc);
+        }
         // Attributes the draw did not take from arrays are the current values now.
         geometry::SoaBatch batch = rec->unique;
         const unsigned inherited = ~rec->attribs;

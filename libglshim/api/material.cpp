@@ -53,6 +53,7 @@ void storeMaterial(Context* c, unsigned faces, GLenum pname, const float* p) {
     // NOTE: between Begin and End the change applies from the next vertex on: light the
     // vertices specified so far with the old material first (never collapsed per batch).
     if (c->insideBeginEnd) c->pipeline.flushLighting(*c);
+    c->passthroughMaterialDirty = c->passthroughBegin;  // a shader reads it from the next vertex on
     const state::ColorMaterialMasks cm = state::colorMaterialMasks(c->lighting);
     for (unsigned f = 0; f < 2; ++f) {
         if (!(faces & (1u << f))) continue;
@@ -121,6 +122,7 @@ void applyColorMaterial(Context& c) {
     const state::ColorMaterialMasks cm = state::colorMaterialMasks(c.lighting);
     state::applyMaterialColor(c.lighting.material[0], cm.face[0], c.current.color);
     state::applyMaterialColor(c.lighting.material[1], cm.face[1], c.current.color);
+    if (c.passthroughBegin) c.passthroughMaterialDirty = true;
 }
 
 }  // namespace glshim::api

@@ -6,6 +6,7 @@
 #include <array>
 #include <algorithm>
 #include <cstddef>
+#include <cstdint>
 #include <vector>
 
 #include <glm/glm.hpp>
@@ -80,29 +81,21 @@ struct PrimitiveBatch {
     }
 };
 
-// One client array as the program gave it (GL 2.1 §2.8), for a driver to read in place.
-struct ClientArray {
-    const void* pointer = nullptr;  // the draw's first element; null: the array is not used
-    GLint size = 4;
-    GLenum type = GL_FLOAT;
-    GLsizei stride = 0;
-};
-
-// A draw a driver rasterizes itself, in the program's own mode, from the program's position,
-// texture coordinate and edge flag arrays and glshim's lit colors (one RGBA float vector per
-// vertex). Only where that is what glshim's assembly would give: points (front colors), or
-// smooth shading without two-sided lighting (every vertex of a primitive keeps its own colors).
+// A draw a driver rasterizes itself, in the program's own mode, from the program's own arrays as
+// the driver holds them (positions, texture coordinates, every other attribute, buffer objects
+// included), with glshim's lit colors in place of the program's color arrays (one RGBA float
+// vector per vertex). Only where that is what glshim's assembly would give: points (front
+// colors), or smooth shading without two-sided lighting (every vertex of a primitive keeps its
+// own colors).
 struct DirectDraw {
     GLenum mode = GL_POINTS;  // the draw's own mode, GL_POINTS … GL_POLYGON
+    std::size_t first = 0;    // the program's first vertex
     std::size_t count = 0;
-    ClientArray position;
-    ClientArray texCoord;           // null pointer: every vertex has currentTexCoord
-    glm::vec4 currentTexCoord{0, 0, 0, 1};
-    const GLboolean* edgeFlag = nullptr;  // the edge flag array (null: every vertex has currentEdgeFlag)
-    GLsizei edgeFlagStride = 0;
-    bool currentEdgeFlag = true;
+    // NOTE: Mesa applies edge flags to strips and fans under GL_LINE polygon mode; the spec does
+    // not (§2.6.2): for such modes the edge flag array is off and every edge is a boundary edge.
+    bool ignoreEdgeFlags = false;
     bool programEdgeFlag = true;  // the program's current edge flag, the driver's after the draw
-    const float* color = nullptr;            // count RGBA vectors
+    const float* color = nullptr;            // count RGBA vectors, for vertices first … first + count − 1
     const float* secondaryColor = nullptr;   // count RGBA vectors, or null: every vertex has sharedSecondary
     glm::vec4 sharedSecondary{0, 0, 0, 1};
     bool separateSpecular = false;  // color sum on (lit with separate specular, or COLOR_SUM)
@@ -110,20 +103,64 @@ struct DirectDraw {
     glm::mat4 projection{1.0f};
 };
 
+// One light and one material as the driver's fixed-function state holds them, for shaders that
+// read it (gl_LightSource, gl_FrontMaterial, ARB vertex program state.light): glshim keeps the
+// lighting, the driver's copy follows it before such draws.
+struct DriverLight {
+    glm::vec4 ambient{0}, diffuse{0}, specular{0}, position{0};  // position: eye space, as stored
+    glm::vec3 spotDirection{0};                                 // eye space, as stored
+    float spotExponent = 0, spotCutoff = 180, constant = 1, linear = 0, quadratic = 0;
+    bool operator==(const DriverLight&) const = default;
+};
+struct DriverMaterial {
+    glm::vec4 ambient{0}, diffuse{0}, specular{0}, emission{0};
+    float shininess = 0;
+    bool operator==(const DriverMaterial&) const = default;
+};
+struct DriverLighting {
+    std::array<DriverLight, 8> lights{};
+    std::array<bool, 8> lightEnabled{};
+    std::array<DriverMaterial, 2> material{};  // front, back
+    glm::vec4 modelAmbient{0};
+    bool localViewer = false, twoSide = false;
+    GLenum colorControl = GL_SINGLE_COLOR;
+    bool operator==(const DriverLighting&) const = default;
+};
+
 // The state a driver below glshim needs to match the program's view of GL: what glshim owns but
-// the driver's own commands (clip planes, texgen, raster position, culling) depend on.
+// the driver's own commands (clip planes, texgen, raster position, culling, fog, shaders, draws
+// glshim passes through) depend on.
 struct DriverSync {
     glm::mat4 modelview{1.0f}, projection{1.0f}, texture{1.0f};
     std::array<int, 4> viewport{0, 0, 0, 0};
     std::array<float, 2> depthRange{0.0f, 1.0f};
     GLenum frontFace = GL_CCW;
-    glm::vec4 color{1.0f};           // the color a forwarded glRasterPos samples (lit when lighting is on)
+    GLenum shadeModel = GL_SMOOTH;
+    bool normalize = false, rescaleNormal = false, colorSum = false;
+    // The current values (§2.7). The color is the one a forwarded glRasterPos samples (lit when
+    // lighting is on).
+    glm::vec4 color{1.0f};
     glm::vec4 secondaryColor{0, 0, 0, 1};
+    glm::vec3 normal{0, 0, 1};
+    glm::vec4 texCoord{0, 0, 0, 1};
+    bool edgeFlag = true;
+    // The lighting state, for a draw whose vertex stage is the program's (nullptr otherwise: the
+    // driver's copy is left as it was).
+    const DriverLighting* lighting = nullptr;
 };
 
 class Backend {
 public:
     virtual ~Backend() = default;
+
+    // Backends over a driver (forward, core) keep the program's buffer objects in the driver:
+    // mapBuffer gives a buffer's contents for reading until unmapBuffer (driver_buffers.hpp).
+    virtual const std::uint8_t* mapBuffer(GLuint, std::size_t* size, bool* busy) {
+        *size = 0;
+        *busy = false;
+        return nullptr;
+    }
+    virtual void unmapBuffer(GLuint) {}
     virtual void drawPrimitives(const PrimitiveBatch& batch) = 0;
     // Backends over a driver may take DirectDraws (drawDirect), which skip glshim's assembly.
     virtual bool drawsDirect() const { return false; }

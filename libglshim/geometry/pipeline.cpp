@@ -469,11 +469,6 @@ std::uint64_t primitivesOf(GLenum mode, std::uint64_t n) {
     }
 }
 
-backends::ClientArray advanced(backends::ClientArray a, std::size_t first) {
-    if (a.pointer) a.pointer = static_cast<const std::uint8_t*>(a.pointer) + first * static_cast<std::size_t>(a.stride);
-    return a;
-}
-
 }  // namespace
 
 bool Pipeline::drawsDirect(const state::Context& c, GLenum mode, std::size_t count) const {
@@ -494,17 +489,15 @@ bool Pipeline::drawsDirect(const state::Context& c, GLenum mode, std::size_t cou
     }
 }
 
-void Pipeline::drawDirect(state::Context& c, const backends::DirectDraw& arrays, const DirectGather& gather) {
+void Pipeline::drawDirect(state::Context& c, const backends::DirectDraw& arrays, const DirectGather& gather,
+                          const DirectRelease& release) {
     backends::Backend* backend = c.backendImpl.get();
     backend->sync(state::driverSync(c, false));
     stats.draws += 1;
     backends::DirectDraw d = arrays;
-    if (!usesEdgeFlags(d.mode)) {
-        // NOTE: Mesa applies edge flags to strips and fans under GL_LINE polygon mode; the spec
-        // does not (§2.6.2): every edge of theirs is a boundary edge.
-        d.edgeFlag = nullptr;
-        d.currentEdgeFlag = true;
-    }
+    // NOTE: Mesa applies edge flags to strips and fans under GL_LINE polygon mode; the spec does
+    // not (GL 2.1 §2.6.2): every edge of theirs is a boundary edge.
+    d.ignoreEdgeFlags = !usesEdgeFlags(d.mode);
     d.separateSpecular = c.lighting.lightingEnabled ? c.lighting.colorControl == GL_SEPARATE_SPECULAR_COLOR
                                                     : c.other.colorSumEnabled;
     d.modelview = c.modelview.top();
@@ -576,13 +569,12 @@ void Pipeline::drawDirect(state::Context& c, const backends::DirectDraw& arrays,
             }
         }
         backends::DirectDraw part = d;
+        part.first = d.first + done;
         part.count = m;
-        part.position = advanced(d.position, done);
-        part.texCoord = advanced(d.texCoord, done);
-        if (d.edgeFlag) part.edgeFlag = d.edgeFlag + done * static_cast<std::size_t>(d.edgeFlagStride);
         part.color = directColor_.data();
         part.secondaryColor = secondaryShared ? nullptr : directSecondary_.data();
         part.sharedSecondary = secondaryValue;
+        release();  // the driver may not draw from a buffer glshim has mapped (GL 2.1 §2.9)
         backend->drawDirect(part);
         done += m;
     }
@@ -611,8 +603,15 @@ backends::DriverSync driverSync(const Context& c, bool litColor) {
     s.viewport = c.viewport.viewport;
     s.depthRange = c.viewport.depthRange;
     s.frontFace = c.polygon.frontFace;
+    s.shadeModel = c.lighting.shadeModel;
+    s.normalize = c.transform.normalizeEnabled;
+    s.rescaleNormal = c.transform.rescaleNormalEnabled;
+    s.colorSum = c.other.colorSumEnabled;
     s.color = c.current.color;
     s.secondaryColor = c.current.secondaryColor;
+    s.normal = c.current.normal;
+    s.texCoord = c.current.texCoord;
+    s.edgeFlag = c.current.edgeFlag;
     if (litColor && c.lighting.lightingEnabled) {
         // NOTE: the raster position is lit like a vertex (§2.13); glshim lights it at the
         // object-space origin with the current normal, since the position is the driver's.
@@ -627,6 +626,35 @@ backends::DriverSync driverSync(const Context& c, bool litColor) {
         s.secondaryColor = {sec[0], sec[1], sec[2], sec[3]};
     }
     return s;
+}
+
+backends::DriverLighting driverLighting(const Context& c) {
+    backends::DriverLighting d;
+    const LightingGroup& g = c.lighting;
+    for (std::size_t i = 0; i < d.lights.size(); ++i) {
+        const Light& L = g.lights[i];
+        backends::DriverLight& o = d.lights[i];
+        o.ambient = L.ambient;
+        o.diffuse = L.diffuse;
+        o.specular = L.specular;
+        o.position = L.position;
+        o.spotDirection = L.spotDirection;
+        o.spotExponent = L.spotExponent;
+        o.spotCutoff = L.spotCutoff;
+        o.constant = L.constantAttenuation;
+        o.linear = L.linearAttenuation;
+        o.quadratic = L.quadraticAttenuation;
+        d.lightEnabled[i] = g.lightEnabled[i];
+    }
+    for (std::size_t f = 0; f < 2; ++f) {
+        const Material& m = g.material[f];
+        d.material[f] = {m.ambient, m.diffuse, m.specular, m.emission, m.shininess};
+    }
+    d.modelAmbient = g.modelAmbient;
+    d.localViewer = g.localViewer;
+    d.twoSide = g.twoSide;
+    d.colorControl = g.colorControl;
+    return d;
 }
 
 }  // namespace glshim::state

@@ -66,12 +66,14 @@ public:
     // A DrawArrays the backend may rasterize itself (backends::DirectDraw): the backend takes
     // direct draws, and its primitives from the program's own arrays are what assembly would give.
     bool drawsDirect(const state::Context& c, GLenum mode, std::size_t count) const;
-    // Such a draw of `arrays.count` vertices. `arrays` holds the program's position, texture
-    // coordinate and edge flag arrays at the draw's first vertex (strides in bytes, never 0);
-    // gather(first, m, xyz) gives the columns of vertices [first, first + m) of the draw; without
-    // xyz, positions need only their w column.
+    // Such a draw of `arrays.count` vertices from `arrays.first`. gather(first, m, xyz) gives the
+    // columns of vertices [first, first + m) of the draw (counted from its first vertex); without
+    // xyz, positions need only their w column. release() lets go of what gather read the
+    // program's buffer objects through, before each part of the draw reaches the driver.
     using DirectGather = std::function<SoaView(std::size_t first, std::size_t m, bool xyz)>;
-    void drawDirect(state::Context& c, const backends::DirectDraw& arrays, const DirectGather& gather);
+    using DirectRelease = std::function<void()>;
+    void drawDirect(state::Context& c, const backends::DirectDraw& arrays, const DirectGather& gather,
+                    const DirectRelease& release);
 
     // Display-list replay: between these calls the vertices submitted are those of the block
     // `tag`, replayed from current normal `normal` and color `color` (null: the block sets them

@@ -13,6 +13,8 @@
 namespace glshim::state {
 
 inline constexpr int kMaxClientAttribStackDepth = 16;
+// Texture coordinate sets glshim tracks (GL_MAX_TEXTURE_COORDS of Mesa and most drivers).
+inline constexpr int kMaxTextureCoords = 8;
 
 // The arrays of Table 6.6–6.8, in a fixed order (index into VertexArrayGroup::arrays).
 enum ArrayKind : int {
@@ -59,11 +61,36 @@ inline std::array<ArrayState, kArrayKinds> initialArrays() {
 
 // GL_CLIENT_VERTEX_ARRAY_BIT: the arrays and the buffer bindings of Table 6.9.
 struct VertexArrayGroup {
-    std::array<ArrayState, kArrayKinds> arrays = initialArrays();
-    GLuint arrayBuffer = 0;         // ARRAY_BUFFER_BINDING
-    GLuint elementArrayBuffer = 0;  // ELEMENT_ARRAY_BUFFER_BINDING
+    std::array<ArrayState, kArrayKinds> arrays = initialArrays();  // [kTexCoordArray]: unit 0's
+    std::array<ArrayState, kMaxTextureCoords - 1> unitTexCoords = texCoordArrays();  // units 1 …
+    GLuint clientActiveTexture = 0;  // CLIENT_ACTIVE_TEXTURE − TEXTURE0
+    GLuint arrayBuffer = 0;          // ARRAY_BUFFER_BINDING
+    GLuint elementArrayBuffer = 0;   // ELEMENT_ARRAY_BUFFER_BINDING
     bool operator==(const VertexArrayGroup&) const = default;
+
+    static std::array<ArrayState, kMaxTextureCoords - 1> texCoordArrays() {
+        std::array<ArrayState, kMaxTextureCoords - 1> a{};
+        for (ArrayState& t : a) t.size = 4;
+        return a;
+    }
+    // The texture coordinate array of unit u.
+    ArrayState& texCoord(GLuint u) { return u == 0 ? arrays[kTexCoordArray] : unitTexCoords[u - 1]; }
+    const ArrayState& texCoord(GLuint u) const { return u == 0 ? arrays[kTexCoordArray] : unitTexCoords[u - 1]; }
+    // The array a pointer or client-state command names: texture coordinates of the client active unit.
+    ArrayState& array(int kind) {
+        return kind == kTexCoordArray ? texCoord(clientActiveTexture) : arrays[static_cast<std::size_t>(kind)];
+    }
+    const ArrayState& array(int kind) const {
+        return kind == kTexCoordArray ? texCoord(clientActiveTexture) : arrays[static_cast<std::size_t>(kind)];
+    }
 };
+
+// Which of glshim's copies of the driver's arrays are out of date (forward backend): bit `kind`
+// for the arrays of ArrayKind (texture coordinates: unit 0), bit kArrayKinds + u − 1 for unit u's.
+inline unsigned staleBit(int kind, GLuint texUnit) {
+    return kind == kTexCoordArray && texUnit > 0 ? 1u << (kArrayKinds + texUnit - 1) : 1u << kind;
+}
+inline constexpr unsigned kAllArraysStale = ~0u;
 
 // GL_CLIENT_PIXEL_STORE_BIT, the parts glshim owns: the pixel buffer object bindings (§2.9).
 struct PixelStoreGroup {
@@ -88,6 +115,9 @@ struct ClientAttribEntry {
 
 struct ClientArrays {
     VertexArrayGroup vertexArray;
+    // Forward backend: the driver holds the program's arrays (and each vertex array object's);
+    // glshim's copy is read back where it changed (api::refreshArrays).
+    unsigned staleArrays = kAllArraysStale;
     PixelStoreGroup pixelStore;
     // Buffer objects of this context: a name becomes an object when it is first bound (§2.9).
     std::map<GLuint, BufferObject> buffers;

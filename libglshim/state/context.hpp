@@ -99,6 +99,20 @@ struct AttribEntry {
     GLuint listBase = 0;       // GL_LIST_BIT
 };
 
+// What runs the vertex stage on a backend over a driver: glshim tracks the program's shaders only
+// to know when its own fixed-function lighting does not apply (api/shaders.cpp).
+struct ShaderState {
+    bool used = false;               // the program called a shader command: asking the driver is safe
+    bool stale = true;               // the driver's bindings may have changed (a list ran, a program was linked)
+    GLuint program = 0;              // GL_CURRENT_PROGRAM
+    bool programHasVertexStage = false;
+    bool pipelineUsed = false;       // glBindProgramPipeline was called (GL 4.1)
+    GLuint pipeline = 0;             // GL_PROGRAM_PIPELINE_BINDING
+    bool pipelineHasVertexStage = false;
+    bool vertexProgramEnabled = false;  // GL_VERTEX_PROGRAM_ARB (= GL_VERTEX_PROGRAM_NV)
+    std::map<GLuint, bool> hasVertexStage;  // per linked program (cleared entry by entry on relink)
+};
+
 struct Context {
     explicit Context(GlshimBackend b);
 
@@ -117,9 +131,20 @@ struct Context {
     std::unique_ptr<backends::Backend> backendImpl;  // where lit primitives go (nullptr: nowhere)
     geometry::Pipeline pipeline;
 
+    ShaderState shader;
+
     GLenum error = GL_NO_ERROR;
     bool insideBeginEnd = false;
     GLenum beginMode = 0;
+    // glBegin … glEnd goes to the driver as issued (the vertex stage is not glshim's to light):
+    // glshim keeps its current values and hands each vertex to the driver (api/immediate.cpp).
+    bool passthroughBegin = false;
+    bool passthroughMaterialDirty = false;  // a material changed since the last passthrough vertex
+
+    // Counts the entry points glshim ran (GLSHIM_ENTRY): the driver's copy of glshim's state is
+    // brought up to date before a forwarded command only when it moved (forward::beforeCall).
+    std::uint64_t stateEpoch = 0;
+    std::uint64_t syncedEpoch = ~std::uint64_t{0};
 
     // The current values written since the pipeline last sampled them (geometry::VertexAttribBits;
     // geometry::Pipeline::vertex clears it).
@@ -160,6 +185,9 @@ struct Context {
 // What a driver below glshim must match before a forwarded command or a draw; with
 // `litColor` the color is lit as a raster position at the object-space origin would be.
 backends::DriverSync driverSync(const Context& c, bool litColor);
+// The lighting state as the driver's fixed-function state holds it, for draws whose vertex stage
+// is the program's (shaders read it).
+backends::DriverLighting driverLighting(const Context& c);
 
 namespace detail {
 // NOTE: initial-exec TLS: every entry point reads it, and the default model for a shared library

@@ -1,5 +1,7 @@
-// The forward backend leaves the driver's state as it found it after lit draws (issue 4: restore
-// what you touch), checked by asking the driver itself (OSMesa's own entry points).
+// The forward backend's lit draws leave the driver's state as the program set it (issue 4: restore
+// what you touch), checked by asking the driver itself (OSMesa's own entry points): the driver
+// holds the program's arrays, shade model and current values; glshim's own draws put back
+// every array, color sum and current value they change.
 #include <GL/gl.h>
 #include <GL/glext.h>
 #include <gtest/gtest.h>
@@ -71,12 +73,10 @@ DriverState read(const Driver& d) {
     return s;
 }
 
-// A current forward context whose driver holds state that is not glshim's to change (a normal
-// array of its own) and current colors glshim synced; `before` is the driver's state then.
+// A current forward context whose program set a normal array and current colors.
 struct ForwardContext {
     GlshimContext* c = nullptr;
     Driver d;
-    DriverState before;
     ForwardContext() {
         GlshimContextDesc desc{GLSHIM_BACKEND_FORWARD, 32, 32};
         c = glshimCreateContext(&desc);
@@ -84,13 +84,16 @@ struct ForwardContext {
         if (!c || !d.isEnabled) return;
         glshimMakeCurrent(c);
         static const GLfloat normals[12] = {};
-        d.enableClientState(GL_NORMAL_ARRAY);
-        d.normalPointer(GL_FLOAT, 12, normals);
+        glEnableClientState(GL_NORMAL_ARRAY);
+        glNormalPointer(GL_FLOAT, 12, normals);
         glColor4f(0.25f, 0.5f, 0.75f, 1.0f);
         glSecondaryColor3f(0.1f, 0.2f, 0.3f);
-        glBegin(GL_POINTS);  // syncs the driver's current color
-        glEnd();
-        before = read(d);
+    }
+    // The driver's state once glshim brought its copy of the program's state up to date (a
+    // forwarded command does).
+    DriverState synced() const {
+        glFlush();
+        return read(d);
     }
     ~ForwardContext() {
         glshimMakeCurrent(nullptr);
@@ -105,7 +108,6 @@ TEST(ForwardBackend, DriverStateIsUnchangedByLitDraws) {
     ASSERT_NE(fc.c, nullptr);
     const Driver& d = fc.d;
     ASSERT_NE(d.isEnabled, nullptr) << "OSMesa's own entry points";
-    const DriverState before = fc.before;
 
     glEnable(GL_LIGHTING);
     glEnable(GL_LIGHT0);
@@ -114,6 +116,9 @@ TEST(ForwardBackend, DriverStateIsUnchangedByLitDraws) {
     const GLfloat spec[4] = {1, 1, 1, 1};
     glMaterialfv(GL_FRONT_AND_BACK, GL_SPECULAR, spec);
     glShadeModel(GL_FLAT);
+    const DriverState before = fc.synced();
+    EXPECT_EQ(before.ints[2], GL_FLAT) << "the driver's shade model is the program's";
+    EXPECT_EQ(before.enables[1], GL_TRUE) << "the driver's normal array is the program's";
     for (GLenum mode : {GL_TRIANGLES, GL_QUADS, GL_LINES, GL_POINTS, GL_POLYGON}) {
         glBegin(mode);
         glNormal3f(0, 0, 1);
@@ -137,7 +142,6 @@ TEST(ForwardBackend, DriverStateIsUnchangedByDirectDraws) {
     ASSERT_NE(fc.c, nullptr);
     const Driver& d = fc.d;
     ASSERT_NE(d.isEnabled, nullptr) << "OSMesa's own entry points";
-    const DriverState before = fc.before;
 
     glEnable(GL_LIGHTING);
     glEnable(GL_LIGHT0);
@@ -153,16 +157,21 @@ TEST(ForwardBackend, DriverStateIsUnchangedByDirectDraws) {
     glVertexPointer(3, GL_FLOAT, 0, positions);
     glEnableClientState(GL_NORMAL_ARRAY);
     glNormalPointer(GL_FLOAT, 0, program_normals);
+    const DriverState before = fc.synced();
+    EXPECT_EQ(before.pointers[0], static_cast<const void*>(positions)) << "the driver holds the program's arrays";
+    EXPECT_EQ(before.pointers[1], static_cast<const void*>(program_normals));
     for (GLenum mode : {GL_TRIANGLES, GL_POINTS, GL_TRIANGLE_STRIP}) glDrawArrays(mode, 0, 4);
+    EXPECT_TRUE(before == read(d));
     glLightModeli(GL_LIGHT_MODEL_COLOR_CONTROL, GL_SEPARATE_SPECULAR_COLOR);
     glEnableClientState(GL_TEXTURE_COORD_ARRAY);
     glTexCoordPointer(2, GL_FLOAT, 0, texCoords);
     glEnableClientState(GL_EDGE_FLAG_ARRAY);
     glEdgeFlagPointer(0, edges);
+    const DriverState before2 = fc.synced();
     for (GLenum mode : {GL_TRIANGLES, GL_QUADS, GL_LINES, GL_POINTS, GL_POLYGON, GL_TRIANGLE_STRIP, GL_LINE_LOOP})
         glDrawArrays(mode, 0, 4);
     const DriverState after = read(d);
-    EXPECT_TRUE(before == after);
+    EXPECT_TRUE(before2 == after);
     // The arrays' last values (texture coordinate (0,1), edge flag TRUE) do not stay behind.
     GLfloat texCoord[4] = {-1, -1, -1, -1};
     d.getFloatv(GL_CURRENT_TEXTURE_COORDS, texCoord);

@@ -4,6 +4,7 @@
 #include <cstddef>
 
 #include "backends/backend.hpp"
+#include "backends/driver_buffers.hpp"
 #include "backends/core33/programs.hpp"
 
 namespace glshim::backends {
@@ -28,6 +29,10 @@ public:
     bool getFloatv(GLenum pname, GLfloat* out) override;
     bool getDoublev(GLenum pname, GLdouble* out) override;
     GLenum takeError() override;
+    const std::uint8_t* mapBuffer(GLuint name, std::size_t* size, bool* busy) override {
+        return buffers_.map(name, size, busy);
+    }
+    void unmapBuffer(GLuint name) override { buffers_.unmap(name); }
 
     // Programs built so far (diagnostics, tests through GLSHIM_LOG=debug).
     std::size_t programCount() const { return programs_.size(); }
@@ -50,6 +55,7 @@ private:
     bool texture2DEnabled_ = false;  // GL_TEXTURE_2D on unit 0, which the driver never sees
     bool synced_ = false;
     DriverSync last_;
+    DriverBuffers buffers_;
 };
 
 }  // namespace glshim::backends

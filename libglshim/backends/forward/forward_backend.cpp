@@ -38,6 +38,12 @@ struct Driver {
     Proc<void (*)(const GLfloat*)> texCoord4fv{"glTexCoord4fv"};
     Proc<void (*)(GLboolean)> edgeFlag{"glEdgeFlag"};
     Proc<void (*)(GLenum, GLint, GLsizei)> drawArrays{"glDrawArrays"};
+    Proc<void (*)(GLenum)> shadeModel{"glShadeModel"};
+    Proc<void (*)(const GLfloat*)> normal3fv{"glNormal3fv"};
+    Proc<void (*)(GLenum, GLenum, const GLfloat*)> lightfv{"glLightfv"}, materialfv{"glMaterialfv"};
+    Proc<void (*)(GLenum, GLenum, GLfloat)> lightf{"glLightf"}, materialf{"glMaterialf"};
+    Proc<void (*)(GLenum, const GLfloat*)> lightModelfv{"glLightModelfv"};
+    Proc<void (*)(GLenum, GLint)> lightModeli{"glLightModeli"};
     Proc<GLuint (*)(GLsizei)> genLists{"glGenLists"};
     Proc<void (*)(GLuint, GLenum)> newList{"glNewList"};
     Proc<void (*)()> endList{"glEndList"};
@@ -106,6 +112,12 @@ void ForwardBackend::loadMatrices(const glm::mat4& modelview, const glm::mat4& p
     mode(GL_MODELVIEW);
 }
 
+namespace {
+
+void setEnabled(Driver& d, GLenum cap, bool on) { (on ? d.enable : d.disable).get()(cap); }
+
+}  // namespace
+
 void ForwardBackend::sync(const DriverSync& s) {
     Driver& d = driver();
     loadMatrices(s.modelview, s.projection);
@@ -129,6 +141,16 @@ void ForwardBackend::sync(const DriverSync& s) {
         if (auto* f = d.frontFace.get()) f(s.frontFace);
         last_.frontFace = s.frontFace;
     }
+    if (!synced_ || s.shadeModel != last_.shadeModel) {
+        if (auto* f = d.shadeModel.get()) f(s.shadeModel);
+        last_.shadeModel = s.shadeModel;
+    }
+    if (d.enable.get() && d.disable.get()) {
+        if (!synced_ || s.normalize != last_.normalize) setEnabled(d, GL_NORMALIZE, last_.normalize = s.normalize);
+        if (!synced_ || s.rescaleNormal != last_.rescaleNormal)
+            setEnabled(d, GL_RESCALE_NORMAL, last_.rescaleNormal = s.rescaleNormal);
+        if (!synced_ || s.colorSum != last_.colorSum) setEnabled(d, GL_COLOR_SUM, last_.colorSum = s.colorSum);
+    }
     if (!synced_ || s.color != last_.color) {
         if (auto* f = d.color4fv.get()) f(&s.color[0]);
         last_.color = s.color;
@@ -137,7 +159,65 @@ void ForwardBackend::sync(const DriverSync& s) {
         if (auto* f = d.secondaryColor3fv.get()) f(&s.secondaryColor[0]);
         last_.secondaryColor = s.secondaryColor;
     }
+    if (!synced_ || s.normal != last_.normal) {
+        if (auto* f = d.normal3fv.get()) f(&s.normal[0]);
+        last_.normal = s.normal;
+    }
+    if (!synced_ || s.texCoord != last_.texCoord) {
+        if (auto* f = d.texCoord4fv.get()) f(&s.texCoord[0]);
+        last_.texCoord = s.texCoord;
+    }
+    if (!synced_ || s.edgeFlag != last_.edgeFlag) {
+        if (auto* f = d.edgeFlag.get()) f(s.edgeFlag ? GL_TRUE : GL_FALSE);
+        last_.edgeFlag = s.edgeFlag;
+    }
+    if (s.lighting) syncLighting(*s.lighting);
     synced_ = true;
+}
+
+// NOTE: the positions and spot directions are eye-space values already: they are given with an
+// identity modelview, so that the driver stores them unchanged.
+void ForwardBackend::syncLighting(const DriverLighting& l) {
+    Driver& d = driver();
+    if (lightingSynced_ && l == lastLighting_) return;
+    if (!d.lightfv.get() || !d.lightf.get() || !d.materialfv.get() || !d.materialf.get() || !d.lightModelfv.get() ||
+        !d.lightModeli.get() || !d.matrixMode.get() || !d.loadMatrixf.get())
+        return;
+    const glm::mat4 identity(1.0f);
+    d.matrixMode.get()(GL_MODELVIEW);
+    d.loadMatrixf.get()(&identity[0][0]);
+    for (int i = 0; i < 8; ++i) {
+        const DriverLight& L = l.lights[static_cast<std::size_t>(i)];
+        if (lightingSynced_ && L == lastLighting_.lights[static_cast<std::size_t>(i)]) continue;
+        const GLenum light = GL_LIGHT0 + static_cast<GLenum>(i);
+        d.lightfv.get()(light, GL_AMBIENT, &L.ambient[0]);
+        d.lightfv.get()(light, GL_DIFFUSE, &L.diffuse[0]);
+        d.lightfv.get()(light, GL_SPECULAR, &L.specular[0]);
+        d.lightfv.get()(light, GL_POSITION, &L.position[0]);
+        d.lightfv.get()(light, GL_SPOT_DIRECTION, &L.spotDirection[0]);
+        d.lightf.get()(light, GL_SPOT_EXPONENT, L.spotExponent);
+        d.lightf.get()(light, GL_SPOT_CUTOFF, L.spotCutoff);
+        d.lightf.get()(light, GL_CONSTANT_ATTENUATION, L.constant);
+        d.lightf.get()(light, GL_LINEAR_ATTENUATION, L.linear);
+        d.lightf.get()(light, GL_QUADRATIC_ATTENUATION, L.quadratic);
+    }
+    d.loadMatrixf.get()(&last_.modelview[0][0]);
+    for (int f = 0; f < 2; ++f) {
+        const DriverMaterial& m = l.material[static_cast<std::size_t>(f)];
+        if (lightingSynced_ && m == lastLighting_.material[static_cast<std::size_t>(f)]) continue;
+        const GLenum face = f == 0 ? GL_FRONT : GL_BACK;
+        d.materialfv.get()(face, GL_AMBIENT, &m.ambient[0]);
+        d.materialfv.get()(face, GL_DIFFUSE, &m.diffuse[0]);
+        d.materialfv.get()(face, GL_SPECULAR, &m.specular[0]);
+        d.materialfv.get()(face, GL_EMISSION, &m.emission[0]);
+        d.materialf.get()(face, GL_SHININESS, m.shininess);
+    }
+    d.lightModelfv.get()(GL_LIGHT_MODEL_AMBIENT, &l.modelAmbient[0]);
+    d.lightModeli.get()(GL_LIGHT_MODEL_LOCAL_VIEWER, l.localViewer ? 1 : 0);
+    d.lightModeli.get()(GL_LIGHT_MODEL_TWO_SIDE, l.twoSide ? 1 : 0);
+    d.lightModeli.get()(GL_LIGHT_MODEL_COLOR_CONTROL, static_cast<GLint>(l.colorControl));
+    lastLighting_ = l;
+    lightingSynced_ = true;
 }
 
 void ForwardBackend::drawPrimitives(const PrimitiveBatch& batch) {
@@ -166,42 +246,56 @@ void ForwardBackend::drawPrimitives(const PrimitiveBatch& batch) {
 
 bool ForwardBackend::drawsDirect() const {
     Driver& d = driver();
-    return d.drawArrays.get() && d.pushClientAttrib.get() && d.popClientAttrib.get() && d.vertexPointer.get() &&
-           d.colorPointer.get() && d.enableClientState.get() && d.disableClientState.get() && d.texCoordPointer.get() &&
-           d.texCoord4fv.get() && d.edgeFlag.get() && d.edgeFlagPointer.get() && d.secondaryColorPointer.get() &&
-           d.secondaryColor3fv.get() && d.color4fv.get() && d.isEnabled.get() && d.enable.get() && d.disable.get();
+    return d.drawArrays.get() && d.pushClientAttrib.get() && d.popClientAttrib.get() && d.colorPointer.get() &&
+           d.enableClientState.get() && d.disableClientState.get() && d.edgeFlag.get() &&
+           d.secondaryColorPointer.get() && d.secondaryColor3fv.get() && d.color4fv.get() && d.isEnabled.get() &&
+           d.enable.get() && d.disable.get();
 }
 
-// The program's arrays are read in place, so a draw costs the driver what the program's own
-// draw would, less its lighting.
+namespace {
+
+// A client pointer whose element `first` is `p` (integer arithmetic: the driver reads elements
+// first … first + count − 1 only, all inside the array at p).
+const void* rebased(const float* p, std::size_t first) {
+    return reinterpret_cast<const void*>(reinterpret_cast<std::uintptr_t>(p) - first * 4 * sizeof(float));
+}
+
+}  // namespace
+
+// NOTE: every array but the colors is the program's own, as the driver holds it: a draw costs the
+// driver what the program's own draw would, less its lighting.
 void ForwardBackend::drawDirect(const DirectDraw& draw) {
     Driver& d = driver();
     if (draw.count == 0 || !drawsDirect()) return;
     loadMatrices(draw.modelview, draw.projection);
-    withClientArrays(d, draw.separateSpecular, last_, [&](Driver& dr) {
-        dr.enableClientState.get()(GL_VERTEX_ARRAY);
-        dr.vertexPointer.get()(draw.position.size, draw.position.type, draw.position.stride, draw.position.pointer);
-        dr.enableClientState.get()(GL_COLOR_ARRAY);
-        dr.colorPointer.get()(4, GL_FLOAT, 0, draw.color);
-        secondaryColors(dr, draw.secondaryColor, &draw.sharedSecondary[0]);
-        if (draw.texCoord.pointer) {
-            dr.enableClientState.get()(GL_TEXTURE_COORD_ARRAY);
-            dr.texCoordPointer.get()(draw.texCoord.size, draw.texCoord.type, draw.texCoord.stride, draw.texCoord.pointer);
-        } else {
-            dr.texCoord4fv.get()(&draw.currentTexCoord[0]);
-        }
-        if (draw.edgeFlag) {
-            dr.enableClientState.get()(GL_EDGE_FLAG_ARRAY);
-            dr.edgeFlagPointer.get()(draw.edgeFlagStride, draw.edgeFlag);
-        } else {
-            dr.edgeFlag.get()(draw.currentEdgeFlag ? GL_TRUE : GL_FALSE);
-        }
-        dr.drawArrays.get()(draw.mode, 0, static_cast<GLsizei>(draw.count));
-    });
-    // The same for the current texture coordinate and edge flag: the program's go back.
-    if (draw.texCoord.pointer) d.texCoord4fv.get()(&draw.currentTexCoord[0]);
-    if (draw.edgeFlag || draw.currentEdgeFlag != draw.programEdgeFlag)
-        d.edgeFlag.get()(draw.programEdgeFlag ? GL_TRUE : GL_FALSE);
+    d.pushClientAttrib.get()(GL_CLIENT_VERTEX_ARRAY_BIT);
+    if (auto* bind = d.bindBuffer.get()) bind(GL_ARRAY_BUFFER, 0);
+    GLboolean colorSumWas = GL_FALSE;
+    if (draw.separateSpecular) {
+        colorSumWas = d.isEnabled.get()(GL_COLOR_SUM);
+        if (!colorSumWas) d.enable.get()(GL_COLOR_SUM);
+    }
+    d.enableClientState.get()(GL_COLOR_ARRAY);
+    d.colorPointer.get()(4, GL_FLOAT, 0, rebased(draw.color, draw.first));
+    if (draw.secondaryColor) {
+        d.enableClientState.get()(GL_SECONDARY_COLOR_ARRAY);
+        d.secondaryColorPointer.get()(3, GL_FLOAT, 4 * sizeof(float), rebased(draw.secondaryColor, draw.first));
+    } else {
+        d.disableClientState.get()(GL_SECONDARY_COLOR_ARRAY);
+        d.secondaryColor3fv.get()(&draw.sharedSecondary[0]);
+    }
+    if (draw.ignoreEdgeFlags) {
+        d.disableClientState.get()(GL_EDGE_FLAG_ARRAY);
+        d.edgeFlag.get()(GL_TRUE);
+    }
+    d.drawArrays.get()(draw.mode, static_cast<GLint>(draw.first), static_cast<GLsizei>(draw.count));
+    if (draw.separateSpecular && !colorSumWas) d.disable.get()(GL_COLOR_SUM);
+    d.popClientAttrib.get()();
+    // The driver's current colors are undefined after a color array draw (§2.8): put back ours;
+    // the same for the edge flag.
+    d.color4fv.get()(&last_.color[0]);
+    d.secondaryColor3fv.get()(&last_.secondaryColor[0]);
+    if (draw.ignoreEdgeFlags) d.edgeFlag.get()(draw.programEdgeFlag ? GL_TRUE : GL_FALSE);
 }
 
 void ForwardBackend::enableCap(GLenum cap, bool on) {
@@ -242,9 +336,10 @@ void ForwardBackend::pushAttrib(GLbitfield mask) {
 
 void ForwardBackend::popAttrib() {
     if (auto* f = driver().popAttrib.get()) f();
-    // The driver restored its copies of state glshim syncs (viewport, front face, colors):
-    // sync them again before the next use.
+    // The driver restored its copies of state glshim syncs (viewport, front face, colors,
+    // lighting): sync them again before the next use.
     synced_ = false;
+    lightingSynced_ = false;
 }
 
 bool ForwardBackend::compilesLists() const {

@@ -2,6 +2,7 @@
 #pragma once
 
 #include "backends/backend.hpp"
+#include "backends/driver_buffers.hpp"
 
 namespace glshim::backends {
 
@@ -27,11 +28,19 @@ public:
     void endDriverList() override;
     void callDriverList(GLuint name) override;
     void deleteDriverList(GLuint name) override;
+    const std::uint8_t* mapBuffer(GLuint name, std::size_t* size, bool* busy) override {
+        return buffers_.map(name, size, busy);
+    }
+    void unmapBuffer(GLuint name) override { buffers_.unmap(name); }
 
 private:
     void loadMatrices(const glm::mat4& modelview, const glm::mat4& projection);
+    void syncLighting(const DriverLighting& l);
     bool synced_ = false;
     DriverSync last_;
+    DriverBuffers buffers_;
+    bool lightingSynced_ = false;
+    DriverLighting lastLighting_;
 };
 
 }  // namespace glshim::backends

@@ -9,6 +9,7 @@
 #include <set>
 #include <string>
 
+#include "api/passthrough.hpp"
 #include "backends/core33/legacy_features.hpp"
 #include "backends/forward/driver_libraries.hpp"
 #include "state/context.hpp"
@@ -88,8 +89,13 @@ bool beforeCall(unsigned flags, const char* name) {
         api::openDriverSegment(*c);
         return true;
     }
-    const state::NonStopFloatingPoint nonStop;    // driverSync lights the raster position
+    if (c->passthroughBegin) api::flushPassthroughAttributes(*c);  // keeps the program's order
+    // NOTE: the driver's copy of glshim's state changes only with glshim's own entry points; a
+    // raster position samples the lit color, which the last sync may not have given.
+    if (c->stateEpoch == c->syncedEpoch && !(flags & kRasterPos)) return true;
+    const state::NonStopFloatingPoint nonStop;  // driverSync lights the raster position
     c->backendImpl->sync(state::driverSync(*c, (flags & kRasterPos) != 0));
+    c->syncedEpoch = (flags & kRasterPos) ? ~std::uint64_t{0} : c->stateEpoch;
     return true;
 }
 
