@@ -263,6 +263,56 @@ std::size_t typeSize(GLenum type) {
     }
 }
 
+void ArrayExtras::resolve(Context& c, BufferMaps* maps, bool normals) {
+    mask = 0;
+    const state::VertexArrayGroup& g = c.client.vertexArray;
+    auto take = [&](const ArrayState& a, int slot, unsigned bit) {
+        if (!a.enabled) return;
+        ResolvedArray r;
+        if (resolveArray(c, a, r, maps) != GL_NO_ERROR) return;  // not readable: the current value stands
+        arrays_[static_cast<std::size_t>(slot)] = r;
+        mask |= bit;
+    };
+    take(g.arrays[state::kFogCoordArray], 0, kAttrFogCoord);
+    for (GLuint u = 1; u < state::kMaxTextureCoords; ++u) take(g.texCoord(u), static_cast<int>(u), unitTexCoordBit(u));
+    if (normals) take(g.arrays[state::kNormalArray], 8, kAttrNormal);
+}
+
+void ArrayExtras::fetch(unsigned bit, const std::uint32_t* serials, std::size_t n, float* out) const {
+    int slot = -1;
+    if (bit == kAttrFogCoord) slot = 0;
+    else if (bit == kAttrNormal) slot = 8;
+    else
+        for (int u = 1; u < 8; ++u)
+            if (bit == unitTexCoordBit(static_cast<unsigned>(u))) slot = u;
+    if (slot < 0) return;
+    const ResolvedArray& a = arrays_[static_cast<std::size_t>(slot)];
+    // The elements, gathered in one pass into four columns (an element past a buffer's end reads
+    // as the attribute's default).
+    thread_local std::vector<std::uint32_t> index;
+    thread_local std::vector<float> columns;
+    index.resize(n);
+    columns.resize(4 * n);
+    const float defaults[4] = {0.0f, 0.0f, 0.0f, slot == 8 ? 0.0f : 1.0f};
+    float* dst[4] = {columns.data(), columns.data() + n, columns.data() + 2 * n, columns.data() + 3 * n};
+    for (int k = 0; k < 4; ++k) std::fill_n(dst[k], n, defaults[k]);
+    std::size_t inside = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+        const std::uint64_t e = elements ? elements[serials[i]] : first + serials[i];
+        index[i] = e < a.count ? static_cast<std::uint32_t>(e) : 0u;
+        inside += e < a.count ? 1 : 0;
+    }
+    if (inside > 0) {
+        if (slot == 8) gather<true>(a, index.data(), 0, n, dst);  // normals convert as §2.8 says
+        else gather<false>(a, index.data(), 0, n, dst);
+    }
+    for (std::size_t i = 0; i < n; ++i) {
+        const std::uint64_t e = elements ? elements[serials[i]] : first + serials[i];
+        for (int k = 0; k < 4; ++k)
+            out[4 * i + static_cast<std::size_t>(k)] = e < a.count && k < a.size ? dst[k][i] : defaults[k];
+    }
+}
+
 void refreshArrays(Context& c) {
     using Q = forward::DriverArrayQuery;
     // Table 6.6–6.8 queries per ArrayKind; 0 where the value is implied.

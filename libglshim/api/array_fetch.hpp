@@ -2,6 +2,7 @@
 #pragma once
 
 #include <cstddef>
+#include <array>
 #include <cstdint>
 #include <limits>
 #include <vector>
@@ -95,6 +96,22 @@ struct EvaluatorInputs {
 geometry::SoaView gatherColumns(const Context& c, const DrawSources& s, const std::uint32_t* indices,
                                 std::uint64_t first, std::size_t n, geometry::SoaBatch& storage,
                                 EvaluatorInputs only = {});
+
+// The extra attributes of an array draw (backends::ExtraAttributes): the program's texture
+// coordinate arrays of units 1 …, its fog coordinate array and, where the driver may generate
+// texture coordinates from them, its normals, each read at the element of a vertex's serial
+// number: `first` + serial (DrawArrays), or elements[serial] (DrawElements).
+class ArrayExtras final : public backends::ExtraAttributes {
+public:
+    // The enabled arrays among those (buffer objects mapped through `maps`, kept until the draw ends).
+    void resolve(Context& c, BufferMaps* maps, bool normals);
+    void fetch(unsigned bit, const std::uint32_t* serials, std::size_t n, float* out) const override;
+    std::uint64_t first = 0;
+    const std::uint32_t* elements = nullptr;
+
+private:
+    std::array<ResolvedArray, 9> arrays_{};  // fog coordinate, units 1 … 7, normal
+};
 
 // Bytes per index of an UNSIGNED_BYTE/SHORT/INT index type, or 0 for another type.
 std::size_t indexSize(GLenum type);

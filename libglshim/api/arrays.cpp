@@ -242,18 +242,20 @@ void drawArrays(Context& c, GLenum mode, GLint first, GLsizei count) {
             },
             [&] { maps.release(); });
     }
-    if (n <= kStreamVertices) {
-        const geometry::SoaView v = gatherColumns(c, s, nullptr, base, n, columns);
-        maps.release();
-        return c.pipeline.drawBatch(c, mode, v);
-    }
+    // NOTE: glshim's own assembly draws from glshim's arrays, so the program's buffers may stay
+    // mapped until it ends: its texture coordinates of units 1 …, fog coordinates and normals are
+    // read from them (ArrayExtras).
+    ArrayExtras extras;
+    extras.first = base;
+    extras.resolve(c, &maps, c.texgenUsed);
+    const backends::ExtraAttributes* carried = extras.mask ? &extras : nullptr;
+    if (n <= kStreamVertices) return c.pipeline.drawBatch(c, mode, gatherColumns(c, s, nullptr, base, n, columns), carried);
     // Long draws stream through one bounded chunk; the pipeline still sees one primitive sequence.
-    c.pipeline.begin(c, mode);
+    c.pipeline.begin(c, mode, false, carried);
     for (std::size_t done = 0; done < n;) {
         const std::size_t m = std::min(kStreamVertices, n - done);
-        if (!maps.holding()) resolveSources(c, s, &maps);
-        const geometry::SoaView v = gatherColumns(c, s, nullptr, base + done, m, columns);
-        maps.release();
+        geometry::SoaView v = gatherColumns(c, s, nullptr, base + done, m, columns);
+        v.serialBase = static_cast<std::uint32_t>(done);
         c.pipeline.submit(c, v);
         done += m;
     }
@@ -314,9 +316,11 @@ void drawElements(Context& c, GLenum mode, GLsizei count, GLenum type, const voi
         if (recordIndexedGeometry(c, mode, batch, idx, s.attribs)) return;
         return c.pipeline.drawIndexed(c, mode, batch, idx.data(), idx.size());
     }
-    const geometry::SoaView v = gatherColumns(c, s, unique.data(), 0, unique.size(), batch);
-    maps.release();
-    c.pipeline.drawIndexed(c, mode, v, idx.data(), idx.size());
+    ArrayExtras extras;
+    extras.elements = unique.data();
+    extras.resolve(c, &maps, c.texgenUsed);
+    c.pipeline.drawIndexed(c, mode, gatherColumns(c, s, unique.data(), 0, unique.size(), batch), idx.data(),
+                           idx.size(), false, extras.mask ? &extras : nullptr);
 }
 
 // The attributes of `mask` from v become current, as glNormal/glColor/… would set them.
@@ -338,19 +342,39 @@ void arrayElement(Context& c, GLint i) {
     if (static_cast<std::uint64_t>(i) >= s.limit) return drawError(c, GL_INVALID_OPERATION);
     thread_local geometry::SoaBatch one;  // reused: glArrayElement is called once per vertex
     gatherVertices(c, s, nullptr, static_cast<std::uint64_t>(i), 1, one);
+    // The element's texture coordinates of units 1 … and fog coordinate (its carried attributes).
+    ArrayExtras extras;
+    extras.first = static_cast<std::uint64_t>(i);
+    extras.resolve(c, &maps, false);
+    std::array<glm::vec4, 8> carried{};
+    for (unsigned bits = extras.mask; bits != 0; bits &= bits - 1) {
+        const unsigned bit = bits & (~bits + 1u);
+        const std::uint32_t serial = 0;
+        extras.fetch(bit, &serial, 1, &carried[bit == kAttrFogCoord ? 0 : static_cast<std::size_t>(__builtin_ctz(bit) - 5)][0]);
+    }
     maps.release();
     const geometry::VertexIn v = one.at(0);
     const unsigned attribs = s.attribs;
+    auto applyCarried = [extras = extras.mask, carried](Context& cc) {
+        for (unsigned bits = extras; bits != 0; bits &= bits - 1) {
+            const unsigned bit = bits & (~bits + 1u);
+            if (bit == kAttrFogCoord) cc.current.fogCoord = carried[0].x;
+            else cc.current.unitTexCoords[static_cast<std::size_t>(__builtin_ctz(bit) - 6)] = carried[static_cast<std::size_t>(__builtin_ctz(bit) - 5)];
+            cc.currentWritten |= bit;
+        }
+    };
     if (c.passthroughBegin && !compiling(c)) {
         // The driver's own glArrayElement (every array it holds); glshim's current values follow.
         flushPassthroughAttributes(c);
         applyAttribs(c, v, attribs);
-        c.currentWritten &= ~attribs;  // the driver's element sets them itself
+        applyCarried(c);
+        c.currentWritten &= ~(attribs | extras.mask);  // the driver's element sets them itself
         return forward::driverArrayElement(i);
     }
     if (compiling(c)) {
         // Compiled as the commands it issues, with the array data dereferenced now (§2.8, §5.4).
         bool skip = false;
+        if (extras.mask) skip = recordCommand(c, applyCarried);
         if (attribs) skip = recordAttrib(c, attribs, v, [v, attribs](Context& cc) { applyAttribs(cc, v, attribs); });
         if (s.vertex) {
             const glm::vec4 p = v.position;
@@ -361,6 +385,7 @@ void arrayElement(Context& c, GLint i) {
         if (skip) return;
     }
     applyAttribs(c, v, attribs);
+    applyCarried(c);
     // NOTE: outside Begin/End the vertex has no effect, as for glVertex.
     if (s.vertex && c.insideBeginEnd) submitVertex(c, v.position);
 }
@@ -491,7 +516,7 @@ bool queryClientArrays(const Context& c, GLenum pname, double* out, int* count) 
         case GL_PIXEL_UNPACK_BUFFER_BINDING: v = c.client.pixelStore.unpackBuffer; break;
         case GL_CLIENT_ACTIVE_TEXTURE: v = GL_TEXTURE0 + g.clientActiveTexture; break;
         case GL_CLIENT_ATTRIB_STACK_DEPTH: v = static_cast<double>(c.client.attribStack.size()); break;
-        case GL_MAX_CLIENT_ATTRIB_STACK_DEPTH: v = state::kMaxClientAttribStackDepth; break;
+        case GL_MAX_CLIENT_ATTRIB_STACK_DEPTH: v = c.maxClientAttribStackDepth; break;
         case GL_MAX_ELEMENTS_VERTICES: v = kMaxElementsVertices; break;
         case GL_MAX_ELEMENTS_INDICES: v = kMaxElementsIndices; break;
         default: return false;
@@ -729,7 +754,7 @@ GLSHIM_EXPORT void glPushClientAttrib(GLbitfield mask) {
     Context* c = ctxOutsideBeginEnd();
     if (!c) return;
     auto& stack = c->client.attribStack;
-    if (static_cast<int>(stack.size()) >= gs::kMaxClientAttribStackDepth) return c->setError(GL_STACK_OVERFLOW);
+    if (static_cast<int>(stack.size()) >= c->maxClientAttribStackDepth) return c->setError(GL_STACK_OVERFLOW);
     gs::ClientAttribEntry e;
     e.mask = mask;
     if (mask & GL_CLIENT_VERTEX_ARRAY_BIT) e.vertexArray = c->client.vertexArray;

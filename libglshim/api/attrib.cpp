@@ -40,8 +40,7 @@ GLSHIM_EXPORT void glPushAttrib(GLbitfield mask) {
     GLSHIM_COMPILE(glPushAttrib(mask));
     Context* c = ctxOutsideBeginEnd();
     if (!c) return;
-    if (static_cast<int>(c->attribStack.size()) >= glshim::state::kMaxAttribStackDepth)
-        return c->setError(GL_STACK_OVERFLOW);
+    if (static_cast<int>(c->attribStack.size()) >= c->maxAttribStackDepth) return c->setError(GL_STACK_OVERFLOW);
     glshim::state::AttribEntry e;
     e.mask = mask;
     if (mask & GL_LIGHTING_BIT) e.lighting = c->lighting;
@@ -57,6 +56,7 @@ GLSHIM_EXPORT void glPushAttrib(GLbitfield mask) {
         }
     }
     if (mask & GL_LIST_BIT) e.listBase = c->lists.listBase;
+    if (mask & GL_TEXTURE_BIT) e.activeTexture = c->activeTexture;
     c->attribStack.push_back(std::move(e));
     // The driver saves its own groups (texture, blend, fog, …) beside glshim's.
     if (c->backendImpl) c->backendImpl->pushAttrib(mask);
@@ -92,6 +92,12 @@ GLSHIM_EXPORT void glPopAttrib(void) {
         }
     }
     if (e.mask & GL_LIST_BIT) c->lists.listBase = e.listBase;
+    if (e.mask & GL_TEXTURE_BIT) c->activeTexture = e.activeTexture;  // the driver pops its own selection
+    if ((e.mask & GL_ENABLE_BIT) && c->shader.used && c->backend == GLSHIM_BACKEND_FORWARD && c->backendImpl) {
+        // The driver restored its own GL_VERTEX_PROGRAM_ARB.
+        GLboolean on = GL_FALSE;
+        if (c->backendImpl->isEnabledCap(GL_VERTEX_PROGRAM_ARB, &on)) c->shader.vertexProgramEnabled = on != GL_FALSE;
+    }
     // A backend without the driver's own attribute stack gets the recorded enables the pop changed.
     if (c->backendImpl && !c->backendImpl->restoresOwnAttribs()) {
         auto value = [](const std::map<GLenum, bool>& caps, GLenum cap) {

@@ -81,7 +81,11 @@ void setEnable(GLenum cap, bool value) {
     }
     bool initial = false;
     const bool forwards = c->backendImpl && c->backendImpl->forwards();
-    if (cap == GL_VERTEX_PROGRAM_ARB) c->shader.vertexProgramEnabled = value;  // the vertex stage is the program's
+    if (cap == GL_VERTEX_PROGRAM_ARB) {
+        c->shader.vertexProgramEnabled = value;  // the vertex stage is the program's
+        c->shader.used = true;
+    }
+    if (value && cap >= GL_TEXTURE_GEN_S && cap <= GL_TEXTURE_GEN_Q) c->texgenUsed = true;
     if (forwards && c->backend == GLSHIM_BACKEND_FORWARD) return c->backendImpl->enableCap(cap, value);
     if (!otherCapInitial(cap, &initial)) {
         // Unknown to glshim: the driver's to accept or reject.

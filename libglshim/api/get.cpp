@@ -72,22 +72,28 @@ bool query(Context& c, GLenum pname, Query& q) {
         case GL_CURRENT_NORMAL: put(q, Kind::Color, c.current.normal, 3); return true;
         case GL_CURRENT_COLOR: put(q, Kind::Color, c.current.color, 4); return true;
         case GL_CURRENT_SECONDARY_COLOR: put(q, Kind::Color, c.current.secondaryColor, 4); return true;
-        case GL_CURRENT_TEXTURE_COORDS: put(q, Kind::Float, c.current.texCoord, 4); return true;
+        case GL_CURRENT_TEXTURE_COORDS:
+            // NOTE: a unit without texture coordinates has none: INVALID_OPERATION (§6.1.2).
+            if (c.activeTexture >= state::kMaxTextureCoords) return false;
+            put(q, Kind::Float, c.current.texCoordOf(c.activeTexture), 4);
+            return true;
+        case GL_CURRENT_FOG_COORD: put1(q, Kind::Float, c.current.fogCoord); return true;
         case GL_EDGE_FLAG: put1(q, Kind::Bool, c.current.edgeFlag); return true;
         case GL_MODELVIEW_MATRIX: putMatrix(q, c.modelview.top(), false); return true;
         case GL_PROJECTION_MATRIX: putMatrix(q, c.projection.top(), false); return true;
-        case GL_TEXTURE_MATRIX: putMatrix(q, c.texture.top(), false); return true;
+        case GL_TEXTURE_MATRIX: putMatrix(q, c.texture().top(), false); return true;
         case GL_TRANSPOSE_MODELVIEW_MATRIX: putMatrix(q, c.modelview.top(), true); return true;
         case GL_TRANSPOSE_PROJECTION_MATRIX: putMatrix(q, c.projection.top(), true); return true;
-        case GL_TRANSPOSE_TEXTURE_MATRIX: putMatrix(q, c.texture.top(), true); return true;
+        case GL_TRANSPOSE_TEXTURE_MATRIX: putMatrix(q, c.texture().top(), true); return true;
         case GL_MODELVIEW_STACK_DEPTH: put1(q, Kind::Int, c.modelview.depth()); return true;
         case GL_PROJECTION_STACK_DEPTH: put1(q, Kind::Int, c.projection.depth()); return true;
-        case GL_TEXTURE_STACK_DEPTH: put1(q, Kind::Int, c.texture.depth()); return true;
+        case GL_TEXTURE_STACK_DEPTH: put1(q, Kind::Int, c.texture().depth()); return true;
         case GL_MAX_MODELVIEW_STACK_DEPTH: put1(q, Kind::Int, c.modelview.maxDepth); return true;
         case GL_MAX_PROJECTION_STACK_DEPTH: put1(q, Kind::Int, c.projection.maxDepth); return true;
-        case GL_MAX_TEXTURE_STACK_DEPTH: put1(q, Kind::Int, c.texture.maxDepth); return true;
+        case GL_MAX_TEXTURE_STACK_DEPTH: put1(q, Kind::Int, c.textures[0].maxDepth); return true;
+        case GL_ACTIVE_TEXTURE: put1(q, Kind::Enum, GL_TEXTURE0 + c.activeTexture); return true;
         case GL_ATTRIB_STACK_DEPTH: put1(q, Kind::Int, static_cast<double>(c.attribStack.size())); return true;
-        case GL_MAX_ATTRIB_STACK_DEPTH: put1(q, Kind::Int, state::kMaxAttribStackDepth); return true;
+        case GL_MAX_ATTRIB_STACK_DEPTH: put1(q, Kind::Int, c.maxAttribStackDepth); return true;
         case GL_VIEWPORT: put(q, Kind::Int, c.viewport.viewport, 4); return true;
         case GL_MAX_VIEWPORT_DIMS: {
             const int dims[2] = {state::kMaxViewportDim, state::kMaxViewportDim};

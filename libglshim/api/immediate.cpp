@@ -33,6 +33,9 @@ void flushPassthroughAttributes(Context& c) {
         if (bits & kAttrSecondaryColor) forward::driverSecondaryColor(cur.secondaryColor);
         if (bits & kAttrTexCoord) forward::driverTexCoord(cur.texCoord);
         if (bits & kAttrEdgeFlag) forward::driverEdgeFlag(cur.edgeFlag);
+        if (bits & kAttrFogCoord) forward::driverFogCoord(cur.fogCoord);
+        for (GLuint u = 1; u < state::kMaxTextureCoords; ++u)
+            if (bits & unitTexCoordBit(u)) forward::driverMultiTexCoord(u, cur.unitTexCoords[u - 1]);
         c.currentWritten = 0;
     }
     if (c.passthroughMaterialDirty) {
@@ -63,6 +66,15 @@ void endPassthrough(Context& c) {
 }
 
 namespace {
+
+// While it lives, the commands issued execute without being recorded (as those of a called list).
+struct NotCompiling {
+    explicit NotCompiling(Context& c) : c_(c) { ++c_.lists.callDepth; }
+    ~NotCompiling() { --c_.lists.callDepth; }
+    NotCompiling(const NotCompiling&) = delete;
+    NotCompiling& operator=(const NotCompiling&) = delete;
+    Context& c_;
+};
 
 template <int N, typename T>
 [[gnu::noinline]] void vertexvConverted(const T* v) {
@@ -116,7 +128,7 @@ GLSHIM_EXPORT void glBegin(GLenum mode) {
     if (adjacency) return c->setError(GL_INVALID_ENUM);
     c->insideBeginEnd = true;
     c->beginMode = mode;
-    c->pipeline.begin(*c, mode);
+    c->pipeline.beginImmediate(*c, mode, false, c->texgenUsed);
 }
 
 GLSHIM_EXPORT void glEnd(void) {
@@ -171,8 +183,12 @@ GLSHIM_VERTEX_ENTRY_POINTS(d, GLdouble)
 #define GLSHIM_RECT_ENTRY_POINTS(suffix, T)                                                         \
     GLSHIM_EXPORT void glRect##suffix(T x1, T y1, T x2, T y2) {                                     \
         GLSHIM_ENTRY(glRect##suffix, x1, y1, x2, y2);                                               \
-        if (Context* c = ctx(); c && c->insideBeginEnd && !compiling(*c))                           \
-            return c->setError(GL_INVALID_OPERATION);                                               \
+        Context* c = ctx();                                                                         \
+        if (!c) return;                                                                             \
+        /* NOTE: a list keeps the glRect itself, which fails if it runs between glBegin and glEnd. */ \
+        if (recordCommand(*c, [=](Context&) { glRect##suffix(x1, y1, x2, y2); })) return;           \
+        if (c->insideBeginEnd) return c->setError(GL_INVALID_OPERATION);                            \
+        const NotCompiling executing(*c);  /* GL_COMPILE_AND_EXECUTE: recorded once, above */       \
         glBegin(GL_POLYGON);                                                                        \
         glVertex2##suffix(x1, y1);                                                                  \
         glVertex2##suffix(x2, y1);                                                                  \

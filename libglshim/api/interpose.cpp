@@ -4,6 +4,7 @@
 #include <GL/gl.h>
 #include <dlfcn.h>
 
+#include <atomic>
 #include <cstdio>
 #include <cstring>
 #include <string>
@@ -173,8 +174,12 @@ bool resolveNoContext(const char* entryPoint) {
     Platform platform = Platform::None;
     const void* drv = driverCurrentContext(&platform);
     if (!drv) {
-        state::warnOnce(std::string(entryPoint) +
-                        " was called with no GL context current: ignored (as are later calls without one)");
+        // One warning for the process: a program that calls GL without a context usually does
+        // it again and again.
+        static std::atomic<bool> warned{false};
+        if (!warned.exchange(true))
+            state::warnOnce(std::string(entryPoint) +
+                            " was called with no GL context current: ignored, as GL does (and any later such call)");
         return false;
     }
     // NOTE: made current where glshim did not see it (a loader glshim does not interpose):

@@ -39,7 +39,7 @@ void replayBlock(Context& c, const GeometryBlock& b) {
     } else {
         c.insideBeginEnd = true;
         c.beginMode = b.mode;
-        c.pipeline.begin(c, b.mode, true);
+        c.pipeline.beginImmediate(c, b.mode, true, c.texgenUsed);
     }
     // A whole block (no glMaterial or other command inside, closed by its own glEnd) lights the
     // same way every time its inputs are the same: the pipeline may reuse its lit colors.
@@ -182,8 +182,14 @@ void dropList(Context& c, const std::shared_ptr<const DisplayList>& list) {
 void replayDriverList(Context& c, GLuint name) {
     backends::Backend* b = c.backendImpl.get();
     if (!b || !b->forwards()) return;
-    const state::NonStopFloatingPoint nonStop;  // driverSync lights the raster position
-    b->sync(state::driverSync(c, false));
+    if (c.passthroughBegin) {
+        // NOTE: the driver is between glBegin and glEnd: no state command may reach it; the
+        // vertex attributes set so far go first, in order.
+        flushPassthroughAttributes(c);
+    } else {
+        const state::NonStopFloatingPoint nonStop;  // driverSync lights the raster position
+        b->sync(state::driverSync(c, false));
+    }
     b->callDriverList(name);
     shaderStateChanged(c);  // the list may bind a program
 }

@@ -13,6 +13,9 @@ namespace glshim::api {
 // Per-vertex attributes a recorded geometry block specifies itself; the others are taken from the
 // current values when the list is executed (as glArrayElement / glBegin…glEnd in a list do).
 using enum geometry::VertexAttribBits;
+using geometry::kAttrFogCoord;
+using geometry::kExtraAttribs;
+using geometry::unitTexCoordBit;
 
 // While a list is being compiled, appends `replay` to it. Returns true when the command must
 // not also execute now (GL_COMPILE); false when it executes too (GL_COMPILE_AND_EXECUTE) or

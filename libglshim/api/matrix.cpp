@@ -14,7 +14,9 @@ using glm::dmat4;
 void apply(const dmat4& m, bool load) {
     Context* c = ctxOutsideBeginEnd();
     if (!c) return;
-    glm::mat4& top = c->currentStack().top();
+    state::MatrixStack* stack = c->currentStack();
+    if (!stack) return c->setError(GL_INVALID_OPERATION);  // a texture unit without coordinates
+    glm::mat4& top = stack->top();
     top = load ? glm::mat4(m) : glm::mat4(dmat4(top) * m);
 }
 
@@ -225,9 +227,10 @@ GLSHIM_EXPORT void glPushMatrix(void) {
     GLSHIM_COMPILE(glPushMatrix());
     Context* c = ctxOutsideBeginEnd();
     if (!c) return;
-    state::MatrixStack& s = c->currentStack();
-    if (s.depth() >= s.maxDepth) return c->setError(GL_STACK_OVERFLOW);
-    s.entries.push_back(s.top());
+    state::MatrixStack* s = c->currentStack();
+    if (!s) return c->setError(GL_INVALID_OPERATION);
+    if (s->depth() >= s->maxDepth) return c->setError(GL_STACK_OVERFLOW);
+    s->entries.push_back(s->top());
 }
 
 GLSHIM_EXPORT void glPopMatrix(void) {
@@ -235,9 +238,10 @@ GLSHIM_EXPORT void glPopMatrix(void) {
     GLSHIM_COMPILE(glPopMatrix());
     Context* c = ctxOutsideBeginEnd();
     if (!c) return;
-    state::MatrixStack& s = c->currentStack();
-    if (s.depth() <= 1) return c->setError(GL_STACK_UNDERFLOW);
-    s.entries.pop_back();
+    state::MatrixStack* s = c->currentStack();
+    if (!s) return c->setError(GL_INVALID_OPERATION);
+    if (s->depth() <= 1) return c->setError(GL_STACK_UNDERFLOW);
+    s->entries.pop_back();
 }
 
 GLSHIM_EXPORT void glViewport(GLint x, GLint y, GLsizei w, GLsizei h) {

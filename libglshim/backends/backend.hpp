@@ -23,6 +23,20 @@ struct OutVertex {
     bool edgeFlag = true;
 };
 
+// Per-vertex values a lit primitive carries for the driver but glshim never lights or
+// assembles: texture coordinates of units 1 …, the fog coordinate, the normal (which the driver's
+// texture coordinate generation reads). Kept by the source of the vertices (immediate mode, the
+// program's arrays, a display list) for a whole primitive sequence, by each vertex's serial
+// number in it; a backend asks for those of the vertices it draws.
+class ExtraAttributes {
+public:
+    virtual ~ExtraAttributes() = default;
+    // Attribute bits that vary per vertex (geometry::kAttrFogCoord, unitTexCoordBit(u), kAttrNormal).
+    unsigned mask = 0;
+    // Attribute `bit` of vertices serials[0 … n) as 4 floats each into out (a normal: x y z, 0).
+    virtual void fetch(unsigned bit, const std::uint32_t* serials, std::size_t n, float* out) const = 0;
+};
+
 // Independent primitives of one type. With flat shading every vertex of a primitive already
 // carries its provoking vertex's colors, so a backend may draw them smoothly.
 // NOTE: one packed array per attribute, not an array of OutVertex: a driver reads separate
@@ -38,6 +52,9 @@ struct PrimitiveBatch {
     glm::mat4 projection{1.0f};
     std::vector<glm::vec4> position, color, secondaryColor, texCoord;
     std::vector<GLboolean> edgeFlag;
+    // Each vertex's serial number in its primitive sequence, for `extras` (null: none).
+    std::vector<std::uint32_t> serial;
+    const ExtraAttributes* extras = nullptr;
     std::size_t count = 0;  // vertices in the batch
     // Every vertex has secondaryColor[0]: a backend over a driver may give it as the current
     // value rather than as an array.
@@ -57,6 +74,7 @@ struct PrimitiveBatch {
         secondaryColor.resize(n);
         texCoord.resize(n);
         edgeFlag.resize(n);
+        serial.resize(n);
     }
     // Back to one secondary color per vertex (before a vertex with another one is added).
     void unshareSecondaryColor() {
@@ -73,6 +91,7 @@ struct PrimitiveBatch {
         secondaryColor[count] = v.secondaryColor;
         texCoord[count] = v.texCoord;
         edgeFlag[count] = v.edgeFlag ? GL_TRUE : GL_FALSE;
+        serial[count] = 0;
         ++count;
     }
     OutVertex vertex(std::size_t i) const {
@@ -131,7 +150,11 @@ struct DriverLighting {
 // the driver's own commands (clip planes, texgen, raster position, culling, fog, shaders, draws
 // glshim passes through) depend on.
 struct DriverSync {
-    glm::mat4 modelview{1.0f}, projection{1.0f}, texture{1.0f};
+    static constexpr int kTextureUnits = 8;  // state::kMaxTextureCoords
+    glm::mat4 modelview{1.0f}, projection{1.0f};
+    std::array<glm::mat4, kTextureUnits> textures{glm::mat4(1.0f), glm::mat4(1.0f), glm::mat4(1.0f), glm::mat4(1.0f),
+                                                  glm::mat4(1.0f), glm::mat4(1.0f), glm::mat4(1.0f), glm::mat4(1.0f)};
+    GLenum activeTexture = GL_TEXTURE0;  // the driver's selection, which glshim's syncing puts back
     std::array<int, 4> viewport{0, 0, 0, 0};
     std::array<float, 2> depthRange{0.0f, 1.0f};
     GLenum frontFace = GL_CCW;
@@ -142,7 +165,10 @@ struct DriverSync {
     glm::vec4 color{1.0f};
     glm::vec4 secondaryColor{0, 0, 0, 1};
     glm::vec3 normal{0, 0, 1};
-    glm::vec4 texCoord{0, 0, 0, 1};
+    std::array<glm::vec4, kTextureUnits> texCoords{glm::vec4(0, 0, 0, 1), glm::vec4(0, 0, 0, 1), glm::vec4(0, 0, 0, 1),
+                                                   glm::vec4(0, 0, 0, 1), glm::vec4(0, 0, 0, 1), glm::vec4(0, 0, 0, 1),
+                                                   glm::vec4(0, 0, 0, 1), glm::vec4(0, 0, 0, 1)};
+    float fogCoord = 0.0f;
     bool edgeFlag = true;
     // The lighting state, for a draw whose vertex stage is the program's (nullptr otherwise: the
     // driver's copy is left as it was).

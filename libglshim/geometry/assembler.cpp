@@ -38,6 +38,7 @@ void Assembler::begin(const AssemblyState& s, backends::Backend* backend) {
     out_.clear();  // the arrays keep their storage from draw to draw
     out_.reserve(kFlushVertices + 8);  // a batch ends by kFlushVertices + 2 (the last triangle)
     out_.sourceMode = s.mode;
+    out_.extras = s.extras;
     out_.flat = s.flat;
     out_.separateSpecular = s.separateSpecular;
     out_.modelview = s.modelview;
@@ -112,6 +113,7 @@ void Assembler::emitVertex(const LitVertex& v, const LitVertex& provoking, bool 
     out_.secondaryColor[i] = front ? src.frontSecondary : src.backSecondary;
     out_.texCoord[i] = v.texCoord;
     out_.edgeFlag[i] = edge ? GL_TRUE : GL_FALSE;
+    out_.serial[i] = v.serial;
     ++i;
 }
 
@@ -159,6 +161,10 @@ void Assembler::emitPoints(const LitView& v, std::size_t count, Index index) {
         writeColumns<Sequential>(out_.texCoord.data() + at, v.texCoord, m, idx);
         GLboolean* e = out_.edgeFlag.data() + at;
         for (std::size_t i = 0; i < m; ++i) e[i] = (v.edge ? v.edge[idx(i)] != 0 : v.edgeValue) ? GL_TRUE : GL_FALSE;
+        if (s_.extras) {
+            std::uint32_t* serial = out_.serial.data() + at;
+            for (std::size_t i = 0; i < m; ++i) serial[i] = v.serialBase + static_cast<std::uint32_t>(idx(i));
+        }
         out_.count = at + m;
         done += m;
         count_ += m;
@@ -187,7 +193,10 @@ void Assembler::push(const LitView& v) {
     fill(v.backPrimary, &LitVertex::backPrimary);
     fill(v.backSecondary, &LitVertex::backSecondary);
     fill(v.texCoord, &LitVertex::texCoord);
-    for (std::size_t i = 0; i < n; ++i) vertices_[i].edgeFlag = v.edge ? v.edge[i] != 0 : v.edgeValue;
+    for (std::size_t i = 0; i < n; ++i) {
+        vertices_[i].edgeFlag = v.edge ? v.edge[i] != 0 : v.edgeValue;
+        vertices_[i].serial = v.serialBase + static_cast<std::uint32_t>(i);
+    }
     for (const LitVertex& x : vertices_) push(x);
 }
 

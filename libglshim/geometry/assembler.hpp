@@ -28,6 +28,9 @@ struct AssemblyState {
     glm::mat4 modelview{1.0f};
     glm::mat4 projection{1.0f};
     std::array<int, 4> viewport{0, 0, 0, 0};
+    // The per-vertex attributes the vertices' source keeps for the driver (null: none): output
+    // vertices then carry their serial numbers.
+    const backends::ExtraAttributes* extras = nullptr;
 };
 
 // Consumes lit vertices one at a time in submission order and emits independent points, lines

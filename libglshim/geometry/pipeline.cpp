@@ -45,6 +45,58 @@ void clamp01Packed(const float* src, float* dst, std::size_t n) {
 
 }  // namespace
 
+int ImmediateExtras::slotOf(unsigned bit) {
+    if (bit == kAttrFogCoord) return 0;
+    if (bit == kAttrNormal) return kSlots - 1;
+    for (int u = 1; u < kSlots - 1; ++u)
+        if (bit == unitTexCoordBit(static_cast<unsigned>(u))) return u;
+    return -1;
+}
+
+glm::vec4 ImmediateExtras::valueOf(const state::CurrentGroup& g, int slot) {
+    if (slot == 0) return {g.fogCoord, 0.0f, 0.0f, 1.0f};
+    if (slot == kSlots - 1) return {g.normal, 0.0f};
+    return g.unitTexCoords[static_cast<std::size_t>(slot - 1)];
+}
+
+void ImmediateExtras::reset(const state::CurrentGroup& atBegin, bool normals) {
+    begin_ = atBegin;
+    mask = normals ? kAttrNormal : 0u;
+    for (auto& v : values_) {
+        // A long sequence's storage is given back (bounded by what one sequence of 64k vertices keeps).
+        if (v.capacity() > (std::size_t{1} << 16)) std::vector<glm::vec4>().swap(v);
+        v.clear();
+    }
+}
+
+void ImmediateExtras::vertex(const state::CurrentGroup& cur, unsigned written, std::uint32_t serial) {
+    if (const unsigned fresh = written & kExtraAttribs & ~mask) {
+        // Vertices before its first write had the value at glBegin.
+        for (unsigned bits = fresh; bits != 0; bits &= bits - 1) {
+            const int slot = slotOf(bits & (~bits + 1u));
+            values_[static_cast<std::size_t>(slot)].assign(serial, valueOf(begin_, slot));
+        }
+        mask |= fresh;
+    }
+    for (unsigned bits = mask; bits != 0; bits &= bits - 1) {
+        const int slot = slotOf(bits & (~bits + 1u));
+        std::vector<glm::vec4>& v = values_[static_cast<std::size_t>(slot)];
+        v.resize(serial, valueOf(begin_, slot));  // no-op unless a vertex was skipped
+        v.push_back(valueOf(cur, slot));
+    }
+}
+
+void ImmediateExtras::fetch(unsigned bit, const std::uint32_t* serials, std::size_t n, float* out) const {
+    const int slot = slotOf(bit);
+    if (slot < 0) return;
+    const std::vector<glm::vec4>& v = values_[static_cast<std::size_t>(slot)];
+    const glm::vec4 fallback = valueOf(begin_, slot);
+    for (std::size_t i = 0; i < n; ++i) {
+        const glm::vec4 x = serials[i] < v.size() ? v[serials[i]] : fallback;
+        for (int k = 0; k < 4; ++k) out[4 * i + static_cast<std::size_t>(k)] = x[k];
+    }
+}
+
 AssemblyState Pipeline::assemblyState(const state::Context& c, GLenum mode, bool fromList) const {
     AssemblyState s;
     s.mode = mode;
@@ -140,6 +192,7 @@ void Pipeline::light(state::Context& c, const SoaView& in) {
     const ReuseKey key{reuseTag_, reuseBatch_++};
     if (reuseLit(c, key, in.count)) {
         lit_.count = in.count;
+        lit_.serialBase = in.serialBase;
         lit_.position = in.position;
         lit_.texCoord = in.texCoord;
         lit_.edge = in.edge;
@@ -155,6 +208,7 @@ void Pipeline::lightFresh(state::Context& c, const SoaView& in) {
     litPacked_ = false;
     lit_ = LitView{};
     lit_.count = n;
+    lit_.serialBase = in.serialBase;
     lit_.position = in.position;
     lit_.texCoord = in.texCoord;
     lit_.edge = in.edge;
@@ -330,17 +384,28 @@ unsigned Pipeline::threads() {
     return threads_;
 }
 
-void Pipeline::begin(state::Context& c, GLenum mode, bool fromList) {
+void Pipeline::beginImmediate(state::Context& c, GLenum mode, bool fromList, bool normals) {
+    extras_.reset(c.current, normals);
+    begin(c, mode, fromList, &extras_);
+    immediate_ = true;
+}
+
+void Pipeline::begin(state::Context& c, GLenum mode, bool fromList, const backends::ExtraAttributes* extras) {
     active_ = true;
+    immediate_ = false;
+    sequenceFlushed_ = 0;
     if (c.backendImpl && c.backendImpl->forwards()) c.backendImpl->sync(state::driverSync(c, false));
     pending_.count = 0;
-    assembler_.begin(assemblyState(c, mode, fromList), c.backendImpl.get());
+    AssemblyState a = assemblyState(c, mode, fromList);
+    a.extras = extras;
+    assembler_.begin(a, c.backendImpl.get());
     primitivesAtBegin_ = assembler_.primitivesEmitted();
     stats.draws += 1;
 }
 
 void Pipeline::startPending(state::Context& c) {
     Pending& b = pending_;
+    b.serialBase = sequenceFlushed_;
     const state::CurrentGroup& cur = c.current;
     // NOTE: the normal is stored per vertex even when it does not change: a shared normal would
     // let Pipeline::lightOnce light the batch once, which immediate mode never did (its
@@ -371,6 +436,7 @@ void Pipeline::addColumns(unsigned bits) {
 SoaView Pipeline::Pending::view() const {
     SoaView v;
     v.count = count;
+    v.serialBase = serialBase;
     auto columns = [&](auto& dst, int base, unsigned bit, const auto& value) {
         if (bit && !(perVertex & bit)) {
             dst.value = value;
@@ -401,12 +467,14 @@ void Pipeline::flushLighting(state::Context& c) {
     if (pending_.count == 0) return;
     light(c, pending_.view());
     assembler_.push(lit_);
+    sequenceFlushed_ += static_cast<std::uint32_t>(pending_.count);
     pending_.count = 0;
 }
 
 void Pipeline::end(state::Context& c) {
     flushLighting(c);
     assembler_.end();
+    immediate_ = false;
     stats.primitives += assembler_.primitivesEmitted() - primitivesAtBegin_;
     active_ = false;
 }
@@ -417,8 +485,9 @@ void Pipeline::submit(state::Context& c, const SoaView& vertices) {
     stats.verticesSubmitted += vertices.count;
 }
 
-void Pipeline::drawBatch(state::Context& c, GLenum mode, const SoaView& vertices) {
-    begin(c, mode);
+void Pipeline::drawBatch(state::Context& c, GLenum mode, const SoaView& vertices,
+                         const backends::ExtraAttributes* extras) {
+    begin(c, mode, false, extras);
     submit(c, vertices);
     end(c);
 }
@@ -583,9 +652,9 @@ void Pipeline::drawDirect(state::Context& c, const backends::DirectDraw& arrays,
 }
 
 void Pipeline::drawIndexed(state::Context& c, GLenum mode, const SoaView& unique, const std::uint32_t* indices,
-                           std::size_t count, bool fromList) {
+                           std::size_t count, bool fromList, const backends::ExtraAttributes* extras) {
     light(c, unique);  // each referenced vertex once; lit_ stays valid through begin()
-    begin(c, mode, fromList);
+    begin(c, mode, fromList, extras);
     assembler_.push(lit_, indices, count);
     stats.verticesSubmitted += count;
     end(c);
@@ -599,7 +668,8 @@ backends::DriverSync driverSync(const Context& c, bool litColor) {
     backends::DriverSync s;
     s.modelview = c.modelview.top();
     s.projection = c.projection.top();
-    s.texture = c.texture.top();
+    for (std::size_t u = 0; u < s.textures.size(); ++u) s.textures[u] = c.textures[u].top();
+    s.activeTexture = GL_TEXTURE0 + c.activeTexture;
     s.viewport = c.viewport.viewport;
     s.depthRange = c.viewport.depthRange;
     s.frontFace = c.polygon.frontFace;
@@ -610,7 +680,8 @@ backends::DriverSync driverSync(const Context& c, bool litColor) {
     s.color = c.current.color;
     s.secondaryColor = c.current.secondaryColor;
     s.normal = c.current.normal;
-    s.texCoord = c.current.texCoord;
+    for (std::size_t u = 0; u < s.texCoords.size(); ++u) s.texCoords[u] = c.current.texCoordOf(static_cast<GLuint>(u));
+    s.fogCoord = c.current.fogCoord;
     s.edgeFlag = c.current.edgeFlag;
     if (litColor && c.lighting.lightingEnabled) {
         // NOTE: the raster position is lit like a vertex (§2.13); glshim lights it at the

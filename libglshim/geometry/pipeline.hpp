@@ -14,6 +14,7 @@
 #include "geometry/assembler.hpp"
 #include "geometry/vertex.hpp"
 #include "kernels/simd.hpp"
+#include "state/current_group.hpp"
 #include "state/lighting_state.hpp"
 
 namespace glshim::state {
@@ -33,12 +34,38 @@ struct Stats {
     double lightingSeconds = 0.0;        // time spent in the evaluator
 };
 
+// The extra attributes (backends::ExtraAttributes) of an immediate-mode sequence: once one is
+// written between glBegin and glEnd, every vertex of the sequence keeps its own value (the
+// vertices before it the value it had at glBegin).
+class ImmediateExtras final : public backends::ExtraAttributes {
+public:
+    // A new sequence; `normals`: every vertex keeps its normal too.
+    void reset(const state::CurrentGroup& atBegin, bool normals);
+    // Vertex `serial` with the current values `cur`; `written`: extra attributes written since
+    // the previous vertex.
+    void vertex(const state::CurrentGroup& cur, unsigned written, std::uint32_t serial);
+    void fetch(unsigned bit, const std::uint32_t* serials, std::size_t n, float* out) const override;
+
+private:
+    static constexpr int kSlots = 9;  // fog coordinate, units 1 … 7, normal
+    static int slotOf(unsigned bit);
+    static glm::vec4 valueOf(const state::CurrentGroup& g, int slot);
+    state::CurrentGroup begin_;
+    std::array<std::vector<glm::vec4>, kSlots> values_;
+};
+
 class Pipeline {
 public:
     static constexpr std::size_t kBatchVertices = 1024;
 
     // A sequence of vertices forming primitives of `mode` (glBegin … glEnd, or a draw call).
-    void begin(state::Context& c, GLenum mode, bool fromList = false);
+    // `extras`: the per-vertex attributes its source keeps for the driver (none: null).
+    void begin(state::Context& c, GLenum mode, bool fromList = false,
+               const backends::ExtraAttributes* extras = nullptr);
+    // As begin, for vertices specified one by one (glBegin, a display list's glBegin … glEnd):
+    // the pipeline keeps their extra attributes itself. `normals`: their normals too (the
+    // driver generates texture coordinates from them).
+    void beginImmediate(state::Context& c, GLenum mode, bool fromList, bool normals);
     // One vertex of the open sequence at `position`, with the current values of c (§2.7).
     // Inline, for the immediate-mode entry points: geometry/pipeline_vertex.hpp.
     [[gnu::always_inline]] inline void vertex(state::Context& c, const glm::vec4& position);
@@ -50,14 +77,16 @@ public:
 
     // Vertices of the open sequence given in bulk (after any pending ones), lit in place.
     void submit(state::Context& c, const SoaView& vertices);
-    // A whole sequence in one call: `vertices` in submission order.
-    void drawBatch(state::Context& c, GLenum mode, const SoaView& vertices);
+    // A whole sequence in one call: `vertices` in submission order (serial numbers from 0).
+    void drawBatch(state::Context& c, GLenum mode, const SoaView& vertices,
+                   const backends::ExtraAttributes* extras = nullptr);
     void drawBatch(state::Context& c, GLenum mode, const SoaBatch& vertices) {
         drawBatch(c, mode, SoaView::of(vertices));
     }
-    // Indexed: each vertex of `unique` is lit once, then primitives follow `indices` into it.
+    // Indexed: each vertex of `unique` is lit once, then primitives follow `indices` into it
+    // (a vertex's serial number is its position in `unique`).
     void drawIndexed(state::Context& c, GLenum mode, const SoaView& unique, const std::uint32_t* indices,
-                     std::size_t count, bool fromList = false);
+                     std::size_t count, bool fromList = false, const backends::ExtraAttributes* extras = nullptr);
     void drawIndexed(state::Context& c, GLenum mode, const SoaBatch& unique, const std::uint32_t* indices,
                      std::size_t count, bool fromList = false) {
         drawIndexed(c, mode, SoaView::of(unique), indices, count, fromList);
@@ -125,6 +154,7 @@ private:
         static constexpr int kPosition = 0, kNormal = 4, kColor = 7, kSecondaryColor = 11, kTexCoord = 15,
                              kColumns = 19;
         std::size_t count = 0;
+        std::uint32_t serialBase = 0;  // the first pending vertex's number in the sequence
         unsigned perVertex = 0;  // VertexAttribBits that have columns
         VertexIn shared;         // the other attributes' values, common to the pending vertices
         std::vector<float> storage = std::vector<float>(kColumns * kBatchVertices);
@@ -142,6 +172,9 @@ private:
 
     bool active_ = false;
     Pending pending_;
+    ImmediateExtras extras_;
+    bool immediate_ = false;             // vertices come one by one (extras_ records theirs)
+    std::uint32_t sequenceFlushed_ = 0;  // vertices of the open sequence lit before the pending ones
     LitView lit_;
     std::vector<float> out_;      // SoA lit colors: 16 streams of the batch's length
     std::vector<float> scratch_;  // columns for a shared normal or color the evaluator reads per vertex

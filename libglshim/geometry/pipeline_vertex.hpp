@@ -11,6 +11,10 @@ namespace glshim::geometry {
 inline void Pipeline::vertex(state::Context& c, const glm::vec4& position) {
     Pending& b = pending_;
     const std::size_t i = b.count;
+    // The extra attributes of a sequence that writes one (texture units 1 …, fog coordinate) or
+    // carries normals: each vertex keeps its own values (before startPending forgets the writes).
+    if (const unsigned extra = (c.currentWritten & kExtraAttribs) | extras_.mask; extra && immediate_) [[unlikely]]
+        extras_.vertex(c.current, c.currentWritten, sequenceFlushed_ + static_cast<std::uint32_t>(i));
     if (i == 0) {
         startPending(c);
     } else if (const unsigned fresh = c.currentWritten & ~b.perVertex) {

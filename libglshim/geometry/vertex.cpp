@@ -89,6 +89,7 @@ SoaView SoaView::of(const SoaBatch& b) {
 SoaView SoaView::range(std::size_t first, std::size_t n) const {
     SoaView v = *this;
     v.count = n;
+    v.serialBase = serialBase + static_cast<std::uint32_t>(first);
     v.position = position.offset(first);
     v.normal = normal.offset(first);
     v.color = color.offset(first);

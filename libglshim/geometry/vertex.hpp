@@ -20,6 +20,12 @@ enum VertexAttribBits : unsigned {
     kAttrEdgeFlag = 1u << 4,
 };
 inline constexpr unsigned kAllVertexAttribs = kAttrNormal | kAttrColor | kAttrSecondaryColor | kAttrTexCoord | kAttrEdgeFlag;
+// The attributes glshim carries for the driver but never lights (backends::ExtraAttributes): the
+// fog coordinate and the texture coordinates of units 1 … 7.
+inline constexpr unsigned kAttrFogCoord = 1u << 5;
+inline constexpr unsigned kAttrUnitTexCoord1 = 1u << 6;
+inline constexpr unsigned kExtraAttribs = 0xFFu << 5;
+inline constexpr unsigned unitTexCoordBit(unsigned unit) { return kAttrUnitTexCoord1 << (unit - 1); }
 
 // The attributes a vertex takes when it is specified (§2.7: current values are sampled).
 struct VertexIn {
@@ -37,6 +43,7 @@ struct LitVertex {
     glm::vec4 frontPrimary{0}, frontSecondary{0}, backPrimary{0}, backSecondary{0};
     glm::vec4 texCoord{0, 0, 0, 1};
     bool edgeFlag = true;
+    std::uint32_t serial = 0;  // its number in the primitive sequence (backends::ExtraAttributes)
 };
 
 // Structure-of-arrays storage of submitted vertices, lit in bulk.
@@ -83,6 +90,7 @@ struct Columns {
 // caller's storage) without a copy.
 struct SoaView {
     std::size_t count = 0;
+    std::uint32_t serialBase = 0;  // the serial number of vertex 0 in its primitive sequence
     Columns<4> position, color, secondaryColor, texCoord;
     Columns<3> normal;
     const std::uint8_t* edge = nullptr;  // null: every vertex has edgeValue
@@ -100,13 +108,15 @@ void writeVec4s(float* out, const Columns<4>& a, std::size_t n);
 // (streams of the evaluator's output, or shared values).
 struct LitView {
     std::size_t count = 0;
+    std::uint32_t serialBase = 0;  // as SoaView's
     Columns<4> position, texCoord, frontPrimary, frontSecondary, backPrimary, backSecondary;
     const std::uint8_t* edge = nullptr;
     bool edgeValue = true;
 
     LitVertex at(std::size_t i) const {
         return {position.at(i),      frontPrimary.at(i), frontSecondary.at(i), backPrimary.at(i),
-                backSecondary.at(i), texCoord.at(i),     edge ? edge[i] != 0 : edgeValue};
+                backSecondary.at(i), texCoord.at(i),     edge ? edge[i] != 0 : edgeValue,
+                serialBase + static_cast<std::uint32_t>(i)};
     }
 };
 

@@ -14,7 +14,7 @@ namespace glshim::state {
 
 inline constexpr int kMaxClientAttribStackDepth = 16;
 // Texture coordinate sets glshim tracks (GL_MAX_TEXTURE_COORDS of Mesa and most drivers).
-inline constexpr int kMaxTextureCoords = 8;
+inline constexpr GLuint kMaxTextureCoords = 8;
 
 // The arrays of Table 6.6–6.8, in a fixed order (index into VertexArrayGroup::arrays).
 enum ArrayKind : int {

@@ -14,15 +14,18 @@
 #include "backends/backend.hpp"
 #include "geometry/pipeline.hpp"
 #include "state/client_arrays.hpp"
+#include "state/current_group.hpp"
 #include "state/display_lists.hpp"
 #include "glshim/glshim.h"
 #include "state/lighting_state.hpp"
 
 namespace glshim::state {
 
+// Implementation limits of a context without a driver; a backend over a driver takes the
+// driver's own (Context::adoptDriverLimits). These are Mesa's.
 inline constexpr int kMaxModelviewStackDepth = 32;
-inline constexpr int kMaxProjectionStackDepth = 2;
-inline constexpr int kMaxTextureStackDepth = 2;
+inline constexpr int kMaxProjectionStackDepth = 32;
+inline constexpr int kMaxTextureStackDepth = 10;
 inline constexpr int kMaxAttribStackDepth = 16;
 inline constexpr int kMaxViewportDim = 16384;
 
@@ -33,18 +36,6 @@ struct MatrixStack {
     const glm::mat4& top() const { return entries.back(); }
     int depth() const { return static_cast<int>(entries.size()); }
     bool operator==(const MatrixStack&) const = default;
-};
-
-// GL_CURRENT_BIT (the parts glshim owns): Table 6.5.
-// NOTE: written only through Context::write* (or api::setCurrentColor), which note the write for
-// the pipeline: an open immediate-mode batch keeps one shared value of an attribute until then.
-struct CurrentGroup {
-    glm::vec4 color{1.0f, 1.0f, 1.0f, 1.0f};
-    glm::vec4 secondaryColor{0.0f, 0.0f, 0.0f, 1.0f};
-    glm::vec3 normal{0.0f, 0.0f, 1.0f};
-    glm::vec4 texCoord{0.0f, 0.0f, 0.0f, 1.0f};
-    bool edgeFlag = true;
-    bool operator==(const CurrentGroup&) const = default;
 };
 
 // GL_TRANSFORM_BIT (the parts glshim owns): matrix mode and the normal enables.
@@ -97,6 +88,7 @@ struct AttribEntry {
     PolygonGroup polygon;      // GL_POLYGON_BIT
     std::map<GLenum, bool> polygonEnables;  // GL_POLYGON_BIT: recorded polygon enables
     GLuint listBase = 0;       // GL_LIST_BIT
+    GLuint activeTexture = 0;  // GL_TEXTURE_BIT: ACTIVE_TEXTURE − TEXTURE0
 };
 
 // What runs the vertex stage on a backend over a driver: glshim tracks the program's shaders only
@@ -123,8 +115,16 @@ struct Context {
     ViewportGroup viewport;
     PolygonGroup polygon;
     OtherEnables other;
-    MatrixStack modelview, projection, texture;
+    MatrixStack modelview, projection;
+    std::array<MatrixStack, kMaxTextureCoords> textures;  // one per texture coordinate set
+    GLuint activeTexture = 0;  // ACTIVE_TEXTURE − TEXTURE0 (may name a unit without coordinates)
+    bool driverLimitsRead = false;  // adoptDriverLimits ran (on the first make-current)
+    int maxAttribStackDepth = kMaxAttribStackDepth;
+    int maxClientAttribStackDepth = kMaxClientAttribStackDepth;
     std::vector<AttribEntry> attribStack;
+    // The texture matrix stack of the active texture unit (unit 0's when it has none).
+    MatrixStack& texture() { return textures[activeTexture < kMaxTextureCoords ? activeTexture : 0]; }
+    const MatrixStack& texture() const { return textures[activeTexture < kMaxTextureCoords ? activeTexture : 0]; }
 
     DisplayLists lists;
     ClientArrays client;  // client arrays, buffer objects, client attrib stack
@@ -132,6 +132,9 @@ struct Context {
     geometry::Pipeline pipeline;
 
     ShaderState shader;
+    // Texture coordinate generation was enabled once: the driver may read the normals of what
+    // glshim draws (sphere, normal and reflection maps), so glshim's own draws give them.
+    bool texgenUsed = false;
 
     GLenum error = GL_NO_ERROR;
     bool insideBeginEnd = false;
@@ -172,14 +175,18 @@ struct Context {
     }
     void writeCurrent(const CurrentGroup& g) {
         current = g;
-        currentWritten |= geometry::kAllVertexAttribs;
+        currentWritten |= geometry::kAllVertexAttribs | geometry::kExtraAttribs;
     }
 
     // Records err if no error is pending (GL 2.1 §2.5: the first error sticks).
     void setError(GLenum err) {
         if (error == GL_NO_ERROR) error = err;
     }
-    MatrixStack& currentStack();
+    // The stack of the matrix mode, or nullptr: TEXTURE with an active unit that has no texture
+    // coordinates (GL 2.1 §2.11.2: INVALID_OPERATION).
+    MatrixStack* currentStack();
+    // The driver's stack depths and attribute-stack depths (a backend over a driver).
+    void adoptDriverLimits(int modelview, int projection, int texture, int attrib, int clientAttrib);
 };
 
 // What a driver below glshim must match before a forwarded command or a draw; with

@@ -100,6 +100,18 @@ CurrentSlot::~CurrentSlot() { switchCurrent(*this, nullptr); }
 void makeCurrentHandle(GlshimContext* handle) {
     switchCurrent(tCurrent, handle);
     if (handle && handle->onMakeCurrent) handle->onMakeCurrent();
+    Context* c = handle ? &handle->impl : nullptr;
+    if (c && !c->driverLimitsRead && c->backend == GLSHIM_BACKEND_FORWARD && c->backendImpl) {
+        // The stack depths a program sees are the driver's (Table 6.50 limits).
+        c->driverLimitsRead = true;
+        auto limit = [&](GLenum pname) {
+            GLint v = 0;
+            return c->backendImpl->getIntegerv(pname, &v) ? v : 0;
+        };
+        c->adoptDriverLimits(limit(GL_MAX_MODELVIEW_STACK_DEPTH), limit(GL_MAX_PROJECTION_STACK_DEPTH),
+                             limit(GL_MAX_TEXTURE_STACK_DEPTH), limit(GL_MAX_ATTRIB_STACK_DEPTH),
+                             limit(GL_MAX_CLIENT_ATTRIB_STACK_DEPTH));
+    }
 }
 
 GlshimContext* currentHandle() { return tCurrent.handle; }

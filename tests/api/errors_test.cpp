@@ -665,7 +665,7 @@ std::vector<ErrorCase> matrixCases() {
         const char* name;
         int maxDepth;
     };
-    for (const StackInfo& s : std::vector<StackInfo>{{GL_MODELVIEW, "MODELVIEW", 32}, {GL_PROJECTION, "PROJECTION", 2}, {GL_TEXTURE, "TEXTURE", 2}}) {
+    for (const StackInfo& s : std::vector<StackInfo>{{GL_MODELVIEW, "MODELVIEW", 32}, {GL_PROJECTION, "PROJECTION", 32}, {GL_TEXTURE, "TEXTURE", 10}}) {
         add(std::string("glPushMatrix_") + s.name + "_AtMaxDepth", GL_STACK_OVERFLOW, [] { glPushMatrix(); }, [=] {
             glMatrixMode(s.mode);
             for (int i = 1; i < s.maxDepth; ++i) glPushMatrix();

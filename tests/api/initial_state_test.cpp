@@ -68,8 +68,8 @@ const std::vector<GetEntry>& getTable() {
             {"GL_PROJECTION_STACK_DEPTH", GL_PROJECTION_STACK_DEPTH, {1}, IntRule::kRound},
             {"GL_TEXTURE_STACK_DEPTH", GL_TEXTURE_STACK_DEPTH, {1}, IntRule::kRound},
             {"GL_MAX_MODELVIEW_STACK_DEPTH", GL_MAX_MODELVIEW_STACK_DEPTH, {32}, IntRule::kRound},
-            {"GL_MAX_PROJECTION_STACK_DEPTH", GL_MAX_PROJECTION_STACK_DEPTH, {2}, IntRule::kRound},
-            {"GL_MAX_TEXTURE_STACK_DEPTH", GL_MAX_TEXTURE_STACK_DEPTH, {2}, IntRule::kRound},
+            {"GL_MAX_PROJECTION_STACK_DEPTH", GL_MAX_PROJECTION_STACK_DEPTH, {32}, IntRule::kRound},
+            {"GL_MAX_TEXTURE_STACK_DEPTH", GL_MAX_TEXTURE_STACK_DEPTH, {10}, IntRule::kRound},
             // The fixture's drawable is 64x64.
             {"GL_VIEWPORT", GL_VIEWPORT, {0, 0, 64, 64}, IntRule::kRound},
             {"GL_DEPTH_RANGE", GL_DEPTH_RANGE, {0, 1}, IntRule::kColor},

@@ -21,7 +21,7 @@ inline constexpr int kMaxAttribDepth = 16;
 inline constexpr int kMaxClientAttribDepth = 16;
 inline constexpr int kMaxListNesting = 64;
 inline constexpr int kMaxGenListsRange = 1 << 20;  // glshim's limit: more names at once is OUT_OF_MEMORY
-inline constexpr int kStackMax[3] = {32, 2, 2};  // modelview, projection, texture
+inline constexpr int kStackMax[3] = {32, 32, 10};  // modelview, projection, texture (Mesa's depths)
 inline constexpr int kMaxViewport = 16384;
 inline constexpr std::size_t kFuzzBufferSize = 4096;
 

@@ -176,10 +176,10 @@ void CoreBackend::drawPrimitives(const PrimitiveBatch& batch) {
             d.uniformMatrix4fv.get()(program->modelviewProjection, 1, GL_FALSE, &mvp[0][0]);
             program->lastModelviewProjection = mvp;
         }
-        if (key.textured && (!program->uploaded || std::memcmp(&last_.texture, &program->lastTextureMatrix,
+        if (key.textured && (!program->uploaded || std::memcmp(&last_.textures[0], &program->lastTextureMatrix,
                                                                sizeof(glm::mat4)) != 0)) {
-            d.uniformMatrix4fv.get()(program->textureMatrix, 1, GL_FALSE, &last_.texture[0][0]);
-            program->lastTextureMatrix = last_.texture;
+            d.uniformMatrix4fv.get()(program->textureMatrix, 1, GL_FALSE, &last_.textures[0][0][0]);
+            program->lastTextureMatrix = last_.textures[0];
         }
         program->uploaded = true;
         const GLint first = upload(batch);
@@ -210,7 +210,7 @@ void CoreBackend::sync(const DriverSync& s) {
         if (auto* f = d.frontFace.get()) f(s.frontFace);
         last_.frontFace = s.frontFace;
     }
-    last_.texture = s.texture;  // sampled by the textured programs' uTextureMatrix
+    last_.textures[0] = s.textures[0];  // sampled by the textured programs' uTextureMatrix
     synced_ = true;
 }
 

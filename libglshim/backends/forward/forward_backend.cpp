@@ -3,6 +3,7 @@
 #include "backends/forward/forward_backend.hpp"
 
 #include <cstring>
+#include <vector>
 
 #include "backends/forward/forwarding.hpp"
 
@@ -38,7 +39,11 @@ struct Driver {
     Proc<void (*)(const GLfloat*)> texCoord4fv{"glTexCoord4fv"};
     Proc<void (*)(GLboolean)> edgeFlag{"glEdgeFlag"};
     Proc<void (*)(GLenum, GLint, GLsizei)> drawArrays{"glDrawArrays"};
-    Proc<void (*)(GLenum)> shadeModel{"glShadeModel"};
+    Proc<void (*)(GLenum)> shadeModel{"glShadeModel"}, activeTexture{"glActiveTexture"};
+    Proc<void (*)(GLenum, const GLfloat*)> multiTexCoord4fv{"glMultiTexCoord4fv"};
+    Proc<void (*)(GLfloat)> fogCoordf{"glFogCoordf"};
+    Proc<void (*)(GLuint)> disableVertexAttribArray{"glDisableVertexAttribArray"};
+    Proc<void (*)(GLenum, GLsizei, const void*)> normalPointer{"glNormalPointer"}, fogCoordPointer{"glFogCoordPointer"};
     Proc<void (*)(const GLfloat*)> normal3fv{"glNormal3fv"};
     Proc<void (*)(GLenum, GLenum, const GLfloat*)> lightfv{"glLightfv"}, materialfv{"glMaterialfv"};
     Proc<void (*)(GLenum, GLenum, GLfloat)> lightf{"glLightf"}, materialf{"glMaterialf"};
@@ -56,6 +61,7 @@ Driver& driver() {
     return d;
 }
 
+constexpr GLenum kTextureUnits = 8;  // state::kMaxTextureCoords
 constexpr GLenum kClientArrays[] = {GL_NORMAL_ARRAY, GL_INDEX_ARRAY, GL_FOG_COORD_ARRAY, GL_EDGE_FLAG_ARRAY,
                                     GL_SECONDARY_COLOR_ARRAY, GL_TEXTURE_COORD_ARRAY, GL_COLOR_ARRAY};
 
@@ -66,13 +72,22 @@ template <typename F>
 void withClientArrays(Driver& d, bool colorSum, const DriverSync& current, F&& arrays) {
     d.pushClientAttrib.get()(GL_CLIENT_VERTEX_ARRAY_BIT);
     if (auto* bind = d.bindBuffer.get()) bind(GL_ARRAY_BUFFER, 0);
+    // The program's own arrays (the driver holds them) must not feed glshim's vertices: every
+    // texture unit's, and generic attribute 0, which stands for the position where enabled.
+    if (auto* cat = d.clientActiveTexture.get()) {
+        for (GLenum u = 1; u < kTextureUnits; ++u) {
+            cat(GL_TEXTURE0 + u);
+            d.disableClientState.get()(GL_TEXTURE_COORD_ARRAY);
+        }
+        cat(GL_TEXTURE0);
+    }
+    if (auto* f = d.disableVertexAttribArray.get()) f(0);
     for (GLenum a : kClientArrays) d.disableClientState.get()(a);
     GLboolean colorSumWas = GL_FALSE;
     if (colorSum) {
         colorSumWas = d.isEnabled.get()(GL_COLOR_SUM);
         if (!colorSumWas) d.enable.get()(GL_COLOR_SUM);
     }
-    if (auto* cat = d.clientActiveTexture.get()) cat(GL_TEXTURE0);
     arrays(d);
     if (colorSum && !colorSumWas) d.disable.get()(GL_COLOR_SUM);
     d.popClientAttrib.get()();
@@ -90,6 +105,37 @@ void secondaryColors(Driver& d, const float* array, const float* shared) {
         d.enableClientState.get()(GL_SECONDARY_COLOR_ARRAY);
         d.secondaryColorPointer.get()(3, GL_FLOAT, sizeof(glm::vec4), array);
     }
+}
+
+// The per-vertex attributes glshim carries for the driver (backends::ExtraAttributes), as
+// arrays of 4 floats per vertex in the batch's order. Inside withClientArrays.
+void extraArrays(Driver& d, const PrimitiveBatch& batch) {
+    thread_local std::vector<float> storage;
+    const std::size_t n = batch.size();
+    unsigned bits = batch.extras->mask;
+    const int count = __builtin_popcount(bits);
+    if (storage.size() < static_cast<std::size_t>(count) * 4 * n) storage.resize(static_cast<std::size_t>(count) * 4 * n);
+    float* out = storage.data();
+    constexpr unsigned kNormal = 1u << 0, kFog = 1u << 5, kUnit1 = 1u << 6;  // geometry::VertexAttribBits
+    for (; bits != 0; bits &= bits - 1) {
+        const unsigned bit = bits & (~bits + 1u);
+        batch.extras->fetch(bit, batch.serial.data(), n, out);
+        if (bit == kNormal) {
+            d.enableClientState.get()(GL_NORMAL_ARRAY);
+            if (auto* f = d.normalPointer.get()) f(GL_FLOAT, 4 * sizeof(float), out);
+        } else if (bit == kFog) {
+            d.enableClientState.get()(GL_FOG_COORD_ARRAY);
+            if (auto* f = d.fogCoordPointer.get()) f(GL_FLOAT, 4 * sizeof(float), out);
+        } else if (auto* cat = d.clientActiveTexture.get()) {
+            GLenum unit = 1;
+            while ((kUnit1 << (unit - 1)) != bit) ++unit;
+            cat(GL_TEXTURE0 + unit);
+            d.enableClientState.get()(GL_TEXTURE_COORD_ARRAY);
+            d.texCoordPointer.get()(4, GL_FLOAT, 0, out);
+        }
+        out += 4 * n;
+    }
+    if (auto* cat = d.clientActiveTexture.get()) cat(GL_TEXTURE0);
 }
 
 }  // namespace
@@ -121,13 +167,22 @@ void setEnabled(Driver& d, GLenum cap, bool on) { (on ? d.enable : d.disable).ge
 void ForwardBackend::sync(const DriverSync& s) {
     Driver& d = driver();
     loadMatrices(s.modelview, s.projection);
-    if (!synced_ || std::memcmp(&s.texture, &last_.texture, sizeof(glm::mat4)) != 0) {
-        if (auto* mode = d.matrixMode.get()) {
-            mode(GL_TEXTURE);
-            d.loadMatrixf.get()(&s.texture[0][0]);
-            mode(GL_MODELVIEW);
-        }
-        last_.texture = s.texture;
+    // Each texture unit's matrix, the driver's unit selection put back.
+    bool selected = false;
+    for (std::size_t u = 0; u < s.textures.size(); ++u) {
+        if (synced_ && std::memcmp(&s.textures[u], &last_.textures[u], sizeof(glm::mat4)) == 0) continue;
+        auto* mode = d.matrixMode.get();
+        if (!mode) break;
+        if (auto* at = d.activeTexture.get()) at(GL_TEXTURE0 + static_cast<GLenum>(u));
+        else if (u > 0) break;
+        selected = true;
+        mode(GL_TEXTURE);
+        d.loadMatrixf.get()(&s.textures[u][0][0]);
+        mode(GL_MODELVIEW);
+        last_.textures[u] = s.textures[u];
+    }
+    if (selected) {
+        if (auto* at = d.activeTexture.get()) at(s.activeTexture);
     }
     if (!synced_ || s.viewport != last_.viewport) {
         if (auto* f = d.viewport.get()) f(s.viewport[0], s.viewport[1], s.viewport[2], s.viewport[3]);
@@ -163,9 +218,18 @@ void ForwardBackend::sync(const DriverSync& s) {
         if (auto* f = d.normal3fv.get()) f(&s.normal[0]);
         last_.normal = s.normal;
     }
-    if (!synced_ || s.texCoord != last_.texCoord) {
-        if (auto* f = d.texCoord4fv.get()) f(&s.texCoord[0]);
-        last_.texCoord = s.texCoord;
+    for (std::size_t u = 0; u < s.texCoords.size(); ++u) {
+        if (synced_ && s.texCoords[u] == last_.texCoords[u]) continue;
+        if (u == 0) {
+            if (auto* f = d.texCoord4fv.get()) f(&s.texCoords[0][0]);
+        } else if (auto* f = d.multiTexCoord4fv.get()) {
+            f(GL_TEXTURE0 + static_cast<GLenum>(u), &s.texCoords[u][0]);
+        }
+        last_.texCoords[u] = s.texCoords[u];
+    }
+    if (!synced_ || s.fogCoord != last_.fogCoord) {
+        if (auto* f = d.fogCoordf.get()) f(s.fogCoord);
+        last_.fogCoord = s.fogCoord;
     }
     if (!synced_ || s.edgeFlag != last_.edgeFlag) {
         if (auto* f = d.edgeFlag.get()) f(s.edgeFlag ? GL_TRUE : GL_FALSE);
@@ -240,6 +304,7 @@ void ForwardBackend::drawPrimitives(const PrimitiveBatch& batch) {
             dr.enableClientState.get()(GL_EDGE_FLAG_ARRAY);
             dr.edgeFlagPointer.get()(0, batch.edgeFlag.data());
         }
+        if (batch.extras && batch.extras->mask) extraArrays(dr, batch);
         dr.drawArrays.get()(batch.primitive, 0, static_cast<GLsizei>(batch.size()));
     });
 }

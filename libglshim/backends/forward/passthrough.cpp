@@ -11,6 +11,8 @@ struct Immediate {
     Proc<void (*)(const GLfloat*)> vertex4fv{"glVertex4fv"}, normal3fv{"glNormal3fv"}, color4fv{"glColor4fv"},
         secondaryColor3fv{"glSecondaryColor3fv"}, texCoord4fv{"glTexCoord4fv"};
     Proc<void (*)(GLboolean)> edgeFlag{"glEdgeFlag"};
+    Proc<void (*)(GLfloat)> fogCoordf{"glFogCoordf"};
+    Proc<void (*)(GLenum, const GLfloat*)> multiTexCoord4fv{"glMultiTexCoord4fv"};
     Proc<void (*)(GLint)> arrayElement{"glArrayElement"};
     Proc<void (*)(GLenum, GLenum, const GLfloat*)> materialfv{"glMaterialfv"};
 };
@@ -35,6 +37,10 @@ void driverColor(const glm::vec4& c) { call(immediate().color4fv, &c[0]); }
 void driverSecondaryColor(const glm::vec4& c) { call(immediate().secondaryColor3fv, &c[0]); }
 void driverTexCoord(const glm::vec4& t) { call(immediate().texCoord4fv, &t[0]); }
 void driverEdgeFlag(bool flag) { call(immediate().edgeFlag, static_cast<GLboolean>(flag ? GL_TRUE : GL_FALSE)); }
+void driverFogCoord(float f) { call(immediate().fogCoordf, f); }
+void driverMultiTexCoord(GLuint unit, const glm::vec4& t) {
+    call(immediate().multiTexCoord4fv, GL_TEXTURE0 + static_cast<GLenum>(unit), &t[0]);
+}
 void driverArrayElement(GLint i) { call(immediate().arrayElement, i); }
 void driverMaterial(GLenum face, GLenum pname, const float* v) { call(immediate().materialfv, face, pname, v); }
 

@@ -20,6 +20,8 @@ void driverColor(const glm::vec4& c);
 void driverSecondaryColor(const glm::vec4& c);
 void driverTexCoord(const glm::vec4& t);
 void driverEdgeFlag(bool flag);
+void driverFogCoord(float f);
+void driverMultiTexCoord(GLuint unit, const glm::vec4& t);
 void driverArrayElement(GLint i);
 // A material property of one face (GL_FRONT or GL_BACK), legal between glBegin and glEnd.
 void driverMaterial(GLenum face, GLenum pname, const float* v);
