@@ -22,9 +22,12 @@ import subprocess
 import sys
 
 # Legal between glBegin and glEnd (GL 2.1 §2.6.3, and the extension forms of the same commands).
-INSIDE_OK = re.compile(r"^gl(Index|EvalCoord|EvalPoint|FogCoord|MultiTexCoord|VertexAttrib[1-4LI]|VertexAttribs|"
-                       r"SecondaryColor[34]|Color[34]|Normal3|TexCoord[1-4]|Vertex[234]|EdgeFlag|Material|CallList|"
-                       r"ArrayElement)")
+INSIDE_OK = re.compile(r"^gl(Index(d|f|i|s|ub)v?|EvalCoord[12][df]v?|EvalPoint[12]|FogCoord[df]v?|"
+                       r"MultiTexCoord[1-4](s|i|f|d|hNV)v?|VertexAttrib(I|L)?[1-4]N?(b|s|i|f|d|ub|us|ui|ui64|i64|hNV)v?|"
+                       r"VertexAttribP[1-4]uiv?|VertexAttribs[1-4](s|f|d|hv)NV|SecondaryColor3(b|s|i|f|d|ub|us|ui)v?|"
+                       r"Color[34](b|s|i|f|d|ub|us|ui)v?|Normal3(b|s|i|f|d)v?|TexCoord[1-4](s|i|f|d)v?|"
+                       r"Vertex[234](s|i|f|d)v?|EdgeFlagv?|Material[fi]v?|CallLists?|ArrayElement|PrimitiveRestartNV)"
+                       r"(ARB|EXT|NV)?$")
 # GL 1.0-2.1 commands never compiled into display lists (GL 2.1 §5.4): they execute immediately.
 # Used only where glshim keeps the list itself (the core backend: no driver display lists).
 NOT_COMPILED = re.compile(
@@ -35,6 +38,18 @@ NOT_COMPILED = re.compile(
     r"PushClientAttrib|PopClientAttrib|ReadBuffer|"
     r"TexImage|TexSubImage|CompressedTex|CopyTex|DrawPixels|Bitmap|PolygonStipple|ColorTable|ColorSubTable|"
     r"ConvolutionFilter|SeparableFilter|Histogram|Minmax|ResetHistogram|ResetMinmax|Map1|Map2|PixelMap)")
+# Commands lists never hold, beyond GL 2.1's (GL 4.6 compatibility §21.4.1 "Commands Not Usable
+# In Display Lists"): they execute immediately even while a list is compiled.
+NOT_COMPILED_LATER = re.compile(
+    r"^gl(Get|Is|Gen|Delete|Create|Map|Unmap|Flush|Finish|ReadPixels|ReadnPixels|ClientWaitSync|FenceSync|"
+    r"Buffer|NamedBuffer|CopyBufferSubData|CopyNamedBufferSubData|ClearBuffer|ClearNamedBuffer|InvalidateBuffer|"
+    r"BindBuffer|BindVertexArray|VertexAttrib.*Pointer|VertexAttribBinding|VertexAttribFormat|VertexAttribIFormat|"
+    r"VertexAttribLFormat|VertexBindingDivisor|BindVertexBuffer|VertexArray|EnableVertexAttribArray|"
+    r"DisableVertexAttribArray|EnableVertexArray|DisableVertexArray|PrimitiveRestartIndex|PixelStore|"
+    r"ShaderSource|CompileShader|LinkProgram|AttachShader|DetachShader|ValidateProgram|BindAttribLocation|"
+    r"BindFragDataLocation|ProgramBinary|ProgramParameteri|ShaderBinary|ReleaseShaderCompiler|DebugMessage|"
+    r"ObjectLabel|ObjectPtrLabel|PushDebugGroup|PopDebugGroup|TexStorage|TextureStorage|TexBuffer|TextureBuffer)")
+
 # Pointer-taking commands of GL 1.0-2.1 whose element count is known: recorded with their data
 # copied (again only where glshim keeps the list). name -> (element type, max count, count expression)
 COPY_SIZES = {
@@ -168,10 +183,31 @@ def gl_versions():
     return core, core_profile
 
 
+def element_type(param):
+    """The element type of a pointer parameter ("const GLfloat *v" -> "GLfloat")."""
+    t = param.replace("const", " ").replace("*", " ").split()
+    return t[0] if t else None
+
+
 def gl_body(name, ret, plist, argnames, legacy, core_profile):
     body = []
     call_args = ", ".join(argnames)
-    if name in legacy and not NOT_COMPILED.match(name) and ret == "void":
+    inside = INSIDE_OK.match(name) is not None
+    ptrs = [(a, p) for a, p in zip(argnames, plist) if "*" in p]
+    if inside and ret == "void" and len(ptrs) <= 1 and not (ptrs and element_type(ptrs[0][1]) in ("void", "GLvoid")):
+        # A command legal between glBegin and glEnd keeps its place among a list's vertices:
+        # glshim records it there itself (its vector argument copied: as many elements as the
+        # name's digit says, or one).
+        if not ptrs:
+            body.append("    GLSHIM_COMPILE_INSIDE_BEGIN_END(%s(%s));" % (name, call_args))
+        else:
+            m = re.search(r"([1-4])N?(b|s|i|f|d|ub|us|ui|h)?v(ARB|NV|EXT)?$", name)
+            count = int(m.group(1)) if m else 1
+            ptrarg, ptype = ptrs[0]
+            rec_args = ", ".join("P_" if a == ptrarg else a for a in argnames)
+            body.append("    GLSHIM_COMPILE_INSIDE_BEGIN_END_V(%s, %d, %d, %s, %s(%s));"
+                        % (element_type(ptype), count, count, ptrarg, name, rec_args))
+    elif name in legacy and not NOT_COMPILED.match(name) and ret == "void":
         # Where glshim keeps display lists itself (no driver lists below it), the command is
         # recorded as a call of this entry point; the driver compiles it otherwise.
         has_ptr = any("*" in p for p in plist)
@@ -186,12 +222,14 @@ def gl_body(name, ret, plist, argnames, legacy, core_profile):
         else:
             body.append("    GLSHIM_COMPILE_FORWARDED(%s(%s));" % (name, call_args))
     flags = []
-    if INSIDE_OK.match(name):
+    if inside:
         flags.append("glshim::forward::kInsideBeginEnd")
     if name.startswith("glRasterPos"):
         flags.append("glshim::forward::kRasterPos")
     if name in core_profile:
         flags.append("glshim::forward::kCoreProfile")
+    if NOT_COMPILED.match(name) or NOT_COMPILED_LATER.match(name):
+        flags.append("glshim::forward::kNotCompiled")
     fl = " | ".join(flags) if flags else "0u"
     ret_default = "" if ret == "void" else " {}"
     body.append("    if (!glshim::forward::beforeCall(%s, \"%s\")) return%s;" % (fl, name, ret_default))

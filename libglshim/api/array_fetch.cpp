@@ -360,7 +360,9 @@ void refreshArrays(Context& c) {
 }
 
 GLenum resolveSources(Context& c, DrawSources& out, BufferMaps* maps) {
-    if (c.client.staleArrays && c.backend == GLSHIM_BACKEND_FORWARD && c.backendImpl) refreshArrays(c);
+    // NOTE: never between the driver's own glBegin and glEnd (beginPassthrough read them first).
+    if (c.client.staleArrays && c.backend == GLSHIM_BACKEND_FORWARD && c.backendImpl && !c.passthroughBegin)
+        refreshArrays(c);
     const auto& arrays = c.client.vertexArray.arrays;
     out = DrawSources{};
     struct Slot {

@@ -133,6 +133,7 @@ int pointerPname(GLenum pname) {
 void setClientState(GLenum cap, bool value) {
     Context* c = ctxOutsideBeginEnd();
     if (!c) return;
+    if (cap == GL_PRIMITIVE_RESTART_NV) c->primitiveRestartUsed |= state::kRestartNV;
     const int kind = clientCap(cap);
     if (kind < 0) return c->setError(GL_INVALID_ENUM);
     c->client.vertexArray.array(kind).enabled = value;
@@ -206,10 +207,17 @@ void guarded(Context& c, F&& body) {
 }
 
 // DrawArrays once its arguments are valid (count ≥ 0, first ≥ 0, mode valid).
+// A draw that draws nothing still fails between glBegin and glEnd when a list runs it (§2.6.3).
+void recordEmptyDraw(Context& c) {
+    recordCommand(c, [](Context& cc) {
+        if (cc.insideBeginEnd) cc.setError(GL_INVALID_OPERATION);
+    });
+}
+
 void drawArrays(Context& c, GLenum mode, GLint first, GLsizei count) {
     // NOTE: without the vertex array no primitives are generated (§2.8), and nothing is read.
     freshArrays(c);
-    if (count == 0 || !vertexArrayEnabled(c)) return;
+    if (count == 0 || !vertexArrayEnabled(c)) return recordEmptyDraw(c);
     BufferMaps maps(c.backendImpl.get());
     DrawSources s;
     if (const GLenum err = resolveSources(c, s, &maps)) return drawError(c, err);
@@ -271,14 +279,60 @@ GLuint elementArrayBuffer(Context& c) {
     return static_cast<GLuint>(name);
 }
 
+// The restart index of a draw of index `type` when primitive restart is on (GL 3.1 §2.8.1,
+// GL 4.3's fixed index, NV_primitive_restart), asked of the driver where the program enabled
+// one of them; false when it is off.
+bool restartIndex(Context& c, GLenum type, std::uint32_t* index) {
+    const unsigned used = c.primitiveRestartUsed;
+    if (!used || !c.backendImpl || !c.backendImpl->forwards()) return false;
+    GLboolean on = GL_FALSE;
+    GLint value = 0;
+    if ((used & state::kRestartFixed) && c.backendImpl->isEnabledCap(GL_PRIMITIVE_RESTART_FIXED_INDEX, &on) && on) {
+        *index = type == GL_UNSIGNED_BYTE ? 0xFFu : type == GL_UNSIGNED_SHORT ? 0xFFFFu : 0xFFFFFFFFu;
+        return true;
+    }
+    if ((used & state::kRestart) && c.backendImpl->isEnabledCap(GL_PRIMITIVE_RESTART, &on) && on &&
+        c.backendImpl->getIntegerv(GL_PRIMITIVE_RESTART_INDEX, &value)) {
+        *index = static_cast<std::uint32_t>(value);
+        return true;
+    }
+    if ((used & state::kRestartNV) && c.backendImpl->isEnabledCap(GL_PRIMITIVE_RESTART_NV, &on) && on &&
+        c.backendImpl->getIntegerv(GL_PRIMITIVE_RESTART_INDEX_NV, &value)) {
+        *index = static_cast<std::uint32_t>(value);
+        return true;
+    }
+    return false;
+}
+
+// The indices `idx` (element values) as one primitive sequence of `mode`: each referenced vertex
+// is fetched and lit once, primitives follow the remapped indices; a list keeps it in that form.
+void drawElementRun(Context& c, GLenum mode, std::vector<std::uint32_t> idx, DrawSources& s, BufferMaps& maps) {
+    if (idx.empty()) return;
+    const std::uint32_t maxIndex = *std::max_element(idx.begin(), idx.end());
+    if (maxIndex >= s.limit) return drawError(c, GL_INVALID_OPERATION);  // an index past a buffer's end
+    geometry::SoaBatch batch;
+    std::vector<std::uint32_t> unique;
+    compactIndices(idx, unique);
+    if (compiling(c)) {
+        gatherVertices(c, s, unique.data(), 0, unique.size(), batch);
+        // A list keeps the draw in the same form, so its replays light each vertex once too.
+        if (recordIndexedGeometry(c, mode, batch, idx, s.attribs)) return;
+        return c.pipeline.drawIndexed(c, mode, batch, idx.data(), idx.size());
+    }
+    ArrayExtras extras;
+    extras.elements = unique.data();
+    extras.resolve(c, &maps, c.texgenUsed);
+    c.pipeline.drawIndexed(c, mode, gatherColumns(c, s, unique.data(), 0, unique.size(), batch), idx.data(),
+                           idx.size(), false, extras.mask ? &extras : nullptr);
+}
+
 // DrawElements once its arguments are valid (count ≥ 0, mode and type valid).
 void drawElements(Context& c, GLenum mode, GLsizei count, GLenum type, const void* indices) {
     freshArrays(c);
-    if (count == 0 || !vertexArrayEnabled(c)) return;
+    if (count == 0 || !vertexArrayEnabled(c)) return recordEmptyDraw(c);
     const std::size_t n = static_cast<std::size_t>(count);
     const std::size_t bytes = n * indexSize(type);
     std::vector<std::uint32_t> idx(n);
-    std::uint32_t maxIndex = 0;
     BufferMaps maps(c.backendImpl.get());
     if (const GLuint name = elementArrayBuffer(c)) {
         // The indices pointer is an offset into the element array buffer (§2.9.2).
@@ -295,32 +349,27 @@ void drawElements(Context& c, GLenum mode, GLsizei count, GLenum type, const voi
         }
         const std::uintptr_t offset = reinterpret_cast<std::uintptr_t>(indices);
         if (!data || offset > size || size - offset < bytes) return drawError(c, GL_INVALID_OPERATION);
-        maxIndex = readIndices(type, data + offset, n, idx.data());
+        readIndices(type, data + offset, n, idx.data());
         maps.release();
     } else if (!indices) {
         return drawError(c, GL_INVALID_VALUE);  // a glshim guard, as for NULL v-form pointers
     } else {
-        maxIndex = readIndices(type, indices, n, idx.data());
+        readIndices(type, indices, n, idx.data());
     }
     DrawSources s;
     if (const GLenum err = resolveSources(c, s, &maps)) return drawError(c, err);
-    if (maxIndex >= s.limit) return drawError(c, GL_INVALID_OPERATION);  // an index past a buffer's end
-    geometry::SoaBatch batch;
-    // Each referenced vertex is fetched and lit once; primitives follow the remapped indices.
-    std::vector<std::uint32_t> unique;
-    compactIndices(idx, unique);
-    if (compiling(c)) {
-        gatherVertices(c, s, unique.data(), 0, unique.size(), batch);
-        maps.release();
-        // A list keeps the draw in the same form, so its replays light each vertex once too.
-        if (recordIndexedGeometry(c, mode, batch, idx, s.attribs)) return;
-        return c.pipeline.drawIndexed(c, mode, batch, idx.data(), idx.size());
+    std::uint32_t restart = 0;
+    if (!restartIndex(c, type, &restart)) return drawElementRun(c, mode, std::move(idx), s, maps);
+    // NOTE: the restart index ends one primitive sequence and starts the next; it is never a vertex
+    // (a list keeps the sequences as the restart state of its compilation made them).
+    for (std::size_t at = 0; at < n;) {
+        std::size_t end = at;
+        while (end < n && idx[end] != restart) ++end;
+        drawElementRun(c, mode, std::vector<std::uint32_t>(idx.begin() + static_cast<std::ptrdiff_t>(at),
+                                                           idx.begin() + static_cast<std::ptrdiff_t>(end)),
+                       s, maps);
+        at = end + 1;
     }
-    ArrayExtras extras;
-    extras.elements = unique.data();
-    extras.resolve(c, &maps, c.texgenUsed);
-    c.pipeline.drawIndexed(c, mode, gatherColumns(c, s, unique.data(), 0, unique.size(), batch), idx.data(),
-                           idx.size(), false, extras.mask ? &extras : nullptr);
 }
 
 // The attributes of `mask` from v become current, as glNormal/glColor/… would set them.
@@ -335,10 +384,25 @@ void applyAttribs(Context& c, const geometry::VertexIn& v, unsigned mask) {
 void arrayElement(Context& c, GLint i) {
     // NOTE: glshim guard: a negative index would read before the array (the spec says nothing).
     if (i < 0) return drawError(c, GL_INVALID_VALUE);
+    if (c.passthroughBegin && !compiling(c)) {
+        // The driver's own glArrayElement (every array it holds, buffer objects included, which
+        // glshim may not map between glBegin and glEnd): glshim reads the current values it set
+        // back at glEnd.
+        flushPassthroughAttributes(c);
+        c.passthroughCurrentFromDriver = true;
+        return forward::driverArrayElement(i);
+    }
     BufferMaps maps(c.backendImpl.get());
     DrawSources s;
     if (const GLenum err = resolveSources(c, s, &maps)) return drawError(c, err);
     if (!s.vertex && s.attribs == 0) return;
+    if (std::uint32_t restart = 0; c.insideBeginEnd && !c.passthroughBegin && restartIndex(c, GL_UNSIGNED_INT, &restart) &&
+                                   static_cast<std::uint32_t>(i) == restart) {
+        // NOTE: the restart index as an element restarts the primitive (NV_primitive_restart,
+        // GL 3.1 §2.8): a list keeps the restart, not the element.
+        if (recordCommand(c, [](Context& cc) { restartPrimitive(cc); })) return;
+        return restartPrimitive(c);
+    }
     if (static_cast<std::uint64_t>(i) >= s.limit) return drawError(c, GL_INVALID_OPERATION);
     thread_local geometry::SoaBatch one;  // reused: glArrayElement is called once per vertex
     gatherVertices(c, s, nullptr, static_cast<std::uint64_t>(i), 1, one);
@@ -363,14 +427,7 @@ void arrayElement(Context& c, GLint i) {
             cc.currentWritten |= bit;
         }
     };
-    if (c.passthroughBegin && !compiling(c)) {
-        // The driver's own glArrayElement (every array it holds); glshim's current values follow.
-        flushPassthroughAttributes(c);
-        applyAttribs(c, v, attribs);
-        applyCarried(c);
-        c.currentWritten &= ~(attribs | extras.mask);  // the driver's element sets them itself
-        return forward::driverArrayElement(i);
-    }
+
     if (compiling(c)) {
         // Compiled as the commands it issues, with the array data dereferenced now (§2.8, §5.4).
         bool skip = false;
@@ -642,8 +699,20 @@ GLSHIM_EXPORT void glEdgeFlagPointerEXT(GLsizei stride, GLsizei count, const GLb
 
 // ---- Client state --------------------------------------------------------------------------
 
+// NV_primitive_restart: legal between glBegin and glEnd, where it ends the primitive and starts
+// another of the same mode.
+GLSHIM_EXPORT void glPrimitiveRestartNV(void) {
+    GLSHIM_ENTRY(glPrimitiveRestartNV);
+    Context* c = ctx();
+    if (!c) return;
+    if (recordCommand(*c, [](Context&) { glPrimitiveRestartNV(); })) return;
+    if (!c->insideBeginEnd) return c->setError(GL_INVALID_OPERATION);
+    restartPrimitive(*c);
+}
+
 GLSHIM_EXPORT void glEnableClientState(GLenum cap) {
     GLSHIM_ENTRY(glEnableClientState, cap);
+    if (Context* c = ctx(); c && cap == GL_PRIMITIVE_RESTART_NV) c->primitiveRestartUsed |= state::kRestartNV;
     GLSHIM_DRIVER_ARRAYS(clientCap(cap), glEnableClientState, cap);
     setClientState(cap, true);
 }

@@ -86,6 +86,8 @@ void setEnable(GLenum cap, bool value) {
         c->shader.used = true;
     }
     if (value && cap >= GL_TEXTURE_GEN_S && cap <= GL_TEXTURE_GEN_Q) c->texgenUsed = true;
+    if (cap == GL_PRIMITIVE_RESTART) c->primitiveRestartUsed |= state::kRestart;
+    if (cap == GL_PRIMITIVE_RESTART_FIXED_INDEX) c->primitiveRestartUsed |= state::kRestartFixed;
     if (forwards && c->backend == GLSHIM_BACKEND_FORWARD) return c->backendImpl->enableCap(cap, value);
     if (!otherCapInitial(cap, &initial)) {
         // Unknown to glshim: the driver's to accept or reject.

@@ -13,6 +13,7 @@ enum class Kind { Bool, Int, Enum, Float, Color };
 
 struct Query {
     Kind kind = Kind::Float;
+    GLenum error = GL_NO_ERROR;  // the query itself is an error (nothing is written)
     int count = 0;
     double v[16] = {};
 };
@@ -46,6 +47,19 @@ void put1(Query& q, Kind kind, double v) {
 }
 
 bool query(Context& c, GLenum pname, Query& q) {
+    switch (pname) {
+        case GL_TEXTURE_MATRIX:
+        case GL_TRANSPOSE_TEXTURE_MATRIX:
+        case GL_TEXTURE_STACK_DEPTH:
+        case GL_CURRENT_TEXTURE_COORDS:
+            // NOTE: a texture unit without texture coordinates has no such state (GL 2.1 §6.1.2).
+            if (c.activeTexture >= state::kMaxTextureCoords) {
+                q.error = GL_INVALID_OPERATION;
+                return true;
+            }
+            break;
+        default: break;
+    }
     bool enabled = false;
     if (queryEnable(c, pname, &enabled)) {
         put1(q, Kind::Bool, enabled ? 1.0 : 0.0);
@@ -72,11 +86,7 @@ bool query(Context& c, GLenum pname, Query& q) {
         case GL_CURRENT_NORMAL: put(q, Kind::Color, c.current.normal, 3); return true;
         case GL_CURRENT_COLOR: put(q, Kind::Color, c.current.color, 4); return true;
         case GL_CURRENT_SECONDARY_COLOR: put(q, Kind::Color, c.current.secondaryColor, 4); return true;
-        case GL_CURRENT_TEXTURE_COORDS:
-            // NOTE: a unit without texture coordinates has none: INVALID_OPERATION (§6.1.2).
-            if (c.activeTexture >= state::kMaxTextureCoords) return false;
-            put(q, Kind::Float, c.current.texCoordOf(c.activeTexture), 4);
-            return true;
+        case GL_CURRENT_TEXTURE_COORDS: put(q, Kind::Float, c.current.texCoordOf(c.activeTexture), 4); return true;
         case GL_CURRENT_FOG_COORD: put1(q, Kind::Float, c.current.fogCoord); return true;
         case GL_EDGE_FLAG: put1(q, Kind::Bool, c.current.edgeFlag); return true;
         case GL_MODELVIEW_MATRIX: putMatrix(q, c.modelview.top(), false); return true;
@@ -127,6 +137,7 @@ void get(GLenum pname, T* out) {
         }
         return c->setError(GL_INVALID_ENUM);
     }
+    if (q.error != GL_NO_ERROR) return c->setError(q.error);
     if (!out) return c->setError(GL_INVALID_VALUE);
     for (int k = 0; k < q.count; ++k) {
         const double v = q.v[k];

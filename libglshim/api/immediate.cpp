@@ -1,6 +1,7 @@
 // Immediate mode: glBegin / glEnd and glVertex*, GL 2.1 §2.6 (Begin/End), §2.7 (vertex specification).
 #include "api/common.hpp"
 #include "api/lists.hpp"
+#include "api/array_fetch.hpp"
 #include "api/passthrough.hpp"
 #include "backends/forward/passthrough.hpp"
 #include "geometry/pipeline_vertex.hpp"
@@ -16,6 +17,9 @@ void submitVertex(Context& c, const glm::vec4& position) {
 }
 
 void beginPassthrough(Context& c, GLenum mode) {
+    // glshim's copy of the driver's arrays is read now: between glBegin and glEnd the driver
+    // answers no query, and no array can change there.
+    if (c.client.staleArrays && c.backend == GLSHIM_BACKEND_FORWARD) refreshArrays(c);
     c.insideBeginEnd = true;
     c.beginMode = mode;
     c.passthroughBegin = true;
@@ -41,6 +45,7 @@ void flushPassthroughAttributes(Context& c) {
     if (c.passthroughMaterialDirty) {
         // NOTE: glMaterial is legal between glBegin and glEnd; a shader reads it per vertex.
         c.passthroughMaterialDirty = false;
+        if (c.backendImpl) c.backendImpl->driverLightingChanged();
         for (int f = 0; f < 2; ++f) {
             const state::Material& m = c.lighting.material[static_cast<std::size_t>(f)];
             const GLenum face = f == 0 ? GL_FRONT : GL_BACK;
@@ -58,11 +63,37 @@ void passthroughVertex(Context& c, const glm::vec4& position) {
     forward::driverVertex(position);
 }
 
+void restartPrimitive(Context& c) {
+    if (!c.insideBeginEnd) return;
+    if (c.passthroughBegin) {
+        flushPassthroughAttributes(c);
+        forward::driverEnd();
+        forward::driverBegin(c.beginMode);
+        return;
+    }
+    c.pipeline.end(c);
+    c.pipeline.beginImmediate(c, c.beginMode, false, c.texgenUsed);
+}
+
 void endPassthrough(Context& c) {
     flushPassthroughAttributes(c);
     forward::driverEnd();
     c.passthroughBegin = false;
     c.insideBeginEnd = false;
+    if (c.passthroughCurrentFromDriver) {
+        // The driver's glArrayElement left the current values of the last element: glshim's are
+        // read back (GL 2.1 §2.8: the array element's values become current).
+        c.passthroughCurrentFromDriver = false;
+        forward::DriverCurrent d;
+        forward::readDriverCurrent(d);
+        c.current.color = d.color;
+        c.current.secondaryColor = d.secondaryColor;
+        c.current.normal = d.normal;
+        if (c.activeTexture < state::kMaxTextureCoords) c.current.texCoordOf(c.activeTexture) = d.texCoord;
+        c.current.fogCoord = d.fogCoord;
+        c.current.edgeFlag = d.edgeFlag;
+        if (c.lighting.colorMaterialEnabled) applyColorMaterial(c);
+    }
 }
 
 namespace {

@@ -485,9 +485,9 @@ GLSHIM_EXPORT void glCallLists(GLsizei n, GLenum type, const GLvoid* lists) {
 
 GLSHIM_EXPORT void glListBase(GLuint base) {
     GLSHIM_ENTRY(glListBase, base);
+    if (Context* rc = ctx(); rc && recordCommand(*rc, [base](Context&) { glListBase(base); })) return;
     Context* c = ctxOutsideBeginEnd();
     if (!c) return;
-    if (recordCommand(*c, [base](Context&) { glListBase(base); })) return;
     c->lists.listBase = base;
 }
 

@@ -26,6 +26,8 @@ void syncForPassThrough(Context& c);
 void beginPassthrough(Context& c, GLenum mode);
 void passthroughVertex(Context& c, const glm::vec4& position);
 void endPassthrough(Context& c);
+// Ends the open primitive and starts another of the same mode (primitive restart).
+void restartPrimitive(Context& c);
 // The current values written since the last vertex (and a material changed since), to the driver.
 void flushPassthroughAttributes(Context& c);
 

@@ -63,9 +63,9 @@ void fogCoord(const T* v) {
 // glActiveTexture: the unit glshim's texture matrix commands and glGet name; the driver keeps its
 // own selection (textures, environments, enables) in step.
 void activeTexture(GLenum texture) {
+    if (Context* rc = ctx(); rc && recordCommand(*rc, [texture](Context&) { glActiveTexture(texture); })) return;
     Context* c = ctxOutsideBeginEnd();
     if (!c) return;
-    if (recordCommand(*c, [texture](Context&) { glActiveTexture(texture); })) return;
     if (c->backendImpl && c->backendImpl->forwards()) {
         if (!fw::beforeCall(fw::kCoreProfile, "glActiveTexture")) return;
         static constinit fw::Proc<void (*)(GLenum)> driverFn("glActiveTexture");

@@ -195,6 +195,9 @@ public:
     // Backends over a driver (forward) see every command glshim does not own; others drop them.
     virtual bool forwards() const { return false; }
     virtual void sync(const DriverSync&) {}
+    // glshim changed the driver's lighting itself (materials between glBegin and glEnd): the next
+    // sync with lighting gives all of it again.
+    virtual void driverLightingChanged() {}
     // Capabilities, queries and errors glshim does not answer itself.
     virtual void enableCap(GLenum, bool) {}
     virtual bool isEnabledCap(GLenum, GLboolean*) { return false; }

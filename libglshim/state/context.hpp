@@ -91,6 +91,8 @@ struct AttribEntry {
     GLuint activeTexture = 0;  // GL_TEXTURE_BIT: ACTIVE_TEXTURE − TEXTURE0
 };
 
+inline constexpr unsigned kRestart = 1u << 0, kRestartFixed = 1u << 1, kRestartNV = 1u << 2;
+
 // What runs the vertex stage on a backend over a driver: glshim tracks the program's shaders only
 // to know when its own fixed-function lighting does not apply (api/shaders.cpp).
 struct ShaderState {
@@ -135,6 +137,8 @@ struct Context {
     // Texture coordinate generation was enabled once: the driver may read the normals of what
     // glshim draws (sphere, normal and reflection maps), so glshim's own draws give them.
     bool texgenUsed = false;
+    // Which primitive restart the program enabled once (asked of the driver at indexed draws).
+    unsigned primitiveRestartUsed = 0;
 
     GLenum error = GL_NO_ERROR;
     bool insideBeginEnd = false;
@@ -143,6 +147,7 @@ struct Context {
     // glshim keeps its current values and hands each vertex to the driver (api/immediate.cpp).
     bool passthroughBegin = false;
     bool passthroughMaterialDirty = false;  // a material changed since the last passthrough vertex
+    bool passthroughCurrentFromDriver = false;  // the driver's glArrayElement set current values
 
     // Counts the entry points glshim ran (GLSHIM_ENTRY): the driver's copy of glshim's state is
     // brought up to date before a forwarded command only when it moved (forward::beforeCall).

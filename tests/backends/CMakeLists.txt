@@ -28,8 +28,26 @@ if(GLSHIM_SANITIZE STREQUAL "address")
   set_tests_properties(dropin_glx_xvfb dropin_egl_surfaceless PROPERTIES
     ENVIRONMENT "ASAN_OPTIONS=verify_asan_link_order=0:detect_leaks=0")
 endif()
-# xvfb-run serialises on its display lock only with -a; keep the Xvfb test alone.
-set_tests_properties(dropin_glx_xvfb PROPERTIES RUN_SERIAL TRUE)
+# Programs that link no GL library and dlopen it, as SDL (GLX) and waffle (EGL) do.
+add_executable(glshim_sdl_like sdl_like.c)
+target_compile_options(glshim_sdl_like PRIVATE -Wall -Wextra -Werror)
+target_link_libraries(glshim_sdl_like PRIVATE X11::X11 ${CMAKE_DL_LIBS})
+add_executable(glshim_waffle_like waffle_like.c)
+target_compile_options(glshim_waffle_like PRIVATE -Wall -Wextra -Werror)
+target_link_libraries(glshim_waffle_like PRIVATE ${CMAKE_DL_LIBS})
+add_test(NAME dropin_sdl_like_glx_xvfb
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_loader.sh $<TARGET_FILE:glshim> $<TARGET_FILE:glshim_sdl_like>
+          xvfb-run -a -s "-screen 0 640x480x24")
+add_test(NAME dropin_waffle_like_egl
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_loader.sh $<TARGET_FILE:glshim> $<TARGET_FILE:glshim_waffle_like>
+          env EGL_PLATFORM=surfaceless)
+if(GLSHIM_SANITIZE STREQUAL "address")
+  set_tests_properties(dropin_sdl_like_glx_xvfb dropin_waffle_like_egl PROPERTIES
+    ENVIRONMENT "ASAN_OPTIONS=verify_asan_link_order=0:detect_leaks=0")
+endif()
+
+# xvfb-run serialises on its display lock only with -a; keep the Xvfb tests alone.
+set_tests_properties(dropin_glx_xvfb dropin_sdl_like_glx_xvfb PROPERTIES RUN_SERIAL TRUE)
 
 glshim_add_gtest(glshim_backend_tests contexts_test.cpp direct_draw_test.cpp driver_state_test.cpp list_order_test.cpp
   selection_test.cpp)

@@ -10,9 +10,13 @@ on one platform (PIGLIT_PLATFORM=surfaceless_egl, or glx under Xvfb), with GLSHI
 --backend when given. It prints pass/fail/skip/crash counts per mode and every test that passes
 natively but not under glshim, and writes every result to --out as CSV.
 
-usage: piglit_sweep.py --lib build/lib/libglshim.so [--selection ci|all|FILE] [--modes native,preload]
+usage: piglit_sweep.py --lib build/lib/libglshim.so [--selection all|FILE] [--modes native,preload,dropin]
                        [--platform surfaceless_egl|glx] [--jobs N] [--timeout S] [--out DIR]
-                       [--backend forward|core] [--filter REGEX] [--expect FILE]
+                       [--backend forward|core] [--filter REGEX] [--expect FILE] [--baseline CSV]
+--expect names the runs allowed to end otherwise than the native run ("test mode status # why");
+--baseline takes the native results of an earlier run's results.csv instead of running them.
+The exit status is 1 when a test that passes natively does not pass under glshim (and is not
+expected not to), 2 when piglit is missing.
 """
 import argparse
 import ast
@@ -151,17 +155,28 @@ def main():
     ap.add_argument("--filter", default="")
     ap.add_argument("--out", default="")
     ap.add_argument("--expect", default="", help="file of 'name mode status' lines a test allows instead of pass")
+    ap.add_argument("--baseline", default="", help="results.csv whose native results stand for this run's")
     args = ap.parse_args()
     if not os.path.isdir(PIGLIT_ROOT):
-        sys.exit("piglit_sweep: piglit is not installed (Debian package piglit)")
+        print("piglit_sweep: piglit is not installed (Debian package piglit)", file=sys.stderr)
+        return 2
     tests = load_tests()
     names = select(tests, args.selection, args.platform, args.filter)
     modes = args.modes.split(",")
     results = {}
     outputs = {}
+    if args.baseline:
+        with open(args.baseline) as f:
+            for row in csv.DictReader(f):
+                if row["mode"] == "native" and row["test"] in tests:
+                    results[(row["test"], "native")] = (row["status"], float(row["seconds"]))
+                    outputs[(row["test"], "native")] = row["reason"]
+        names = [n for n in names if (n, "native") in results]
+        if "native" not in modes:
+            modes = ["native"] + modes
     t0 = time.monotonic()
     with concurrent.futures.ThreadPoolExecutor(max_workers=args.jobs) as pool:
-        futs = [pool.submit(run_one, n, tests[n], m, args) for n in names for m in modes]
+        futs = [pool.submit(run_one, n, tests[n], m, args) for n in names for m in modes if (n, m) not in results]
         for k, f in enumerate(concurrent.futures.as_completed(futs)):
             name, mode, status, secs, out = f.result()
             results[(name, mode)] = (status, secs)
@@ -207,6 +222,12 @@ def main():
         print("passing natively, not under glshim: %d" % len(regressions))
         for n, m, st, why in regressions:
             print("  %-60s %-8s %-7s %s" % (n, m, st, why))
+        expected = [(n, m, st) for (n, m), st in sorted(allowed.items())
+                    if (n, "native") in results and results[(n, "native")][0] == "pass" and (n, m) in results]
+        if expected:
+            print("passing natively, expected not to under glshim (tests/piglit/expected.txt says why): %d" % len(expected))
+            for n, m, st in expected:
+                print("  %-60s %-8s %-7s (got %s)" % (n, m, st, results[(n, m)][0]))
     return 1 if regressions else 0
 
 

@@ -13,6 +13,7 @@ public:
     bool drawsDirect() const override;
     void drawDirect(const DirectDraw& draw) override;
     void sync(const DriverSync& s) override;
+    void driverLightingChanged() override { lightingSynced_ = false; }
     void enableCap(GLenum cap, bool on) override;
     bool isEnabledCap(GLenum cap, GLboolean* out) override;
     bool getBooleanv(GLenum pname, GLboolean* out) override;

@@ -72,6 +72,12 @@ bool beforeCall(unsigned flags, const char* name) {
         c = state::current();
         if (!c) return false;
     }
+    if (api::compiling(*c) && c->lists.block && c->insideBeginEnd && !(flags & (kInsideBeginEnd | kNotCompiled))) {
+        // NOTE: GL_COMPILE_AND_EXECUTE, the list's glBegin executed: the command is illegal here,
+        // and where a list's glBegin … glEnd replays too; the list keeps the error it raises
+        // there (GL 2.1 §5.4: errors at execution). (Under GL_COMPILE the driver's list keeps it.)
+        api::recordCommand(*c, [](state::Context& cc) { cc.setError(GL_INVALID_OPERATION); });
+    }
     if (c->insideBeginEnd && !(flags & kInsideBeginEnd)) {
         c->setError(GL_INVALID_OPERATION);
         return false;
@@ -84,12 +90,26 @@ bool beforeCall(unsigned flags, const char* name) {
         return false;
     }
     if (api::compiling(*c) && c->backendImpl->compilesLists()) {
-        // The driver compiles the command (or executes it, as §5.4 says for the commands lists
-        // do not hold) into its own list, in order among glshim's commands.
-        api::openDriverSegment(*c);
+        if (c->lists.block && (flags & kInsideBeginEnd)) {
+            // Recorded by glshim among the vertices of the list's glBegin (the generated
+            // forwarder did); here it executes too (GL_COMPILE_AND_EXECUTE).
+        } else if (c->passthroughBegin) {
+            // NOTE: the driver is between glBegin and glEnd (GL_COMPILE_AND_EXECUTE): it can start
+            // no list there; the command executes and the list does not keep it.
+            notCompiled(name);
+        } else {
+            // The driver compiles the command (or executes it, as §5.4 says for the commands lists
+            // do not hold) into its own list, in order among glshim's commands.
+            api::openDriverSegment(*c);
+            return true;
+        }
+    }
+    if (c->passthroughBegin) {
+        // NOTE: the driver is between its own glBegin and glEnd: only the attributes set so far
+        // go first (the program's order); no state command may reach it now.
+        api::flushPassthroughAttributes(*c);
         return true;
     }
-    if (c->passthroughBegin) api::flushPassthroughAttributes(*c);  // keeps the program's order
     // NOTE: the driver's copy of glshim's state changes only with glshim's own entry points; a
     // raster position samples the lit color, which the last sync may not have given.
     if (c->stateEpoch == c->syncedEpoch && !(flags & kRasterPos)) return true;
@@ -103,7 +123,7 @@ bool compilesInGlshim(state::Context& c) { return !(c.backendImpl && c.backendIm
 
 void notCompiled(const char* name) {
     state::Context* c = state::current();
-    if (!c || !api::compiling(*c) || !compilesInGlshim(*c)) return;
+    if (!c || !api::compiling(*c) || (!compilesInGlshim(*c) && !c->passthroughBegin)) return;
     state::warnOnce(std::string(name) + " is not recorded in display lists; it executes immediately");
 }
 

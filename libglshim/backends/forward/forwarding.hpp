@@ -18,6 +18,7 @@ enum CallFlags : unsigned {
     kInsideBeginEnd = 1u << 0,  // legal between glBegin and glEnd
     kRasterPos = 1u << 1,       // sets the raster position from the current color (lit when lighting is on)
     kCoreProfile = 1u << 2,     // declared by glcorearb.h: exists in the core profile
+    kNotCompiled = 1u << 3,     // never held by a display list: executes at once (GL 4.6 compat §21.4.1)
 };
 
 // Decides whether the forwarded command `name` reaches the driver now. True: call the driver (a
@@ -54,6 +55,33 @@ extern const std::size_t kOsmesaForwarderCount;
         if (::glshim::state::Context* rc_ = ::glshim::state::current();                             \
             rc_ && ::glshim::api::compiling(*rc_) && ::glshim::forward::compilesInGlshim(*rc_)) {   \
             if (::glshim::api::recordCommand(*rc_, [=](::glshim::state::Context&) { call; })) return; \
+        }                                                                                           \
+    } while (0)
+
+// A forwarded command legal between glBegin and glEnd, while a list is compiled: glshim records it
+// itself where it keeps the list, or where a glBegin of the list is open (the driver could not
+// keep it among glshim's vertices); it returns under GL_COMPILE.
+#define GLSHIM_COMPILE_INSIDE_BEGIN_END(call)                                                       \
+    do {                                                                                            \
+        if (::glshim::state::Context* rc_ = ::glshim::state::current();                             \
+            rc_ && ::glshim::api::compiling(*rc_) &&                                                \
+            (rc_->lists.block || ::glshim::forward::compilesInGlshim(*rc_))) {                      \
+            if (::glshim::api::recordCommand(*rc_, [=](::glshim::state::Context&) { call; })) return; \
+        }                                                                                           \
+    } while (0)
+#define GLSHIM_COMPILE_INSIDE_BEGIN_END_V(T, N, count, ptr, call)                                   \
+    do {                                                                                            \
+        if (::glshim::state::Context* rc_ = ::glshim::state::current();                             \
+            rc_ && ::glshim::api::compiling(*rc_) &&                                                \
+            (rc_->lists.block || ::glshim::forward::compilesInGlshim(*rc_))) {                      \
+            std::array<T, N> a_{};                                                                  \
+            const bool has_ = (ptr) != nullptr;                                                     \
+            for (int k_ = 0; has_ && k_ < (count) && k_ < (N); ++k_) a_[static_cast<std::size_t>(k_)] = (ptr)[k_]; \
+            if (::glshim::api::recordCommand(*rc_, [=](::glshim::state::Context&) {                 \
+                    const T* P_ = has_ ? a_.data() : nullptr;                                       \
+                    call;                                                                           \
+                }))                                                                                 \
+                return;                                                                             \
         }                                                                                           \
     } while (0)
 

@@ -1,6 +1,8 @@
 // The driver's immediate mode, for glBegin … glEnd that glshim does not light (GL 2.1 §2.6).
 #include "backends/forward/passthrough.hpp"
 
+#include <GL/glext.h>
+
 namespace glshim::forward {
 
 namespace {
@@ -15,6 +17,8 @@ struct Immediate {
     Proc<void (*)(GLenum, const GLfloat*)> multiTexCoord4fv{"glMultiTexCoord4fv"};
     Proc<void (*)(GLint)> arrayElement{"glArrayElement"};
     Proc<void (*)(GLenum, GLenum, const GLfloat*)> materialfv{"glMaterialfv"};
+    Proc<void (*)(GLenum, GLfloat*)> getFloatv{"glGetFloatv"};
+    Proc<void (*)(GLenum, GLboolean*)> getBooleanv{"glGetBooleanv"};
 };
 
 Immediate& immediate() {
@@ -43,5 +47,19 @@ void driverMultiTexCoord(GLuint unit, const glm::vec4& t) {
 }
 void driverArrayElement(GLint i) { call(immediate().arrayElement, i); }
 void driverMaterial(GLenum face, GLenum pname, const float* v) { call(immediate().materialfv, face, pname, v); }
+
+void readDriverCurrent(DriverCurrent& out) {
+    Immediate& d = immediate();
+    auto* f = d.getFloatv.get();
+    if (!f) return;
+    f(GL_CURRENT_COLOR, &out.color[0]);
+    f(GL_CURRENT_SECONDARY_COLOR, &out.secondaryColor[0]);
+    f(GL_CURRENT_NORMAL, &out.normal[0]);
+    f(GL_CURRENT_TEXTURE_COORDS, &out.texCoord[0]);
+    f(GL_CURRENT_FOG_COORD, &out.fogCoord);
+    GLboolean edge = GL_TRUE;
+    if (auto* b = d.getBooleanv.get()) b(GL_EDGE_FLAG, &edge);
+    out.edgeFlag = edge != GL_FALSE;
+}
 
 }  // namespace glshim::forward

@@ -26,6 +26,15 @@ void driverArrayElement(GLint i);
 // A material property of one face (GL_FRONT or GL_BACK), legal between glBegin and glEnd.
 void driverMaterial(GLenum face, GLenum pname, const float* v);
 
+// The driver's current values (GL 2.1 Table 6.5), read back after its own glArrayElement.
+struct DriverCurrent {
+    glm::vec4 color{1.0f}, secondaryColor{0, 0, 0, 1}, texCoord{0, 0, 0, 1};
+    glm::vec3 normal{0, 0, 1};
+    float fogCoord = 0.0f;
+    bool edgeFlag = true;
+};
+void readDriverCurrent(DriverCurrent& out);
+
 }  // namespace glshim::forward
 
 // Calls the driver's own definition of the GL entry point `name` with the arguments given, and
