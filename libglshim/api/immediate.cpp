@@ -80,6 +80,7 @@ void endPassthrough(Context& c) {
     forward::driverEnd();
     c.passthroughBegin = false;
     c.insideBeginEnd = false;
+    if (c.backendImpl) c.backendImpl->driverCurrentChanged();  // the vertices left theirs
     if (c.passthroughCurrentFromDriver) {
         // The driver's glArrayElement left the current values of the last element: glshim's are
         // read back (GL 2.1 §2.8: the array element's values become current).

@@ -198,6 +198,9 @@ public:
     // glshim changed the driver's lighting itself (materials between glBegin and glEnd): the next
     // sync with lighting gives all of it again.
     virtual void driverLightingChanged() {}
+    // glshim gave the driver current values itself (immediate mode it passed through): the next
+    // sync gives all of them again.
+    virtual void driverCurrentChanged() {}
     // Capabilities, queries and errors glshim does not answer itself.
     virtual void enableCap(GLenum, bool) {}
     virtual bool isEnabledCap(GLenum, GLboolean*) { return false; }

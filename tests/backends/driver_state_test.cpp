@@ -183,4 +183,33 @@ TEST(ForwardBackend, DriverStateIsUnchangedByDirectDraws) {
     EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_NO_ERROR));
 }
 
+// Immediate mode glshim passes to the driver (lighting off) leaves the driver the current values
+// of its last vertex: the program's next glColor reaches the driver even where it equals the value
+// glshim gave before the block.
+TEST(ForwardBackend, CurrentValuesAfterPassedThroughBlocksReachTheDriver) {
+    const ForwardContext fc;
+    ASSERT_NE(fc.c, nullptr);
+    const Driver& d = fc.d;
+    ASSERT_NE(d.isEnabled, nullptr) << "OSMesa's own entry points";
+
+    glColor4f(1, 1, 1, 1);
+    glNormal3f(0, 0, 1);
+    EXPECT_EQ(fc.synced().color, (std::array<GLfloat, 4>{1, 1, 1, 1}));
+    glBegin(GL_TRIANGLES);
+    glColor4f(1, 0, 0, 1);
+    glNormal3f(1, 0, 0);
+    glVertex2f(-1, -1);
+    glVertex2f(1, -1);
+    glVertex2f(1, 1);
+    glEnd();
+    glColor4f(1, 1, 1, 1);
+    glNormal3f(0, 0, 1);
+    EXPECT_EQ(fc.synced().color, (std::array<GLfloat, 4>{1, 1, 1, 1})) << "the program's white, not the block's red";
+    GLfloat normal[3] = {-1, -1, -1};
+    d.getFloatv(GL_CURRENT_NORMAL, normal);
+    EXPECT_EQ(normal[0], 0.0f) << "the driver's current normal is the program's";
+    EXPECT_EQ(normal[2], 1.0f);
+    EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_NO_ERROR));
+}
+
 }  // namespace

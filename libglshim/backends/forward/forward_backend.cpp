@@ -206,20 +206,20 @@ void ForwardBackend::sync(const DriverSync& s) {
             setEnabled(d, GL_RESCALE_NORMAL, last_.rescaleNormal = s.rescaleNormal);
         if (!synced_ || s.colorSum != last_.colorSum) setEnabled(d, GL_COLOR_SUM, last_.colorSum = s.colorSum);
     }
-    if (!synced_ || s.color != last_.color) {
+    if (!synced_ || !currentSynced_ || s.color != last_.color) {
         if (auto* f = d.color4fv.get()) f(&s.color[0]);
         last_.color = s.color;
     }
-    if (!synced_ || s.secondaryColor != last_.secondaryColor) {
+    if (!synced_ || !currentSynced_ || s.secondaryColor != last_.secondaryColor) {
         if (auto* f = d.secondaryColor3fv.get()) f(&s.secondaryColor[0]);
         last_.secondaryColor = s.secondaryColor;
     }
-    if (!synced_ || s.normal != last_.normal) {
+    if (!synced_ || !currentSynced_ || s.normal != last_.normal) {
         if (auto* f = d.normal3fv.get()) f(&s.normal[0]);
         last_.normal = s.normal;
     }
     for (std::size_t u = 0; u < s.texCoords.size(); ++u) {
-        if (synced_ && s.texCoords[u] == last_.texCoords[u]) continue;
+        if (synced_ && currentSynced_ && s.texCoords[u] == last_.texCoords[u]) continue;
         if (u == 0) {
             if (auto* f = d.texCoord4fv.get()) f(&s.texCoords[0][0]);
         } else if (auto* f = d.multiTexCoord4fv.get()) {
@@ -227,16 +227,17 @@ void ForwardBackend::sync(const DriverSync& s) {
         }
         last_.texCoords[u] = s.texCoords[u];
     }
-    if (!synced_ || s.fogCoord != last_.fogCoord) {
+    if (!synced_ || !currentSynced_ || s.fogCoord != last_.fogCoord) {
         if (auto* f = d.fogCoordf.get()) f(s.fogCoord);
         last_.fogCoord = s.fogCoord;
     }
-    if (!synced_ || s.edgeFlag != last_.edgeFlag) {
+    if (!synced_ || !currentSynced_ || s.edgeFlag != last_.edgeFlag) {
         if (auto* f = d.edgeFlag.get()) f(s.edgeFlag ? GL_TRUE : GL_FALSE);
         last_.edgeFlag = s.edgeFlag;
     }
     if (s.lighting) syncLighting(*s.lighting);
     synced_ = true;
+    currentSynced_ = true;
 }
 
 // NOTE: the positions and spot directions are eye-space values already: they are given with an
@@ -405,6 +406,7 @@ void ForwardBackend::popAttrib() {
     // lighting): sync them again before the next use.
     synced_ = false;
     lightingSynced_ = false;
+    currentSynced_ = false;
 }
 
 bool ForwardBackend::compilesLists() const {

@@ -14,6 +14,7 @@ public:
     void drawDirect(const DirectDraw& draw) override;
     void sync(const DriverSync& s) override;
     void driverLightingChanged() override { lightingSynced_ = false; }
+    void driverCurrentChanged() override { currentSynced_ = false; }
     void enableCap(GLenum cap, bool on) override;
     bool isEnabledCap(GLenum cap, GLboolean* out) override;
     bool getBooleanv(GLenum pname, GLboolean* out) override;
@@ -41,6 +42,7 @@ private:
     DriverSync last_;
     DriverBuffers buffers_;
     bool lightingSynced_ = false;
+    bool currentSynced_ = false;  // last_'s current values are the driver's
     DriverLighting lastLighting_;
 };
 
