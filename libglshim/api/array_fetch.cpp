@@ -88,18 +88,6 @@ float halfToFloat(std::uint16_t h) {
     return f;
 }
 
-// One component of a packed 2_10_10_10 word: field k (x, y, z: 10 bits; w: 2 bits).
-float packedComponent(std::uint32_t word, int k, bool isSigned, bool normalized) {
-    const int bits = k == 3 ? 2 : 10;
-    const std::uint32_t raw = (word >> (10 * k)) & ((1u << bits) - 1u);
-    if (!isSigned) return normalized ? static_cast<float>(raw) / static_cast<float>((1u << bits) - 1u) : static_cast<float>(raw);
-    const int v = static_cast<int>(raw << (32 - bits)) >> (32 - bits);  // sign-extend
-    if (!normalized) return static_cast<float>(v);
-    // NOTE: the GL 4.2 rule (the driver's, a 4.2+ context): max(c / (2^(b−1) − 1), −1).
-    const float m = static_cast<float>((1 << (bits - 1)) - 1);
-    return std::max(static_cast<float>(v) / m, -1.0f);
-}
-
 // Arrays of types that need more than a cast: half floats, packed words, BGRA order.
 template <bool Normalized>
 void gatherOther(const ResolvedArray& a, const std::uint32_t* idx, std::uint64_t first, std::size_t n, float* const* dst) {
@@ -222,6 +210,32 @@ void attribute(bool enabled, const ResolvedArray& a, const std::uint32_t* idx, s
 }
 
 }  // namespace
+
+float packedComponent(std::uint32_t word, int k, bool isSigned, bool normalized) {
+    const int bits = k == 3 ? 2 : 10;
+    const std::uint32_t raw = (word >> (10 * k)) & ((1u << bits) - 1u);
+    if (!isSigned) return normalized ? static_cast<float>(raw) / static_cast<float>((1u << bits) - 1u) : static_cast<float>(raw);
+    const int v = static_cast<int>(raw << (32 - bits)) >> (32 - bits);  // sign-extend
+    if (!normalized) return static_cast<float>(v);
+    // NOTE: the GL 4.2 rule (the driver's, a 4.2+ context): max(c / (2^(b−1) − 1), −1).
+    const float m = static_cast<float>((1 << (bits - 1)) - 1);
+    return std::max(static_cast<float>(v) / m, -1.0f);
+}
+
+// An unsigned float of `mantissa` bits of mantissa and 5 of exponent (no sign): GL 4.4 §2.3.4.
+static float unsignedSmallFloat(std::uint32_t bits, int mantissa) {
+    const std::uint32_t e = bits >> mantissa, m = bits & ((1u << mantissa) - 1u);
+    const float scale = static_cast<float>(1u << mantissa);
+    if (e == 0) return std::ldexp(static_cast<float>(m) / scale, -14);
+    if (e == 31) return m ? std::numeric_limits<float>::quiet_NaN() : std::numeric_limits<float>::infinity();
+    return std::ldexp(1.0f + static_cast<float>(m) / scale, static_cast<int>(e) - 15);
+}
+
+void unpack10f11f11f(std::uint32_t word, float out[3]) {
+    out[0] = unsignedSmallFloat(word & 0x7ffu, 6);
+    out[1] = unsignedSmallFloat((word >> 11) & 0x7ffu, 6);
+    out[2] = unsignedSmallFloat(word >> 22, 5);
+}
 
 bool packedType(GLenum type) { return type == GL_INT_2_10_10_10_REV || type == GL_UNSIGNED_INT_2_10_10_10_REV; }
 

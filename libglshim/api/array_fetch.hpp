@@ -19,6 +19,11 @@ inline constexpr std::uint64_t kUnlimitedElements = std::numeric_limits<std::uin
 std::size_t typeSize(GLenum type);
 // A type whose element is one packed 32-bit word (GL 3.3 INT_2_10_10_10_REV and its unsigned form).
 bool packedType(GLenum type);
+// Component k of a packed 2_10_10_10 word (x, y, z: 10 bits; w: 2 bits), as a float; normalized
+// signed values by the GL 4.2 rule max(c / (2^(b−1) − 1), −1).
+float packedComponent(std::uint32_t word, int k, bool isSigned, bool normalized);
+// The three unsigned floats of an UNSIGNED_INT_10F_11F_11F_REV word (GL 4.4 §10.3.8).
+void unpack10f11f11f(std::uint32_t word, float out[3]);
 
 // The driver's buffer objects mapped for reading during one draw (backends over a driver), let go
 // of by release() (before the driver draws from them, GL 2.1 §2.9) or at destruction.
