@@ -327,6 +327,26 @@ void ArrayExtras::fetch(unsigned bit, const std::uint32_t* serials, std::size_t 
     }
 }
 
+void captureCarried(Context& c, BufferMaps* maps, std::uint64_t first, const std::uint32_t* elements, std::size_t n,
+                    state::CarriedColumns& out) {
+    ArrayExtras extras;
+    extras.first = first;
+    extras.elements = elements;
+    extras.resolve(c, maps, false);
+    out.mask = extras.mask;
+    if (!out.mask || n == 0) return;
+    std::vector<std::uint32_t> serials(n);
+    for (std::size_t i = 0; i < n; ++i) serials[i] = static_cast<std::uint32_t>(i);
+    for (unsigned bits = out.mask; bits != 0; bits &= bits - 1) {
+        const unsigned bit = bits & (~bits + 1u);
+        const int slot = state::CarriedColumns::slotOf(bit);
+        if (slot < 0) continue;
+        std::vector<glm::vec4>& dst = out.slot[static_cast<std::size_t>(slot)];
+        dst.resize(n);
+        extras.fetch(bit, serials.data(), n, &dst[0][0]);
+    }
+}
+
 void refreshArrays(Context& c) {
     using Q = forward::DriverArrayQuery;
     // Table 6.6–6.8 queries per ArrayKind; 0 where the value is implied.

@@ -10,6 +10,7 @@
 #include "api/common.hpp"
 #include "backends/backend.hpp"
 #include "geometry/vertex.hpp"
+#include "state/display_lists.hpp"
 
 namespace glshim::api {
 
@@ -117,6 +118,12 @@ public:
 private:
     std::array<ResolvedArray, 9> arrays_{};  // fog coordinate, units 1 … 7, normal
 };
+
+// The carried attributes (fog coordinate, texture units 1 …) of vertices first … first + n − 1, or
+// of elements[0 … n) when elements is not null, from the enabled arrays: what a display list
+// keeps of a draw call beside its lit inputs.
+void captureCarried(Context& c, BufferMaps* maps, std::uint64_t first, const std::uint32_t* elements, std::size_t n,
+                    state::CarriedColumns& out);
 
 // Bytes per index of an UNSIGNED_BYTE/SHORT/INT index type, or 0 for another type.
 std::size_t indexSize(GLenum type);

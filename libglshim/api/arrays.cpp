@@ -225,12 +225,14 @@ void drawArrays(Context& c, GLenum mode, GLint first, GLsizei count) {
     const std::size_t n = static_cast<std::size_t>(count);
     if (base + n - 1 >= s.limit) return drawError(c, GL_INVALID_OPERATION);  // past a buffer's end
     if (compiling(c)) {
-        // Dereferenced now; the list keeps the vertices (§5.4).
+        // Dereferenced now; the list keeps the vertices (§5.4), and the attributes it carries.
         geometry::SoaBatch batch;
         gatherVertices(c, s, nullptr, base, n, batch);
+        state::CarriedColumns carried;
+        captureCarried(c, &maps, base, nullptr, n, carried);
         maps.release();
-        if (recordGeometry(c, mode, batch, s.attribs)) return;
-        return c.pipeline.drawBatch(c, mode, batch);
+        if (recordGeometry(c, mode, batch, s.attribs, std::move(carried))) return;
+        resolveSources(c, s, &maps);  // GL_COMPILE_AND_EXECUTE: drawn as outside a list
     }
     // Columns of the enabled arrays only, reused from draw to draw (bounded: one chunk).
     thread_local geometry::SoaBatch columns;
@@ -315,9 +317,11 @@ void drawElementRun(Context& c, GLenum mode, std::vector<std::uint32_t> idx, Dra
     compactIndices(idx, unique);
     if (compiling(c)) {
         gatherVertices(c, s, unique.data(), 0, unique.size(), batch);
+        state::CarriedColumns carried;
+        captureCarried(c, &maps, 0, unique.data(), unique.size(), carried);
         // A list keeps the draw in the same form, so its replays light each vertex once too.
-        if (recordIndexedGeometry(c, mode, batch, idx, s.attribs)) return;
-        return c.pipeline.drawIndexed(c, mode, batch, idx.data(), idx.size());
+        if (recordIndexedGeometry(c, mode, batch, idx, s.attribs, std::move(carried))) return;
+        batch.clear();  // GL_COMPILE_AND_EXECUTE: drawn as outside a list
     }
     ArrayExtras extras;
     extras.elements = unique.data();

@@ -7,6 +7,8 @@
 #include <new>
 
 #include "api/passthrough.hpp"
+#include "backends/backend.hpp"
+#include "backends/forward/passthrough.hpp"
 #include "state/display_lists.hpp"
 
 namespace glshim::api {
@@ -28,22 +30,75 @@ void applyAttribs(Context& c, const geometry::VertexIn& v, unsigned mask) {
     if (mask & kAttrEdgeFlag) c.writeEdgeFlag(v.edgeFlag);
 }
 
+// The extra attributes of a recorded block's vertices, by serial number (its vertex index): the
+// normals the list kept (for the driver's texture coordinate generation) and the carried arrays
+// of a dereferenced draw call.
+class BlockExtras final : public backends::ExtraAttributes {
+public:
+    BlockExtras(const geometry::SoaBatch& vertices, const state::CarriedColumns& carried, bool normals)
+        : vertices_(vertices), carried_(carried) {
+        mask = carried.mask | (normals ? kAttrNormal : 0u);
+    }
+    void fetch(unsigned bit, const std::uint32_t* serials, std::size_t n, float* out) const override {
+        if (bit == kAttrNormal) {
+            for (std::size_t i = 0; i < n; ++i) {
+                const std::size_t s = serials[i];
+                out[4 * i] = vertices_.nx[s];
+                out[4 * i + 1] = vertices_.ny[s];
+                out[4 * i + 2] = vertices_.nz[s];
+                out[4 * i + 3] = 0.0f;
+            }
+            return;
+        }
+        const int slot = state::CarriedColumns::slotOf(bit);
+        if (slot < 0) return;
+        const std::vector<glm::vec4>& v = carried_.slot[static_cast<std::size_t>(slot)];
+        for (std::size_t i = 0; i < n; ++i)
+            for (int k = 0; k < 4; ++k) out[4 * i + static_cast<std::size_t>(k)] = v[serials[i]][k];
+    }
+
+private:
+    const geometry::SoaBatch& vertices_;
+    const state::CarriedColumns& carried_;
+};
+
+// The carried attributes of vertex i, to the driver's immediate mode (a block glshim passes through).
+void passCarried(const state::CarriedColumns& carried, std::size_t i) {
+    for (unsigned bits = carried.mask; bits != 0; bits &= bits - 1) {
+        const unsigned bit = bits & (~bits + 1u);
+        const int slot = state::CarriedColumns::slotOf(bit);
+        if (slot < 0) continue;
+        const glm::vec4& v = carried.slot[static_cast<std::size_t>(slot)][i];
+        if (slot == 0) forward::driverFogCoord(v.x);
+        else forward::driverMultiTexCoord(static_cast<GLuint>(slot), v);
+    }
+}
+
 // Executes a recorded Begin … End: vertices go to the pipeline in bulk, attributes the list set
 // take effect vertex by vertex, the rest are the current values now.
 void replayBlock(Context& c, const GeometryBlock& b) {
     const bool begins = !c.insideBeginEnd;
-    if (c.insideBeginEnd) {
+    const bool through = begins && passThrough(c);
+    // A whole block (no glMaterial or other command inside, closed by its own glEnd) lights the
+    // same way every time its inputs are the same: the pipeline may reuse its lit colors.
+    const bool reusable = begins && !through && b.markers.empty() && b.ended;
+    const std::size_t n = b.vertices.size();
+    const unsigned mask = b.explicitAttribs.empty() ? 0u : b.explicitAttribs[0];
+    const bool bulk = reusable && n > 0 &&
+        std::all_of(b.explicitAttribs.begin(), b.explicitAttribs.end(), [mask](std::uint8_t a) { return a == mask; });
+    // In bulk the pipeline asks the block itself for the vertices' extra attributes; one by one,
+    // the pipeline keeps them from the current values.
+    const BlockExtras extras(b.vertices, b.carried, c.texgenUsed && (mask & kAttrNormal));
+    if (!begins) {
         c.setError(GL_INVALID_OPERATION);  // the recorded glBegin fails; its vertices join the open one
-    } else if (passThrough(c)) {
+    } else if (through) {
         beginPassthrough(c, b.mode);  // the driver's own immediate mode takes the block
     } else {
         c.insideBeginEnd = true;
         c.beginMode = b.mode;
-        c.pipeline.beginImmediate(c, b.mode, true, c.texgenUsed);
+        if (bulk) c.pipeline.begin(c, b.mode, true, extras.mask ? &extras : nullptr);
+        else c.pipeline.beginImmediate(c, b.mode, true, c.texgenUsed);
     }
-    // A whole block (no glMaterial or other command inside, closed by its own glEnd) lights the
-    // same way every time its inputs are the same: the pipeline may reuse its lit colors.
-    const bool reusable = begins && !c.passthroughBegin && b.markers.empty() && b.ended;
     if (reusable) {
         // The current normal and color matter only if the first vertex does not set them (later
         // vertices inherit what the block set before them).
@@ -52,10 +107,6 @@ void replayBlock(Context& c, const GeometryBlock& b) {
                               (first & kAttrColor) ? nullptr : &c.current.color);
     }
     std::size_t m = 0;
-    const std::size_t n = b.vertices.size();
-    const unsigned mask = b.explicitAttribs.empty() ? 0u : b.explicitAttribs[0];
-    const bool bulk = reusable && n > 0 &&
-        std::all_of(b.explicitAttribs.begin(), b.explicitAttribs.end(), [mask](std::uint8_t a) { return a == mask; });
     if (bulk) {
         // Every vertex sets the same attributes, so the others keep their current values through
         // the block: the block's columns go to the pipeline in bulk, as a draw call's would, and
@@ -76,6 +127,10 @@ void replayBlock(Context& c, const GeometryBlock& b) {
         for (; m < b.markers.size() && b.markers[m].first == i; ++m) b.markers[m].second(c);
         const geometry::VertexIn v = b.vertices.at(i);
         applyAttribs(c, v, b.explicitAttribs[i]);
+        if (c.passthroughBegin && b.carried.mask) {
+            flushPassthroughAttributes(c);
+            passCarried(b.carried, i);
+        }
         if (c.insideBeginEnd) submitVertex(c, v.position);
     }
     for (; m < b.markers.size(); ++m) b.markers[m].second(c);
@@ -237,7 +292,8 @@ bool recordCommand(Context& c, std::function<void(Context&)> replay) {
     return lists.compilingMode == GL_COMPILE;
 }
 
-bool recordGeometry(Context& c, GLenum mode, const geometry::SoaBatch& vertices, unsigned explicitAttribs) {
+bool recordGeometry(Context& c, GLenum mode, const geometry::SoaBatch& vertices, unsigned explicitAttribs,
+                    state::CarriedColumns carried) {
     auto& lists = L(c);
     if (!compiling(c)) return false;
     closeDriverSegment(c);
@@ -249,6 +305,7 @@ bool recordGeometry(Context& c, GLenum mode, const geometry::SoaBatch& vertices,
     block->mode = mode;
     block->vertices = vertices;
     block->explicitAttribs.assign(vertices.size(), static_cast<std::uint8_t>(explicitAttribs));
+    block->carried = std::move(carried);
     lists.compiling->commands.push_back([block](Context& cc) {
         // A draw call fails between Begin and End (§2.6.3) and draws nothing.
         if (cc.insideBeginEnd) return cc.setError(GL_INVALID_OPERATION);
@@ -258,7 +315,8 @@ bool recordGeometry(Context& c, GLenum mode, const geometry::SoaBatch& vertices,
 }
 
 bool recordIndexedGeometry(Context& c, GLenum mode, const geometry::SoaBatch& unique,
-                           const std::vector<std::uint32_t>& indices, unsigned explicitAttribs) {
+                           const std::vector<std::uint32_t>& indices, unsigned explicitAttribs,
+                           state::CarriedColumns carried) {
     auto& lists = L(c);
     if (!compiling(c)) return false;
     closeDriverSegment(c);
@@ -268,8 +326,9 @@ bool recordIndexedGeometry(Context& c, GLenum mode, const geometry::SoaBatch& un
         geometry::SoaBatch unique;
         std::vector<std::uint32_t> indices;
         unsigned attribs;
+        state::CarriedColumns carried;
     };
-    auto rec = std::make_shared<const Indexed>(Indexed{mode, unique, indices, explicitAttribs});
+    auto rec = std::make_shared<const Indexed>(Indexed{mode, unique, indices, explicitAttribs, std::move(carried)});
     lists.compiling->commands.push_back([rec](Context& cc) {
         if (cc.insideBeginEnd) return cc.setError(GL_INVALID_OPERATION);
         if (rec->indices.empty()) return;
@@ -279,6 +338,10 @@ bool recordIndexedGeometry(Context& c, GLenum mode, const geometry::SoaBatch& un
             for (const std::uint32_t i : rec->indices) {
                 const geometry::VertexIn v = rec->unique.at(i);
                 applyAttribs(cc, v, rec->attribs);
+                if (rec->carried.mask) {
+                    flushPassthroughAttributes(cc);
+                    passCarried(rec->carried, i);
+                }
                 passthroughVertex(cc, v.position);
             }
             return endPassthrough(cc);
@@ -304,7 +367,9 @@ bool recordIndexedGeometry(Context& c, GLenum mode, const geometry::SoaBatch& un
             }
             if (inherited & kAttrEdgeFlag) batch.edge[i] = cc.current.edgeFlag ? 1 : 0;
         }
-        cc.pipeline.drawIndexed(cc, rec->mode, batch, rec->indices.data(), rec->indices.size(), true);
+        const BlockExtras extras(batch, rec->carried, cc.texgenUsed && (rec->attribs & kAttrNormal));
+        cc.pipeline.drawIndexed(cc, rec->mode, geometry::SoaView::of(batch), rec->indices.data(), rec->indices.size(),
+                                true, extras.mask ? &extras : nullptr);
         // As the recorded sequence of array elements would leave them (the last vertex's values).
         applyAttribs(cc, rec->unique.at(rec->indices.back()), rec->attribs);
     });

@@ -7,6 +7,7 @@
 
 #include "api/common.hpp"
 #include "geometry/vertex.hpp"
+#include "state/display_lists.hpp"
 
 namespace glshim::api {
 
@@ -25,12 +26,15 @@ bool recordCommand(Context& c, std::function<void(Context&)> replay);
 // While a list is being compiled, records a whole primitive sequence in batch form (a draw call
 // with its arrays dereferenced now). `explicitAttribs` says which attributes come from the
 // vertices; the rest are the current values at execution. Returns as recordCommand does.
-bool recordGeometry(Context& c, GLenum mode, const geometry::SoaBatch& vertices, unsigned explicitAttribs);
+// `carried`: the attributes the draw took from arrays glshim does not light (kept per vertex).
+bool recordGeometry(Context& c, GLenum mode, const geometry::SoaBatch& vertices, unsigned explicitAttribs,
+                    state::CarriedColumns carried = {});
 
 // As recordGeometry for an indexed draw: `unique` holds each referenced vertex once and
 // `indices` the primitive sequence into it, so a replay lights each vertex once too.
 bool recordIndexedGeometry(Context& c, GLenum mode, const geometry::SoaBatch& unique,
-                           const std::vector<std::uint32_t>& indices, unsigned explicitAttribs);
+                           const std::vector<std::uint32_t>& indices, unsigned explicitAttribs,
+                           state::CarriedColumns carried = {});
 
 // Forward backend: while a list is being compiled, the commands glshim forwards are compiled by
 // the driver into a list of its own, one per run of them between glshim's commands, which the

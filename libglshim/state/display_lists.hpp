@@ -3,6 +3,7 @@
 
 #include <GL/gl.h>
 
+#include <array>
 #include <atomic>
 #include <cstdint>
 #include <functional>
@@ -26,6 +27,19 @@ inline std::uint64_t nextGeometryBlockId() {
     return ++last;
 }
 
+// The attributes a dereferenced draw call took from arrays glshim carries for the driver but never
+// lights (fog coordinate, texture units 1 …): per vertex, in the order of the draw's vertices.
+struct CarriedColumns {
+    unsigned mask = 0;                          // geometry::kAttrFogCoord, unitTexCoordBit(u)
+    std::array<std::vector<glm::vec4>, 8> slot;  // 0: fog coordinate (x), u: texture unit u
+    static int slotOf(unsigned bit) {
+        if (bit == geometry::kAttrFogCoord) return 0;
+        for (unsigned u = 1; u < 8; ++u)
+            if (bit == geometry::unitTexCoordBit(u)) return static_cast<int>(u);
+        return -1;
+    }
+};
+
 // A glBegin … glEnd sequence (or a dereferenced draw call) stored as one SoA batch.
 struct GeometryBlock {
     std::uint64_t id = nextGeometryBlockId();  // tags its lit colors for reuse (Pipeline::beginReuse)
@@ -41,6 +55,7 @@ struct GeometryBlock {
     // before the vertex with the given index.
     std::vector<std::pair<std::size_t, std::function<void(Context&)>>> markers;
     bool ended = true;  // false: the list ends inside its glBegin, leaving the primitive open
+    CarriedColumns carried;  // a draw call's arrays of the attributes glshim does not light
 };
 
 struct DisplayList {

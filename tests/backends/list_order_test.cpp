@@ -2,10 +2,12 @@
 // a forwarded glColorMask compiled between two lit quads takes effect between them when the list
 // runs, and not while it is compiled. Also glshimWritePNG's output reads back as written.
 #include <GL/gl.h>
+#include <GL/glext.h>
 #include <gtest/gtest.h>
 #include <png.h>
 
 #include <cstdio>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -103,5 +105,111 @@ TEST(Headless, WritePngRoundTripsTheReadPixels) {
     glshimMakeCurrent(nullptr);
     glshimDestroyContext(c);
 }
+
+// What a list keeps of a draw call beyond what glshim lights: the per-vertex normals the
+// driver's texture coordinate generation reads and the texture coordinates of unit 1. The list's
+// replay (GL_COMPILE, then GL_COMPILE_AND_EXECUTE) and its indexed form draw what the draw call
+// draws outside a list, lit by glshim or (lighting off) passed to the driver.
+class CompiledDraws : public ::testing::TestWithParam<bool> {};
+
+TEST_P(CompiledDraws, KeepTheAttributesTheDriverReads) {
+    GlshimContextDesc desc{GLSHIM_BACKEND_FORWARD, kSize, kSize};
+    GlshimContext* c = glshimCreateContext(&desc);
+    ASSERT_NE(c, nullptr);
+    glshimMakeCurrent(c);
+    if (GetParam()) {
+        glEnable(GL_LIGHTING);
+        glEnable(GL_LIGHT0);
+    }
+    // A 4x4 texture of distinct texels, sampled as it is (GL_REPLACE, nearest).
+    std::vector<unsigned char> texels(4 * 16);
+    for (int i = 0; i < 16; ++i) {
+        texels[4 * i] = static_cast<unsigned char>(16 * i);
+        texels[4 * i + 1] = static_cast<unsigned char>(255 - 16 * i);
+        texels[4 * i + 2] = static_cast<unsigned char>(i % 4 * 64);
+        texels[4 * i + 3] = 255;
+    }
+    GLuint tex[2];
+    glGenTextures(2, tex);
+    for (int u = 0; u < 2; ++u) {
+        glActiveTexture(GL_TEXTURE0 + static_cast<GLenum>(u));
+        glBindTexture(GL_TEXTURE_2D, tex[u]);
+        glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 4, 4, 0, GL_RGBA, GL_UNSIGNED_BYTE, texels.data());
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+        glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_REPLACE);
+    }
+    static const GLfloat positions[] = {-1, -1, 0, 1, -1, 0, 1, 1, 0, -1, 1, 0};
+    static const GLfloat normals[] = {-0.8f, -0.6f, 0.1f, 0.7f, -0.5f, 0.5f, 0.6f, 0.6f, 0.5f, -0.5f, 0.8f, 0.3f};
+    static const GLfloat unit1[] = {0.1f, 0.1f, 0.9f, 0.1f, 0.9f, 0.9f, 0.1f, 0.9f};
+    static const GLubyte indices[] = {0, 1, 2, 0, 2, 3};
+    glEnableClientState(GL_VERTEX_ARRAY);
+    glVertexPointer(3, GL_FLOAT, 0, positions);
+    glEnableClientState(GL_NORMAL_ARRAY);
+    glNormalPointer(GL_FLOAT, 0, normals);
+    glClientActiveTexture(GL_TEXTURE1);
+    glEnableClientState(GL_TEXTURE_COORD_ARRAY);
+    glTexCoordPointer(2, GL_FLOAT, 0, unit1);
+    glClientActiveTexture(GL_TEXTURE0);
+
+    struct Setup {
+        const char* what;
+        int unit;  // the one texture unit enabled
+    };
+    for (const Setup setup : {Setup{"sphere-mapped unit 0", 0}, Setup{"unit 1's array", 1}}) {
+        SCOPED_TRACE(setup.what);
+        for (int u = 0; u < 2; ++u) {
+            glActiveTexture(GL_TEXTURE0 + static_cast<GLenum>(u));
+            if (u == setup.unit) glEnable(GL_TEXTURE_2D);
+            else glDisable(GL_TEXTURE_2D);
+        }
+        glActiveTexture(GL_TEXTURE0);
+        if (setup.unit == 0) {
+            glTexGeni(GL_S, GL_TEXTURE_GEN_MODE, GL_SPHERE_MAP);
+            glTexGeni(GL_T, GL_TEXTURE_GEN_MODE, GL_SPHERE_MAP);
+            glEnable(GL_TEXTURE_GEN_S);
+            glEnable(GL_TEXTURE_GEN_T);
+        } else {
+            glDisable(GL_TEXTURE_GEN_S);
+            glDisable(GL_TEXTURE_GEN_T);
+        }
+        glClear(GL_COLOR_BUFFER_BIT);
+        glDrawArrays(GL_TRIANGLE_FAN, 0, 4);
+        const std::vector<unsigned char> drawn = readAll();
+        std::set<int> colors;
+        for (int i = 0; i < kSize * kSize; ++i) colors.insert(drawn[4 * i] << 8 | drawn[4 * i + 1]);
+        EXPECT_GE(colors.size(), 4u) << "the per-vertex values spread the texture over the quad";
+
+        const GLuint list = glGenLists(3);
+        glNewList(list, GL_COMPILE);
+        glDrawArrays(GL_TRIANGLE_FAN, 0, 4);
+        glEndList();
+        glNewList(list + 1, GL_COMPILE);
+        glDrawElements(GL_TRIANGLES, 6, GL_UNSIGNED_BYTE, indices);
+        glEndList();
+        glClear(GL_COLOR_BUFFER_BIT);
+        glCallList(list);
+        EXPECT_TRUE(readAll() == drawn) << "glDrawArrays replayed from a list";
+        glClear(GL_COLOR_BUFFER_BIT);
+        glDrawElements(GL_TRIANGLES, 6, GL_UNSIGNED_BYTE, indices);
+        const std::vector<unsigned char> indexed = readAll();
+        glClear(GL_COLOR_BUFFER_BIT);
+        glCallList(list + 1);
+        EXPECT_TRUE(readAll() == indexed) << "glDrawElements replayed from a list";
+        glClear(GL_COLOR_BUFFER_BIT);
+        glNewList(list + 2, GL_COMPILE_AND_EXECUTE);
+        glDrawArrays(GL_TRIANGLE_FAN, 0, 4);
+        glEndList();
+        EXPECT_TRUE(readAll() == drawn) << "glDrawArrays under GL_COMPILE_AND_EXECUTE";
+        glDeleteLists(list, 3);
+    }
+    EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_NO_ERROR));
+    glDeleteTextures(2, tex);
+    glshimMakeCurrent(nullptr);
+    glshimDestroyContext(c);
+}
+
+INSTANTIATE_TEST_SUITE_P(LitAndUnlit, CompiledDraws, ::testing::Bool(),
+                         [](const auto& p) { return p.param ? "Lit" : "PassedThrough"; });
 
 }  // namespace
