@@ -27,7 +27,7 @@ function(glshim_add_gtest_asan_options name filter options)
   endif()
 endfunction()
 
-foreach(dir abi api kernels kernels_simd bench mesa geometry backends core arrays demos stress fuzz piglit)
+foreach(dir abi api kernels kernels_simd bench mesa geometry backends core arrays demos stress fuzz piglit programs)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})
   endif()

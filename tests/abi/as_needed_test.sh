@@ -32,7 +32,7 @@ run() {  # name, runner...
 link osmesa "$src/tests/abi/osmesa_lit.c" libOSMesa -lOSMesa
 run osmesa env
 link glx "$src/tests/backends/glx_lit.c" libGL.so -lGL -lX11 -ldl
-run glx xvfb-run -a -s "-screen 0 640x480x24"
+run glx xvfb-run -a -s "-screen 0 640x480x24 -noreset"
 link egl "$src/tests/backends/egl_lit.c" libEGL -lEGL -lOpenGL -ldl
 run egl env EGL_PLATFORM=surfaceless
 echo "ok: OSMesa, GLX and EGL programs linked with --as-needed are lit by glshim"

@@ -15,7 +15,7 @@ target_link_libraries(glshim_egl_lit PRIVATE PkgConfig::EGL PkgConfig::OPENGL ${
 
 add_test(NAME dropin_glx_xvfb
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_dropin.sh $<TARGET_FILE:glshim> $<TARGET_FILE:glshim_glx_lit>
-          xvfb-run -a -s "-screen 0 640x480x24")
+          xvfb-run -a -s "-screen 0 640x480x24 -noreset")
 add_test(NAME dropin_egl_surfaceless
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_dropin.sh $<TARGET_FILE:glshim> $<TARGET_FILE:glshim_egl_lit>
           env EGL_PLATFORM=surfaceless)
@@ -37,7 +37,7 @@ target_compile_options(glshim_waffle_like PRIVATE -Wall -Wextra -Werror)
 target_link_libraries(glshim_waffle_like PRIVATE ${CMAKE_DL_LIBS})
 add_test(NAME dropin_sdl_like_glx_xvfb
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_loader.sh $<TARGET_FILE:glshim> $<TARGET_FILE:glshim_sdl_like>
-          xvfb-run -a -s "-screen 0 640x480x24")
+          xvfb-run -a -s "-screen 0 640x480x24 -noreset")
 add_test(NAME dropin_waffle_like_egl
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_loader.sh $<TARGET_FILE:glshim> $<TARGET_FILE:glshim_waffle_like>
           env EGL_PLATFORM=surfaceless)

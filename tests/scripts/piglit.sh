@@ -29,8 +29,8 @@ EXTRA=("$@")
 mkdir -p "$OUT/surfaceless_egl" "$OUT/glx"
 case "$which" in
   surfaceless_egl) sweep surfaceless_egl env ;;
-  glx) sweep glx xvfb-run -a -s "-screen 0 1024x768x24" ;;
-  both) sweep surfaceless_egl env; sweep glx xvfb-run -a -s "-screen 0 1024x768x24" ;;
+  glx) sweep glx xvfb-run -a -s "-screen 0 1024x768x24 -noreset" ;;
+  both) sweep surfaceless_egl env; sweep glx xvfb-run -a -s "-screen 0 1024x768x24 -noreset" ;;
   *) echo "usage: ./run piglit [surfaceless_egl|glx|both] [piglit_sweep.py options]" >&2; exit 2 ;;
 esac
 exit $status
