@@ -23,19 +23,31 @@ namespace glshim::api {
 bool resolveNoContext(const char* entryPoint);
 }  // namespace glshim::api
 
+namespace glshim::api {
+// The driver draws the vertices of passed-through blocks it still holds, as it would at the state
+// change the command running now is (state::Context::driverVerticesPending). api/immediate.cpp.
+void flushDriverVertices(state::Context& c);
+}  // namespace glshim::api
+
 // The first statement of every GL entry point glshim owns: on a thread without a glshim context,
 // adopt the driver's current context, or hand the call to the driver as issued when that context
-// is one glshim does not serve.
-#define GLSHIM_ENTRY(name, ...)                                                                     \
+// is one glshim does not serve. A state command also lets the driver draw the vertices glshim
+// passed it (GLSHIM_ENTRY); vertices and current values do not (GLSHIM_ENTRY_ATTRIB), as a driver
+// keeps buffering across them.
+#define GLSHIM_ENTRY_IMPL(stateCommand, name, ...)                                                  \
     do {                                                                                            \
         if (::glshim::state::Context* ec_ = ::glshim::state::current(); __builtin_expect(ec_ != nullptr, 1)) { \
             ++ec_->stateEpoch;                                                                      \
+            if (stateCommand && __builtin_expect(ec_->driverVerticesPending, 0))                    \
+                ::glshim::api::flushDriverVertices(*ec_);                                           \
         } else if (::glshim::api::resolveNoContext(#name)) {                                        \
             static constinit ::glshim::forward::Proc<decltype(&::name)> driver_(#name);             \
             if (auto* f_ = driver_.get()) return f_(__VA_ARGS__);                                   \
             return decltype(::name(__VA_ARGS__))();                                                 \
         }                                                                                           \
     } while (0)
+#define GLSHIM_ENTRY(name, ...) GLSHIM_ENTRY_IMPL(true, name, __VA_ARGS__)
+#define GLSHIM_ENTRY_ATTRIB(name, ...) GLSHIM_ENTRY_IMPL(false, name, __VA_ARGS__)
 
 namespace glshim::api {
 

@@ -95,30 +95,30 @@ using namespace glshim::api;
 
 #define GLSHIM_COLOR_ENTRY_POINTS(suffix, T)                                                        \
     GLSHIM_EXPORT void glColor3##suffix(T r, T g, T b) {                                            \
-        GLSHIM_ENTRY(glColor3##suffix, r, g, b);                                                    \
+        GLSHIM_ENTRY_ATTRIB(glColor3##suffix, r, g, b);                                                    \
         const T v[3] = {r, g, b};                                                                   \
         colorv<3>(v);                                                                               \
     }                                                                                               \
     GLSHIM_EXPORT void glColor4##suffix(T r, T g, T b, T a) {                                       \
-        GLSHIM_ENTRY(glColor4##suffix, r, g, b, a);                                                 \
+        GLSHIM_ENTRY_ATTRIB(glColor4##suffix, r, g, b, a);                                                 \
         const T v[4] = {r, g, b, a};                                                                \
         colorv<4>(v);                                                                               \
     }                                                                                               \
     GLSHIM_EXPORT void glColor3##suffix##v(const T* v) {                                            \
-        GLSHIM_ENTRY(glColor3##suffix##v, v);                                                       \
+        GLSHIM_ENTRY_ATTRIB(glColor3##suffix##v, v);                                                       \
         colorv<3>(v);                                                                               \
     }                                                                                               \
     GLSHIM_EXPORT void glColor4##suffix##v(const T* v) {                                            \
-        GLSHIM_ENTRY(glColor4##suffix##v, v);                                                       \
+        GLSHIM_ENTRY_ATTRIB(glColor4##suffix##v, v);                                                       \
         colorv<4>(v);                                                                               \
     }                                                                                               \
     GLSHIM_EXPORT void glSecondaryColor3##suffix(T r, T g, T b) {                                   \
-        GLSHIM_ENTRY(glSecondaryColor3##suffix, r, g, b);                                           \
+        GLSHIM_ENTRY_ATTRIB(glSecondaryColor3##suffix, r, g, b);                                           \
         const T v[3] = {r, g, b};                                                                   \
         secondaryColorv(v);                                                                         \
     }                                                                                               \
     GLSHIM_EXPORT void glSecondaryColor3##suffix##v(const T* v) {                                   \
-        GLSHIM_ENTRY(glSecondaryColor3##suffix##v, v);                                              \
+        GLSHIM_ENTRY_ATTRIB(glSecondaryColor3##suffix##v, v);                                              \
         secondaryColorv(v);                                                                         \
     }
 
@@ -133,12 +133,12 @@ GLSHIM_COLOR_ENTRY_POINTS(ui, GLuint)
 
 #define GLSHIM_NORMAL_ENTRY_POINTS(suffix, T)                                                       \
     GLSHIM_EXPORT void glNormal3##suffix(T x, T y, T z) {                                           \
-        GLSHIM_ENTRY(glNormal3##suffix, x, y, z);                                                   \
+        GLSHIM_ENTRY_ATTRIB(glNormal3##suffix, x, y, z);                                                   \
         const T v[3] = {x, y, z};                                                                   \
         normalv(v);                                                                                 \
     }                                                                                               \
     GLSHIM_EXPORT void glNormal3##suffix##v(const T* v) {                                           \
-        GLSHIM_ENTRY(glNormal3##suffix##v, v);                                                      \
+        GLSHIM_ENTRY_ATTRIB(glNormal3##suffix##v, v);                                                      \
         normalv(v);                                                                                 \
     }
 
@@ -182,38 +182,38 @@ void texCoordv(const T* v) {
 
 #define GLSHIM_TEXCOORD_ENTRY_POINTS(suffix, T)                                                     \
     GLSHIM_EXPORT void glTexCoord1##suffix(T s) {                                                   \
-        GLSHIM_ENTRY(glTexCoord1##suffix, s);                                                       \
+        GLSHIM_ENTRY_ATTRIB(glTexCoord1##suffix, s);                                                       \
         texCoordv<1>(&s);                                                                           \
     }                                                                                               \
     GLSHIM_EXPORT void glTexCoord2##suffix(T s, T t) {                                              \
-        GLSHIM_ENTRY(glTexCoord2##suffix, s, t);                                                    \
+        GLSHIM_ENTRY_ATTRIB(glTexCoord2##suffix, s, t);                                                    \
         const T v[2] = {s, t};                                                                      \
         texCoordv<2>(v);                                                                            \
     }                                                                                               \
     GLSHIM_EXPORT void glTexCoord3##suffix(T s, T t, T r) {                                         \
-        GLSHIM_ENTRY(glTexCoord3##suffix, s, t, r);                                                 \
+        GLSHIM_ENTRY_ATTRIB(glTexCoord3##suffix, s, t, r);                                                 \
         const T v[3] = {s, t, r};                                                                   \
         texCoordv<3>(v);                                                                            \
     }                                                                                               \
     GLSHIM_EXPORT void glTexCoord4##suffix(T s, T t, T r, T q) {                                    \
-        GLSHIM_ENTRY(glTexCoord4##suffix, s, t, r, q);                                              \
+        GLSHIM_ENTRY_ATTRIB(glTexCoord4##suffix, s, t, r, q);                                              \
         const T v[4] = {s, t, r, q};                                                                \
         texCoordv<4>(v);                                                                            \
     }                                                                                               \
     GLSHIM_EXPORT void glTexCoord1##suffix##v(const T* v) {                                         \
-        GLSHIM_ENTRY(glTexCoord1##suffix##v, v);                                                    \
+        GLSHIM_ENTRY_ATTRIB(glTexCoord1##suffix##v, v);                                                    \
         texCoordv<1>(v);                                                                            \
     }                                                                                               \
     GLSHIM_EXPORT void glTexCoord2##suffix##v(const T* v) {                                         \
-        GLSHIM_ENTRY(glTexCoord2##suffix##v, v);                                                    \
+        GLSHIM_ENTRY_ATTRIB(glTexCoord2##suffix##v, v);                                                    \
         texCoordv<2>(v);                                                                            \
     }                                                                                               \
     GLSHIM_EXPORT void glTexCoord3##suffix##v(const T* v) {                                         \
-        GLSHIM_ENTRY(glTexCoord3##suffix##v, v);                                                    \
+        GLSHIM_ENTRY_ATTRIB(glTexCoord3##suffix##v, v);                                                    \
         texCoordv<3>(v);                                                                            \
     }                                                                                               \
     GLSHIM_EXPORT void glTexCoord4##suffix##v(const T* v) {                                         \
-        GLSHIM_ENTRY(glTexCoord4##suffix##v, v);                                                    \
+        GLSHIM_ENTRY_ATTRIB(glTexCoord4##suffix##v, v);                                                    \
         texCoordv<4>(v);                                                                            \
     }
 
@@ -234,11 +234,11 @@ void edgeFlag(Context& c, bool flag) {
 }  // namespace glshim::api
 
 GLSHIM_EXPORT void glEdgeFlag(GLboolean flag) {
-    GLSHIM_ENTRY(glEdgeFlag, flag);
+    GLSHIM_ENTRY_ATTRIB(glEdgeFlag, flag);
     if (Context* c = ctx()) edgeFlag(*c, flag != GL_FALSE);
 }
 GLSHIM_EXPORT void glEdgeFlagv(const GLboolean* flag) {
-    GLSHIM_ENTRY(glEdgeFlagv, flag);
+    GLSHIM_ENTRY_ATTRIB(glEdgeFlagv, flag);
     Context* c = ctx();
     if (!c) return;
     if (!flag) return nullArgument(*c);

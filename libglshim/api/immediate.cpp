@@ -63,6 +63,11 @@ void passthroughVertex(Context& c, const glm::vec4& position) {
     forward::driverVertex(position);
 }
 
+void flushDriverVertices(Context& c) {
+    c.driverVerticesPending = false;
+    if (c.backendImpl) c.backendImpl->flushDriverVertices(c.passthroughMode);
+}
+
 void restartPrimitive(Context& c) {
     if (!c.insideBeginEnd) return;
     if (c.passthroughBegin) {
@@ -80,6 +85,8 @@ void endPassthrough(Context& c) {
     forward::driverEnd();
     c.passthroughBegin = false;
     c.insideBeginEnd = false;
+    c.driverVerticesPending = true;
+    c.passthroughMode = c.beginMode;
     if (c.backendImpl) c.backendImpl->driverCurrentChanged();  // the vertices left theirs
     if (c.passthroughCurrentFromDriver) {
         // The driver's glArrayElement left the current values of the last element: glshim's are
@@ -147,7 +154,7 @@ void vertexv(const T* v) {
 using namespace glshim::api;
 
 GLSHIM_EXPORT void glBegin(GLenum mode) {
-    GLSHIM_ENTRY(glBegin, mode);
+    GLSHIM_ENTRY_ATTRIB(glBegin, mode);
     const state::NonStopFloatingPoint nonStop;
     if (Context* rc = ctx(); rc && recordBegin(*rc, mode)) return;
     Context* c = ctxOutsideBeginEnd();
@@ -164,7 +171,7 @@ GLSHIM_EXPORT void glBegin(GLenum mode) {
 }
 
 GLSHIM_EXPORT void glEnd(void) {
-    GLSHIM_ENTRY(glEnd);
+    GLSHIM_ENTRY_ATTRIB(glEnd);
     Context* c = ctx();
     if (!c) return;
     const state::NonStopFloatingPoint nonStop;
@@ -177,30 +184,30 @@ GLSHIM_EXPORT void glEnd(void) {
 
 #define GLSHIM_VERTEX_ENTRY_POINTS(suffix, T)                                                       \
     GLSHIM_EXPORT void glVertex2##suffix(T x, T y) {                                                \
-        GLSHIM_ENTRY(glVertex2##suffix, x, y);                                                      \
+        GLSHIM_ENTRY_ATTRIB(glVertex2##suffix, x, y);                                                      \
         const T v[2] = {x, y};                                                                      \
         vertexv<2>(v);                                                                              \
     }                                                                                               \
     GLSHIM_EXPORT void glVertex3##suffix(T x, T y, T z) {                                           \
-        GLSHIM_ENTRY(glVertex3##suffix, x, y, z);                                                   \
+        GLSHIM_ENTRY_ATTRIB(glVertex3##suffix, x, y, z);                                                   \
         const T v[3] = {x, y, z};                                                                   \
         vertexv<3>(v);                                                                              \
     }                                                                                               \
     GLSHIM_EXPORT void glVertex4##suffix(T x, T y, T z, T w) {                                      \
-        GLSHIM_ENTRY(glVertex4##suffix, x, y, z, w);                                                \
+        GLSHIM_ENTRY_ATTRIB(glVertex4##suffix, x, y, z, w);                                                \
         const T v[4] = {x, y, z, w};                                                                \
         vertexv<4>(v);                                                                              \
     }                                                                                               \
     GLSHIM_EXPORT void glVertex2##suffix##v(const T* v) {                                           \
-        GLSHIM_ENTRY(glVertex2##suffix##v, v);                                                      \
+        GLSHIM_ENTRY_ATTRIB(glVertex2##suffix##v, v);                                                      \
         vertexv<2>(v);                                                                              \
     }                                                                                               \
     GLSHIM_EXPORT void glVertex3##suffix##v(const T* v) {                                           \
-        GLSHIM_ENTRY(glVertex3##suffix##v, v);                                                      \
+        GLSHIM_ENTRY_ATTRIB(glVertex3##suffix##v, v);                                                      \
         vertexv<3>(v);                                                                              \
     }                                                                                               \
     GLSHIM_EXPORT void glVertex4##suffix##v(const T* v) {                                           \
-        GLSHIM_ENTRY(glVertex4##suffix##v, v);                                                      \
+        GLSHIM_ENTRY_ATTRIB(glVertex4##suffix##v, v);                                                      \
         vertexv<4>(v);                                                                              \
     }
 

@@ -84,11 +84,11 @@ using namespace glshim::api;
 
 #define GLSHIM_PACKED_N(name, n, call)                                                              \
     GLSHIM_EXPORT void gl##name##P##n##ui(GLenum type, GLuint value) {                              \
-        GLSHIM_ENTRY(gl##name##P##n##ui, type, value);                                              \
+        GLSHIM_ENTRY_ATTRIB(gl##name##P##n##ui, type, value);                                              \
         call(n, type, value);                                                                       \
     }                                                                                               \
     GLSHIM_EXPORT void gl##name##P##n##uiv(GLenum type, const GLuint* value) {                      \
-        GLSHIM_ENTRY(gl##name##P##n##uiv, type, value);                                             \
+        GLSHIM_ENTRY_ATTRIB(gl##name##P##n##uiv, type, value);                                             \
         GLuint w;                                                                                   \
         if (word(value, &w)) call(n, type, w);                                                      \
     }
@@ -105,11 +105,11 @@ GLSHIM_PACKED_N(Color, 4, colorP)
 
 #define GLSHIM_PACKED_MULTI(n)                                                                      \
     GLSHIM_EXPORT void glMultiTexCoordP##n##ui(GLenum texture, GLenum type, GLuint value) {         \
-        GLSHIM_ENTRY(glMultiTexCoordP##n##ui, texture, type, value);                                \
+        GLSHIM_ENTRY_ATTRIB(glMultiTexCoordP##n##ui, texture, type, value);                                \
         multiTexCoordP(texture, n, type, value);                                                    \
     }                                                                                               \
     GLSHIM_EXPORT void glMultiTexCoordP##n##uiv(GLenum texture, GLenum type, const GLuint* value) { \
-        GLSHIM_ENTRY(glMultiTexCoordP##n##uiv, texture, type, value);                               \
+        GLSHIM_ENTRY_ATTRIB(glMultiTexCoordP##n##uiv, texture, type, value);                               \
         GLuint w;                                                                                   \
         if (word(value, &w)) multiTexCoordP(texture, n, type, w);                                   \
     }
@@ -120,20 +120,20 @@ GLSHIM_PACKED_MULTI(3)
 GLSHIM_PACKED_MULTI(4)
 
 GLSHIM_EXPORT void glNormalP3ui(GLenum type, GLuint value) {
-    GLSHIM_ENTRY(glNormalP3ui, type, value);
+    GLSHIM_ENTRY_ATTRIB(glNormalP3ui, type, value);
     normalP(type, value);
 }
 GLSHIM_EXPORT void glNormalP3uiv(GLenum type, const GLuint* value) {
-    GLSHIM_ENTRY(glNormalP3uiv, type, value);
+    GLSHIM_ENTRY_ATTRIB(glNormalP3uiv, type, value);
     GLuint w;
     if (word(value, &w)) normalP(type, w);
 }
 GLSHIM_EXPORT void glSecondaryColorP3ui(GLenum type, GLuint value) {
-    GLSHIM_ENTRY(glSecondaryColorP3ui, type, value);
+    GLSHIM_ENTRY_ATTRIB(glSecondaryColorP3ui, type, value);
     secondaryColorP(type, value);
 }
 GLSHIM_EXPORT void glSecondaryColorP3uiv(GLenum type, const GLuint* value) {
-    GLSHIM_ENTRY(glSecondaryColorP3uiv, type, value);
+    GLSHIM_ENTRY_ATTRIB(glSecondaryColorP3uiv, type, value);
     GLuint w;
     if (word(value, &w)) secondaryColorP(type, w);
 }

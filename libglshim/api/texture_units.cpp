@@ -96,38 +96,38 @@ GLSHIM_EXPORT void glActiveTextureARB(GLenum texture) {
 
 #define GLSHIM_MULTITEXCOORD_ENTRY_POINTS(S, suffix, T)                                             \
     GLSHIM_EXPORT void glMultiTexCoord1##suffix##S(GLenum target, T s) {                            \
-        GLSHIM_ENTRY(glMultiTexCoord1##suffix##S, target, s);                                       \
+        GLSHIM_ENTRY_ATTRIB(glMultiTexCoord1##suffix##S, target, s);                                       \
         multiTexCoord<1>(target, &s);                                                               \
     }                                                                                               \
     GLSHIM_EXPORT void glMultiTexCoord2##suffix##S(GLenum target, T s, T t) {                       \
-        GLSHIM_ENTRY(glMultiTexCoord2##suffix##S, target, s, t);                                    \
+        GLSHIM_ENTRY_ATTRIB(glMultiTexCoord2##suffix##S, target, s, t);                                    \
         const T v[2] = {s, t};                                                                      \
         multiTexCoord<2>(target, v);                                                                \
     }                                                                                               \
     GLSHIM_EXPORT void glMultiTexCoord3##suffix##S(GLenum target, T s, T t, T r) {                  \
-        GLSHIM_ENTRY(glMultiTexCoord3##suffix##S, target, s, t, r);                                 \
+        GLSHIM_ENTRY_ATTRIB(glMultiTexCoord3##suffix##S, target, s, t, r);                                 \
         const T v[3] = {s, t, r};                                                                   \
         multiTexCoord<3>(target, v);                                                                \
     }                                                                                               \
     GLSHIM_EXPORT void glMultiTexCoord4##suffix##S(GLenum target, T s, T t, T r, T q) {             \
-        GLSHIM_ENTRY(glMultiTexCoord4##suffix##S, target, s, t, r, q);                              \
+        GLSHIM_ENTRY_ATTRIB(glMultiTexCoord4##suffix##S, target, s, t, r, q);                              \
         const T v[4] = {s, t, r, q};                                                                \
         multiTexCoord<4>(target, v);                                                                \
     }                                                                                               \
     GLSHIM_EXPORT void glMultiTexCoord1##suffix##v##S(GLenum target, const T* v) {                  \
-        GLSHIM_ENTRY(glMultiTexCoord1##suffix##v##S, target, v);                                    \
+        GLSHIM_ENTRY_ATTRIB(glMultiTexCoord1##suffix##v##S, target, v);                                    \
         multiTexCoord<1>(target, v);                                                                \
     }                                                                                               \
     GLSHIM_EXPORT void glMultiTexCoord2##suffix##v##S(GLenum target, const T* v) {                  \
-        GLSHIM_ENTRY(glMultiTexCoord2##suffix##v##S, target, v);                                    \
+        GLSHIM_ENTRY_ATTRIB(glMultiTexCoord2##suffix##v##S, target, v);                                    \
         multiTexCoord<2>(target, v);                                                                \
     }                                                                                               \
     GLSHIM_EXPORT void glMultiTexCoord3##suffix##v##S(GLenum target, const T* v) {                  \
-        GLSHIM_ENTRY(glMultiTexCoord3##suffix##v##S, target, v);                                    \
+        GLSHIM_ENTRY_ATTRIB(glMultiTexCoord3##suffix##v##S, target, v);                                    \
         multiTexCoord<3>(target, v);                                                                \
     }                                                                                               \
     GLSHIM_EXPORT void glMultiTexCoord4##suffix##v##S(GLenum target, const T* v) {                  \
-        GLSHIM_ENTRY(glMultiTexCoord4##suffix##v##S, target, v);                                    \
+        GLSHIM_ENTRY_ATTRIB(glMultiTexCoord4##suffix##v##S, target, v);                                    \
         multiTexCoord<4>(target, v);                                                                \
     }
 
@@ -142,19 +142,19 @@ GLSHIM_MULTITEXCOORD_ENTRY_POINTS(ARB, d, GLdouble)
 
 #define GLSHIM_FOGCOORD_ENTRY_POINTS(S)                                                             \
     GLSHIM_EXPORT void glFogCoordf##S(GLfloat coord) {                                              \
-        GLSHIM_ENTRY(glFogCoordf##S, coord);                                                        \
+        GLSHIM_ENTRY_ATTRIB(glFogCoordf##S, coord);                                                        \
         fogCoord(&coord);                                                                           \
     }                                                                                               \
     GLSHIM_EXPORT void glFogCoordd##S(GLdouble coord) {                                             \
-        GLSHIM_ENTRY(glFogCoordd##S, coord);                                                        \
+        GLSHIM_ENTRY_ATTRIB(glFogCoordd##S, coord);                                                        \
         fogCoord(&coord);                                                                           \
     }                                                                                               \
     GLSHIM_EXPORT void glFogCoordfv##S(const GLfloat* coord) {                                      \
-        GLSHIM_ENTRY(glFogCoordfv##S, coord);                                                       \
+        GLSHIM_ENTRY_ATTRIB(glFogCoordfv##S, coord);                                                       \
         fogCoord(coord);                                                                            \
     }                                                                                               \
     GLSHIM_EXPORT void glFogCoorddv##S(const GLdouble* coord) {                                     \
-        GLSHIM_ENTRY(glFogCoorddv##S, coord);                                                       \
+        GLSHIM_ENTRY_ATTRIB(glFogCoorddv##S, coord);                                                       \
         fogCoord(coord);                                                                            \
     }
 

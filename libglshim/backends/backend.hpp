@@ -201,6 +201,9 @@ public:
     // glshim gave the driver current values itself (immediate mode it passed through): the next
     // sync gives all of them again.
     virtual void driverCurrentChanged() {}
+    // The driver draws the immediate-mode vertices it buffered (glshim passed them as primitives
+    // of `mode`) now rather than at its next flush.
+    virtual void flushDriverVertices(GLenum /*mode*/) {}
     // Capabilities, queries and errors glshim does not answer itself.
     virtual void enableCap(GLenum, bool) {}
     virtual bool isEnabledCap(GLenum, GLboolean*) { return false; }

@@ -148,6 +148,11 @@ struct Context {
     bool passthroughBegin = false;
     bool passthroughMaterialDirty = false;  // a material changed since the last passthrough vertex
     bool passthroughCurrentFromDriver = false;  // the driver's glArrayElement set current values
+    // The driver may hold vertices of passed-through blocks it has not drawn yet (a GL driver
+    // buffers immediate mode until a state change, which glshim's own commands never show it):
+    // the next state command glshim runs makes it draw them (api::flushDriverVertices).
+    bool driverVerticesPending = false;
+    GLenum passthroughMode = GL_POINTS;  // the last passed-through block's mode
 
     // Counts the entry points glshim ran (GLSHIM_ENTRY): the driver's copy of glshim's state is
     // brought up to date before a forwarded command only when it moved (forward::beforeCall).

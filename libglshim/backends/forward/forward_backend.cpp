@@ -409,6 +409,13 @@ void ForwardBackend::popAttrib() {
     currentSynced_ = false;
 }
 
+// NOTE: a draw of no vertices in the blocks' own mode: every draw makes a driver draw what it
+// buffered first (Mesa: FLUSH_FOR_DRAW), and this one validates as the blocks did and draws
+// nothing. Without it the driver may draw them only at its teardown (a program's atexit).
+void ForwardBackend::flushDriverVertices(GLenum mode) {
+    if (auto* f = driver().drawArrays.get()) f(mode, 0, 0);
+}
+
 bool ForwardBackend::compilesLists() const {
     Driver& d = driver();
     return d.genLists.get() && d.newList.get() && d.endList.get() && d.callList.get() && d.deleteLists.get();

@@ -15,6 +15,7 @@ public:
     void sync(const DriverSync& s) override;
     void driverLightingChanged() override { lightingSynced_ = false; }
     void driverCurrentChanged() override { currentSynced_ = false; }
+    void flushDriverVertices(GLenum mode) override;
     void enableCap(GLenum cap, bool on) override;
     bool isEnabledCap(GLenum cap, GLboolean* out) override;
     bool getBooleanv(GLenum pname, GLboolean* out) override;
