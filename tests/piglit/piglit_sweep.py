@@ -13,8 +13,11 @@ natively but not under glshim, and writes every result to --out as CSV.
 usage: piglit_sweep.py --lib build/lib/libglshim.so [--selection all|FILE] [--modes native,preload,dropin]
                        [--platform surfaceless_egl|glx] [--jobs N] [--timeout S] [--out DIR]
                        [--backend forward|core] [--filter REGEX] [--expect FILE] [--baseline CSV]
+                       [--lit-report REGEX]
 --expect names the runs allowed to end otherwise than the native run ("test mode status # why");
 --baseline takes the native results of an earlier run's results.csv instead of running them.
+--lit-report lists the tests it matches (default light|material) with the vertices glshim lit in
+each mode (GLSHIM_STATS), which results.csv also has for every run (glshim_lit).
 The exit status is 1 when a test that passes natively does not pass under glshim (and is not
 expected not to), 2 when piglit is missing.
 """
@@ -94,6 +97,8 @@ def run_one(name, test, mode, args):
     env.pop("LD_PRELOAD", None)
     if args.backend:
         env["GLSHIM_BACKEND"] = args.backend
+    if mode != "native":
+        env["GLSHIM_STATS"] = "1"  # what glshim lit, per context, at exit (glshim_lit in results.csv)
     if mode == "preload":
         env["LD_PRELOAD"] = os.path.abspath(args.lib)
     elif mode == "dropin":
@@ -139,8 +144,14 @@ def select(tests, selection, platform, regex):
 
 def reason(out):
     """A one-line reason from a failing run's output (its last meaningful line)."""
-    lines = [l.strip() for l in out.splitlines() if l.strip() and not l.startswith("PIGLIT:")]
+    lines = [l.strip() for l in out.splitlines()
+             if l.strip() and not l.startswith("PIGLIT:") and not l.startswith("glshim stats:")]
     return (lines[-1] if lines else "")[:160]
+
+
+def vertices_lit(out):
+    """The vertices glshim lit in one run, summed over its contexts (GLSHIM_STATS lines)."""
+    return sum(int(m.group(1)) for m in re.finditer(r"^glshim stats: .* vertices_lit (\d+) ", out, re.M))
 
 
 def main():
@@ -156,6 +167,8 @@ def main():
     ap.add_argument("--out", default="")
     ap.add_argument("--expect", default="", help="file of 'name mode status' lines a test allows instead of pass")
     ap.add_argument("--baseline", default="", help="results.csv whose native results stand for this run's")
+    ap.add_argument("--lit-report", default="light|material",
+                    help="tests (regex) whose vertices glshim lit are listed after the table ('' for none)")
     args = ap.parse_args()
     if not os.path.isdir(PIGLIT_ROOT):
         print("piglit_sweep: piglit is not installed (Debian package piglit)", file=sys.stderr)
@@ -188,9 +201,11 @@ def main():
         os.makedirs(args.out, exist_ok=True)
         with open(os.path.join(args.out, "results.csv"), "w", newline="") as f:
             w = csv.writer(f)
-            w.writerow(["test", "mode", "status", "seconds", "reason"])
+            w.writerow(["test", "mode", "status", "seconds", "glshim_lit", "reason"])
             for (name, mode), (status, secs) in sorted(results.items()):
-                w.writerow([name, mode, status, "%.2f" % secs, "" if status == "pass" else reason(outputs[(name, mode)])])
+                out = outputs[(name, mode)]
+                w.writerow([name, mode, status, "%.2f" % secs, "" if mode == "native" else vertices_lit(out),
+                            "" if status == "pass" else reason(out)])
     print("piglit: %d tests, platform %s%s, %.0f s" % (len(names), args.platform,
                                                       ", GLSHIM_BACKEND=" + args.backend if args.backend else "",
                                                       time.monotonic() - t0))
@@ -228,6 +243,16 @@ def main():
             print("passing natively, expected not to under glshim (tests/piglit/expected.txt says why): %d" % len(expected))
             for n, m, st in expected:
                 print("  %-60s %-8s %-7s (got %s)" % (n, m, st, results[(n, m)][0]))
+    # The lighting tests: glshim, not the driver, lit them (the vertices it lit, per mode).
+    lighting = [n for n in names if re.search(args.lit_report, n)] if args.lit_report else []
+    if lighting:
+        glshim_modes = [m for m in modes if m != "native"]
+        print("lighting tests (%s): status, and vertices glshim lit" % args.lit_report)
+        for n in lighting:
+            cells = ["%s %s" % (m, results[(n, m)][0]) if m == "native"
+                     else "%s %s lit %d" % (m, results[(n, m)][0], vertices_lit(outputs[(n, m)]))
+                     for m in ["native"] + glshim_modes if (n, m) in results]
+            print("  %-60s %s" % (n, ", ".join(cells)))
     return 1 if regressions else 0
 
 
