@@ -14,7 +14,7 @@ fail() { echo "FAIL: $*"; exit 1; }
 link() {
   local name=$1 source=$2 dropped=$3
   shift 3
-  "$cc" -std=c99 -Wall -o "$tmp/$name" "$source" -Wl,--as-needed -L"$lib" -lglshim "$@" -Wl,-rpath,"$lib"
+  "$cc" -std=c99 -Wall -I"$src/tests/common" -o "$tmp/$name" "$source" -Wl,--as-needed -L"$lib" -lglshim "$@" -Wl,-rpath,"$lib"
   if readelf -d "$tmp/$name" | grep NEEDED | grep -q "$dropped"; then
     fail "$name: the linker kept $dropped: the test would not test --as-needed"
   fi

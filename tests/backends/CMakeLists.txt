@@ -35,6 +35,10 @@ target_link_libraries(glshim_sdl_like PRIVATE X11::X11 ${CMAKE_DL_LIBS})
 add_executable(glshim_waffle_like waffle_like.c)
 target_compile_options(glshim_waffle_like PRIVATE -Wall -Wextra -Werror)
 target_link_libraries(glshim_waffle_like PRIVATE ${CMAKE_DL_LIBS})
+# They all draw the scene of tests/common/lit_triangle.h.
+foreach(program glshim_glx_lit glshim_egl_lit glshim_sdl_like glshim_waffle_like)
+  target_include_directories(${program} PRIVATE ${PROJECT_SOURCE_DIR}/tests/common)
+endforeach()
 add_test(NAME dropin_sdl_like_glx_xvfb
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_loader.sh $<TARGET_FILE:glshim> $<TARGET_FILE:glshim_sdl_like>
           xvfb-run -a -s "-screen 0 640x480x24 -noreset")

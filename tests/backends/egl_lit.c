@@ -8,6 +8,8 @@
 #include <dlfcn.h>
 #include <stdio.h>
 
+#include "lit_triangle.h"
+
 int main(void) {
     EGLDisplay dpy = eglGetDisplay(EGL_DEFAULT_DISPLAY);
     if (dpy == EGL_NO_DISPLAY || !eglInitialize(dpy, NULL, NULL)) { fprintf(stderr, "no display\n"); return 2; }
@@ -21,36 +23,9 @@ int main(void) {
         fprintf(stderr, "no context\n");
         return 2;
     }
-    PFNGLGENFRAMEBUFFERSPROC genFramebuffers = (PFNGLGENFRAMEBUFFERSPROC)eglGetProcAddress("glGenFramebuffers");
-    PFNGLBINDFRAMEBUFFERPROC bindFramebuffer = (PFNGLBINDFRAMEBUFFERPROC)eglGetProcAddress("glBindFramebuffer");
-    PFNGLGENRENDERBUFFERSPROC genRenderbuffers = (PFNGLGENRENDERBUFFERSPROC)eglGetProcAddress("glGenRenderbuffers");
-    PFNGLBINDRENDERBUFFERPROC bindRenderbuffer = (PFNGLBINDRENDERBUFFERPROC)eglGetProcAddress("glBindRenderbuffer");
-    PFNGLRENDERBUFFERSTORAGEPROC storage = (PFNGLRENDERBUFFERSTORAGEPROC)eglGetProcAddress("glRenderbufferStorage");
-    PFNGLFRAMEBUFFERRENDERBUFFERPROC attach =
-        (PFNGLFRAMEBUFFERRENDERBUFFERPROC)eglGetProcAddress("glFramebufferRenderbuffer");
-    GLuint fbo = 0, rb = 0;
-    genFramebuffers(1, &fbo);
-    bindFramebuffer(GL_FRAMEBUFFER, fbo);
-    genRenderbuffers(1, &rb);
-    bindRenderbuffer(GL_RENDERBUFFER, rb);
-    storage(GL_RENDERBUFFER, GL_RGBA8, 64, 64);
-    attach(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, rb);
-    glViewport(0, 0, 64, 64);
-
-    glClearColor(0.0f, 0.0f, 0.5f, 1.0f);
-    glClear(GL_COLOR_BUFFER_BIT);
-    glEnable(GL_LIGHTING);
-    glEnable(GL_LIGHT0);
-    glBegin(GL_TRIANGLES);
-    glNormal3f(0.0f, 0.0f, 1.0f);
-    glVertex2f(-1.0f, -1.0f);
-    glVertex2f(1.0f, -1.0f);
-    glVertex2f(-1.0f, 1.0f);
-    glEnd();
-    glFinish();
-    unsigned char px[4] = {0, 0, 0, 0};
-    glReadPixels(16, 16, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, px);
-    printf("pixel %d %d %d\n", px[0], px[1], px[2]);
+    if (!bind_lit_triangle_fbo(eglGetProcAddress, glViewport)) { fprintf(stderr, "no framebuffer objects\n"); return 2; }
+    const struct LitTriangleGL scene = LIT_TRIANGLE_LINKED;
+    draw_lit_triangle(&scene, NULL);
 
     /* Under glshim a dlopen of the GL library answers glshim's own handle: glshim names the
      * driver's function itself. */

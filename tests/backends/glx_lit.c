@@ -6,6 +6,8 @@
 #include <dlfcn.h>
 #include <stdio.h>
 
+#include "lit_triangle.h"
+
 int main(void) {
     Display* dpy = XOpenDisplay(NULL);
     if (!dpy) { fprintf(stderr, "no display\n"); return 2; }
@@ -19,20 +21,8 @@ int main(void) {
     GLXContext ctx = glXCreateContext(dpy, vi, NULL, True);
     if (!ctx || !glXMakeCurrent(dpy, win, ctx)) { fprintf(stderr, "no context\n"); return 2; }
 
-    glClearColor(0.0f, 0.0f, 0.5f, 1.0f);
-    glClear(GL_COLOR_BUFFER_BIT);
-    glEnable(GL_LIGHTING);
-    glEnable(GL_LIGHT0);
-    glBegin(GL_TRIANGLES);
-    glNormal3f(0.0f, 0.0f, 1.0f);
-    glVertex2f(-1.0f, -1.0f);
-    glVertex2f(1.0f, -1.0f);
-    glVertex2f(-1.0f, 1.0f);
-    glEnd();
-    glFinish();
-    unsigned char px[4] = {0, 0, 0, 0};
-    glReadPixels(16, 16, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, px);
-    printf("pixel %d %d %d\n", px[0], px[1], px[2]);
+    const struct LitTriangleGL scene = LIT_TRIANGLE_LINKED;
+    draw_lit_triangle(&scene, NULL);
 
     /* What the driver itself has enabled: its own glIsEnabled, not the program's view. */
     /* Under glshim a dlopen of the GL library answers glshim's own handle: glshim names the

@@ -9,6 +9,8 @@
 #include <stdio.h>
 #include <string.h>
 
+#include "lit_triangle.h"
+
 typedef void (*Fn)(void);
 
 static void* gl;
@@ -58,20 +60,8 @@ int main(void) {
     GLXContext ctx = createContext(dpy, vi, NULL, True);
     if (!ctx || !makeCurrent(dpy, win, ctx)) { fprintf(stderr, "no context\n"); return 2; }
 
-    clearColor(0.0f, 0.0f, 0.5f, 1.0f);
-    clear(GL_COLOR_BUFFER_BIT);
-    enable(GL_LIGHTING);
-    enable(GL_LIGHT0);
-    begin(GL_TRIANGLES);
-    normal3f(0.0f, 0.0f, 1.0f);
-    vertex2f(-1.0f, -1.0f);
-    vertex2f(1.0f, -1.0f);
-    vertex2f(-1.0f, 1.0f);
-    end();
-    finish();
-    unsigned char px[4] = {0, 0, 0, 0};
-    readPixels(16, 16, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, px);
-    printf("pixel %d %d %d\n", px[0], px[1], px[2]);
+    const struct LitTriangleGL scene = {clearColor, clear, enable, begin, end, normal3f, vertex2f, finish, readPixels};
+    draw_lit_triangle(&scene, NULL);
     /* What glshim's handle answered: glshim's own function, or the driver's. */
     printf("handle_is_glshim %d\n", dlsym(gl, "glshimVersion") != NULL);
     makeCurrent(dpy, None, NULL);

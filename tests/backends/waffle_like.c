@@ -10,6 +10,8 @@
 #include <stdio.h>
 #include <string.h>
 
+#include "lit_triangle.h"
+
 typedef void (*Fn)(void);
 
 static void *egl, *opengl;
@@ -65,37 +67,9 @@ int main(void) {
         fprintf(stderr, "no context\n");
         return 2;
     }
-    /* Framebuffer objects through eglGetProcAddress, as a toolkit's loader takes extensions. */
-    PFNGLGENFRAMEBUFFERSPROC genFramebuffers = (PFNGLGENFRAMEBUFFERSPROC)eglGetProcAddress("glGenFramebuffers");
-    PFNGLBINDFRAMEBUFFERPROC bindFramebuffer = (PFNGLBINDFRAMEBUFFERPROC)eglGetProcAddress("glBindFramebuffer");
-    PFNGLGENRENDERBUFFERSPROC genRenderbuffers = (PFNGLGENRENDERBUFFERSPROC)eglGetProcAddress("glGenRenderbuffers");
-    PFNGLBINDRENDERBUFFERPROC bindRenderbuffer = (PFNGLBINDRENDERBUFFERPROC)eglGetProcAddress("glBindRenderbuffer");
-    PFNGLRENDERBUFFERSTORAGEPROC storage = (PFNGLRENDERBUFFERSTORAGEPROC)eglGetProcAddress("glRenderbufferStorage");
-    PFNGLFRAMEBUFFERRENDERBUFFERPROC attach =
-        (PFNGLFRAMEBUFFERRENDERBUFFERPROC)eglGetProcAddress("glFramebufferRenderbuffer");
-    GLuint fbo = 0, rb = 0;
-    genFramebuffers(1, &fbo);
-    bindFramebuffer(GL_FRAMEBUFFER, fbo);
-    genRenderbuffers(1, &rb);
-    bindRenderbuffer(GL_RENDERBUFFER, rb);
-    storage(GL_RENDERBUFFER, GL_RGBA8, 64, 64);
-    attach(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, rb);
-    glViewport(0, 0, 64, 64);
-
-    glClearColor(0.0f, 0.0f, 0.5f, 1.0f);
-    glClear(GL_COLOR_BUFFER_BIT);
-    glEnable(GL_LIGHTING);
-    glEnable(GL_LIGHT0);
-    glBegin(GL_TRIANGLES);
-    glNormal3f(0.0f, 0.0f, 1.0f);
-    glVertex2f(-1.0f, -1.0f);
-    glVertex2f(1.0f, -1.0f);
-    glVertex2f(-1.0f, 1.0f);
-    glEnd();
-    glFinish();
-    unsigned char px[4] = {0, 0, 0, 0};
-    glReadPixels(16, 16, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, px);
-    printf("pixel %d %d %d\n", px[0], px[1], px[2]);
+    if (!bind_lit_triangle_fbo(eglGetProcAddress, glViewport)) { fprintf(stderr, "no framebuffer objects\n"); return 2; }
+    const struct LitTriangleGL scene = LIT_TRIANGLE_LINKED;
+    draw_lit_triangle(&scene, NULL);
     printf("handle_is_glshim %d\n", dlsym(opengl, "glshimVersion") != NULL && dlsym(egl, "glshimVersion") != NULL);
     eglMakeCurrent(dpy, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
     eglDestroyContext(dpy, ctx);
