@@ -69,21 +69,22 @@ bool recordVertex(Context& c, const glm::vec4& position, F&& replay) {
 
 }  // namespace glshim::api
 
-// Records `call` (an expression re-issuing this entry point with by-value arguments) into the list
-// being compiled, and returns from the entry point under GL_COMPILE.
-#define GLSHIM_COMPILE(call)                                                                        \
+// While a list is compiled and `also` holds (an expression that may name the context rc_),
+// records `call` (an expression re-issuing this entry point with by-value arguments) into it, and
+// returns from the entry point under GL_COMPILE.
+#define GLSHIM_COMPILE_IF(also, call)                                                               \
     do {                                                                                            \
         if (::glshim::state::Context* rc_ = ::glshim::state::current();                             \
-            rc_ && ::glshim::api::compiling(*rc_)) {                                                \
+            rc_ && ::glshim::api::compiling(*rc_) && (also)) {                                      \
             if (::glshim::api::recordCommand(*rc_, [=](::glshim::state::Context&) { call; })) return; \
         }                                                                                           \
     } while (0)
 
-// As GLSHIM_COMPILE for a v-form: copies `count` (≤ N) elements of `ptr` now; `call` uses P_.
-#define GLSHIM_COMPILE_V(T, N, count, ptr, call)                                                    \
+// As GLSHIM_COMPILE_IF for a v-form: copies `count` (≤ N) elements of `ptr` now; `call` uses P_.
+#define GLSHIM_COMPILE_V_IF(also, T, N, count, ptr, call)                                           \
     do {                                                                                            \
         if (::glshim::state::Context* rc_ = ::glshim::state::current();                             \
-            rc_ && ::glshim::api::compiling(*rc_)) {                                                \
+            rc_ && ::glshim::api::compiling(*rc_) && (also)) {                                      \
             std::array<T, N> a_{};                                                                  \
             const bool has_ = (ptr) != nullptr;                                                     \
             const int n_ = (count);                                                                 \
@@ -95,6 +96,9 @@ bool recordVertex(Context& c, const glm::vec4& position, F&& replay) {
                 return;                                                                             \
         }                                                                                           \
     } while (0)
+
+#define GLSHIM_COMPILE(call) GLSHIM_COMPILE_IF(true, call)
+#define GLSHIM_COMPILE_V(T, N, count, ptr, call) GLSHIM_COMPILE_V_IF(true, T, N, count, ptr, call)
 
 namespace glshim::api {
 

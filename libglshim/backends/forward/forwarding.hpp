@@ -50,54 +50,15 @@ extern const std::size_t kOsmesaForwarderCount;
 
 // Where glshim keeps the list being compiled (compilesInGlshim), records `call` (re-issuing this
 // entry point with by-value arguments) and returns under GL_COMPILE.
-#define GLSHIM_COMPILE_FORWARDED(call)                                                              \
-    do {                                                                                            \
-        if (::glshim::state::Context* rc_ = ::glshim::state::current();                             \
-            rc_ && ::glshim::api::compiling(*rc_) && ::glshim::forward::compilesInGlshim(*rc_)) {   \
-            if (::glshim::api::recordCommand(*rc_, [=](::glshim::state::Context&) { call; })) return; \
-        }                                                                                           \
-    } while (0)
+#define GLSHIM_COMPILE_FORWARDED(call) GLSHIM_COMPILE_IF(::glshim::forward::compilesInGlshim(*rc_), call)
+// As GLSHIM_COMPILE_FORWARDED for a v-form: copies `count` (≤ N) elements of `ptr` now; `call` uses P_.
+#define GLSHIM_COMPILE_FORWARDED_V(T, N, count, ptr, call) \
+    GLSHIM_COMPILE_V_IF(::glshim::forward::compilesInGlshim(*rc_), T, N, count, ptr, call)
 
 // A forwarded command legal between glBegin and glEnd, while a list is compiled: glshim records it
 // itself where it keeps the list, or where a glBegin of the list is open (the driver could not
 // keep it among glshim's vertices); it returns under GL_COMPILE.
-#define GLSHIM_COMPILE_INSIDE_BEGIN_END(call)                                                       \
-    do {                                                                                            \
-        if (::glshim::state::Context* rc_ = ::glshim::state::current();                             \
-            rc_ && ::glshim::api::compiling(*rc_) &&                                                \
-            (rc_->lists.block || ::glshim::forward::compilesInGlshim(*rc_))) {                      \
-            if (::glshim::api::recordCommand(*rc_, [=](::glshim::state::Context&) { call; })) return; \
-        }                                                                                           \
-    } while (0)
-#define GLSHIM_COMPILE_INSIDE_BEGIN_END_V(T, N, count, ptr, call)                                   \
-    do {                                                                                            \
-        if (::glshim::state::Context* rc_ = ::glshim::state::current();                             \
-            rc_ && ::glshim::api::compiling(*rc_) &&                                                \
-            (rc_->lists.block || ::glshim::forward::compilesInGlshim(*rc_))) {                      \
-            std::array<T, N> a_{};                                                                  \
-            const bool has_ = (ptr) != nullptr;                                                     \
-            for (int k_ = 0; has_ && k_ < (count) && k_ < (N); ++k_) a_[static_cast<std::size_t>(k_)] = (ptr)[k_]; \
-            if (::glshim::api::recordCommand(*rc_, [=](::glshim::state::Context&) {                 \
-                    const T* P_ = has_ ? a_.data() : nullptr;                                       \
-                    call;                                                                           \
-                }))                                                                                 \
-                return;                                                                             \
-        }                                                                                           \
-    } while (0)
-
-// As GLSHIM_COMPILE_FORWARDED for a v-form: copies `count` (≤ N) elements of `ptr` now; `call` uses P_.
-#define GLSHIM_COMPILE_FORWARDED_V(T, N, count, ptr, call)                                          \
-    do {                                                                                            \
-        if (::glshim::state::Context* rc_ = ::glshim::state::current();                             \
-            rc_ && ::glshim::api::compiling(*rc_) && ::glshim::forward::compilesInGlshim(*rc_)) {   \
-            std::array<T, N> a_{};                                                                  \
-            const bool has_ = (ptr) != nullptr;                                                     \
-            const int n_ = (count);                                                                 \
-            for (int k_ = 0; has_ && k_ < n_ && k_ < (N); ++k_) a_[static_cast<std::size_t>(k_)] = (ptr)[k_]; \
-            if (::glshim::api::recordCommand(*rc_, [=](::glshim::state::Context&) {                 \
-                    const T* P_ = has_ ? a_.data() : nullptr;                                       \
-                    call;                                                                           \
-                }))                                                                                 \
-                return;                                                                             \
-        }                                                                                           \
-    } while (0)
+#define GLSHIM_COMPILE_INSIDE_BEGIN_END(call) \
+    GLSHIM_COMPILE_IF(rc_->lists.block || ::glshim::forward::compilesInGlshim(*rc_), call)
+#define GLSHIM_COMPILE_INSIDE_BEGIN_END_V(T, N, count, ptr, call) \
+    GLSHIM_COMPILE_V_IF(rc_->lists.block || ::glshim::forward::compilesInGlshim(*rc_), T, N, count, ptr, call)
