@@ -4,6 +4,8 @@
 Each program of the list (tests/programs/programs.txt) runs under Xvfb with the frame grabber
 (frame_grab.so: a virtual clock, a fixed pid, and the N-th swap read back) once per mode:
   native   Mesa alone
+  again    Mesa alone once more: what differs between two native runs is the program's own
+           nondeterminism (random particles, threads), the floor for the comparisons below
   preload  LD_PRELOAD=libglshim.so after the grabber
   dropin   LD_LIBRARY_PATH=<build>/lib/dropin (the program "relinked" against glshim)
 The frames of the glshim modes are compared with the native one pixel by pixel; the table gives
@@ -11,7 +13,7 @@ the exit status, the pixels that differ by more than 1/255 and by more than 8/25
 the largest difference, and what GLSHIM_STATS reports (vertices glshim lit, its batches, the
 origin of the context). Side-by-side images (native | glshim | difference x4) go to --out.
 
-usage: programs.py --build build [--list FILE] [--modes native,preload,dropin] [--out DIR]
+usage: programs.py --build build [--list FILE] [--modes native,again,preload,dropin] [--out DIR]
                    [--filter REGEX] [--timeout S]
 The exit status is 1 when a program that gives a frame natively does not give one under glshim.
 """
@@ -96,7 +98,7 @@ def run(argv, mode, frame, out_ppm, build, timeout, home):
     env.setdefault("USER", "glshim")  # foobillardplus copies $USER unchecked
     env.setdefault("LOGNAME", env["USER"])
     env.pop("GLSHIM_STATS", None)
-    if mode == "native":
+    if mode in ("native", "again"):
         env["LD_PRELOAD"] = grab
     elif mode == "preload":
         env["LD_PRELOAD"] = grab + " " + lib
@@ -137,7 +139,7 @@ def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--build", required=True)
     ap.add_argument("--list", default=os.path.join(HERE, "programs.txt"))
-    ap.add_argument("--modes", default="native,preload,dropin")
+    ap.add_argument("--modes", default="native,again,preload,dropin")
     ap.add_argument("--out", default="out/programs")
     ap.add_argument("--filter")
     ap.add_argument("--timeout", type=float, default=120)
@@ -181,12 +183,13 @@ def main():
                     else:
                         cells = ["size", f"{w2}x{h2}", "", f"{w * h}"]
                 os.unlink(ppm)
-            elif mode != "native" and "native" in frames:
+            elif mode not in ("native", "again") and "native" in frames:
                 failures.append(f"{name} ({mode}: status {status}, no frame)")
-            lit, batches, origin = stats_summary(stats) if mode != "native" else (0, 0, "")
+            glshim = mode not in ("native", "again")
+            lit, batches, origin = stats_summary(stats) if glshim else (0, 0, "")
             shown = "frame" if got else str(status)
             line = (f"{name:<16} {mode:<8} {shown:<8} {cells[0]:>7} {cells[1]:>7} {cells[2]:>4} {cells[3]:>7} "
-                    + (f"{lit:>11} {batches:>9} {origin}" if mode != "native" else ""))
+                    + (f"{lit:>11} {batches:>9} {origin}" if glshim else ""))
             table.append(line.rstrip())
             print(line.rstrip(), flush=True)
     with open(os.path.join(args.out, "summary.txt"), "w") as f:

@@ -8,7 +8,7 @@
 set -euo pipefail
 ROOT="$(cd "$(dirname "$0")/../.." && pwd)"
 BUILD="${GLSHIM_BUILD_DIR:-$ROOT/build}"
-PROGRAM_PACKAGES=(xscreensaver-gl xscreensaver-gl-extra chromium-bsu foobillardplus neverball armagetronad
+PROGRAM_PACKAGES=(xscreensaver-gl xscreensaver-gl-extra chromium-bsu foobillardplus neverball
                   extremetuxracer xvfb xauth)
 missing=()
 for p in "${PROGRAM_PACKAGES[@]}"; do
