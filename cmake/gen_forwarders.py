@@ -273,7 +273,7 @@ def generate(api, cxx, out_dir):
         pfn = "%s (*)(%s)" % (ret, ", ".join(plist) if plist else "void")
         impl = "glshim_fwd_" + name
         out.append('extern "C" {')
-        out.append("static %s %s(%s) {" % (ret, impl, ", ".join(plist) if plist else "void"))
+        out.append("__attribute__((visibility(\"hidden\"))) %s %s(%s) {" % (ret, impl, ", ".join(plist) if plist else "void"))
         out.append("    static constinit glshim::forward::Proc<%s> real_(\"%s\");" % (pfn, name))
         if api == "gl":
             out.extend(gl_body(name, ret, plist, argnames, legacy, core_profile))

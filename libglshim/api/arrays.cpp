@@ -336,7 +336,8 @@ void drawElements(Context& c, GLenum mode, GLsizei count, GLenum type, const voi
     if (count == 0 || !vertexArrayEnabled(c)) return recordEmptyDraw(c);
     const std::size_t n = static_cast<std::size_t>(count);
     const std::size_t bytes = n * indexSize(type);
-    std::vector<std::uint32_t> idx(n);
+    // Allocated once the indices are known to exist: a count past the buffer's end costs nothing.
+    std::vector<std::uint32_t> idx;
     BufferMaps maps(c.backendImpl.get());
     if (const GLuint name = elementArrayBuffer(c)) {
         // The indices pointer is an offset into the element array buffer (§2.9.2).
@@ -353,11 +354,13 @@ void drawElements(Context& c, GLenum mode, GLsizei count, GLenum type, const voi
         }
         const std::uintptr_t offset = reinterpret_cast<std::uintptr_t>(indices);
         if (!data || offset > size || size - offset < bytes) return drawError(c, GL_INVALID_OPERATION);
+        idx.resize(n);
         readIndices(type, data + offset, n, idx.data());
         maps.release();
     } else if (!indices) {
         return drawError(c, GL_INVALID_VALUE);  // a glshim guard, as for NULL v-form pointers
     } else {
+        idx.resize(n);
         readIndices(type, indices, n, idx.data());
     }
     DrawSources s;
