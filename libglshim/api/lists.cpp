@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cstring>
+#include <malloc.h>
 #include <new>
 
 #include "api/passthrough.hpp"
@@ -35,7 +36,7 @@ void applyAttribs(Context& c, const geometry::VertexIn& v, unsigned mask) {
 // of a dereferenced draw call.
 class BlockExtras final : public backends::ExtraAttributes {
 public:
-    BlockExtras(const geometry::SoaBatch& vertices, const state::CarriedColumns& carried, bool normals)
+    BlockExtras(const geometry::FrozenBatch& vertices, const state::CarriedColumns& carried, bool normals)
         : vertices_(vertices), carried_(carried) {
         mask = carried.mask | (normals ? kAttrNormal : 0u);
     }
@@ -43,9 +44,9 @@ public:
         if (bit == kAttrNormal) {
             for (std::size_t i = 0; i < n; ++i) {
                 const std::size_t s = serials[i];
-                out[4 * i] = vertices_.nx[s];
-                out[4 * i + 1] = vertices_.ny[s];
-                out[4 * i + 2] = vertices_.nz[s];
+                out[4 * i] = vertices_.column(4)[s];
+                out[4 * i + 1] = vertices_.column(5)[s];
+                out[4 * i + 2] = vertices_.column(6)[s];
                 out[4 * i + 3] = 0.0f;
             }
             return;
@@ -58,7 +59,7 @@ public:
     }
 
 private:
-    const geometry::SoaBatch& vertices_;
+    const geometry::FrozenBatch& vertices_;
     const state::CarriedColumns& carried_;
 };
 
@@ -88,7 +89,7 @@ void replayBlock(Context& c, const GeometryBlock& b) {
         std::all_of(b.explicitAttribs.begin(), b.explicitAttribs.end(), [mask](std::uint8_t a) { return a == mask; });
     // In bulk the pipeline asks the block itself for the vertices' extra attributes; one by one,
     // the pipeline keeps them from the current values.
-    const BlockExtras extras(b.vertices, b.carried, c.texgenUsed && (mask & kAttrNormal));
+    const BlockExtras extras(b.vertices, b.carried(), c.texgenUsed && (mask & kAttrNormal));
     if (!begins) {
         c.setError(GL_INVALID_OPERATION);  // the recorded glBegin fails; its vertices join the open one
     } else if (through) {
@@ -127,9 +128,9 @@ void replayBlock(Context& c, const GeometryBlock& b) {
         for (; m < b.markers.size() && b.markers[m].first == i; ++m) b.markers[m].second(c);
         const geometry::VertexIn v = b.vertices.at(i);
         applyAttribs(c, v, b.explicitAttribs[i]);
-        if (c.passthroughBegin && b.carried.mask) {
+        if (c.passthroughBegin && b.carried().mask) {
             flushPassthroughAttributes(c);
-            passCarried(b.carried, i);
+            passCarried(b.carried(), i);
         }
         if (c.insideBeginEnd) submitVertex(c, v.position);
     }
@@ -227,10 +228,26 @@ void freeDriverLists(Context& c) {
 }
 
 // A list that goes away (deleted, or replaced by glEndList): its driver lists are freed with it.
+// The lit colors kept for its blocks go at once (in this context; another context sharing the
+// list evicts them as least recently used, and block ids are never reused).
 void dropList(Context& c, const std::shared_ptr<const DisplayList>& list) {
-    if (!list || list->driverLists.empty()) return;
+    if (!list) return;
+    for (const std::uint64_t id : list->blockIds) c.pipeline.forgetLit(id);
+    if (list->driverLists.empty()) return;
     auto& pending = L(c).driverListsToFree;
     pending.insert(pending.end(), list->driverLists.begin(), list->driverLists.end());
+}
+
+// NOTE: after a deletion of many lists or of many vertices, the allocator hands its free pages
+// back to the system (glibc keeps small freed blocks in its arenas otherwise): a program that
+// deletes its lists gets the memory back, as it would from Mesa.
+void giveBackMemory(std::size_t lists, std::size_t vertices) {
+#ifdef __GLIBC__
+    if (lists >= 1024 || vertices >= (std::size_t{1} << 16)) malloc_trim(0);
+#else
+    (void)lists;
+    (void)vertices;
+#endif
 }
 
 // The driver list of one run of forwarded commands, executed in its place in the list.
@@ -282,11 +299,11 @@ bool recordCommand(Context& c, std::function<void(Context&)> replay) {
         if (lists.blockAttribs) {
             const geometry::VertexIn values = lists.blockCurrent;
             const unsigned mask = lists.blockAttribs;
-            b.markers.emplace_back(b.vertices.size(), [values, mask](Context& cc) { applyAttribs(cc, values, mask); });
+            b.markers.emplace_back(lists.blockVertices.size(), [values, mask](Context& cc) { applyAttribs(cc, values, mask); });
             lists.blockAttribs = 0;
             b.tailAttribs = 0;
         }
-        b.markers.emplace_back(b.vertices.size(), std::move(replay));
+        b.markers.emplace_back(lists.blockVertices.size(), std::move(replay));
     } else
         lists.compiling->commands.push_back(std::move(replay));
     return lists.compilingMode == GL_COMPILE;
@@ -303,9 +320,11 @@ bool recordGeometry(Context& c, GLenum mode, const geometry::SoaBatch& vertices,
     }
     auto block = std::make_shared<GeometryBlock>();
     block->mode = mode;
-    block->vertices = vertices;
+    block->vertices = geometry::FrozenBatch(vertices, explicitAttribs);
     block->explicitAttribs.assign(vertices.size(), static_cast<std::uint8_t>(explicitAttribs));
-    block->carried = std::move(carried);
+    if (carried.mask) block->carriedColumns = std::make_shared<const state::CarriedColumns>(std::move(carried));
+    lists.compiling->blockIds.push_back(block->id);
+    lists.compiling->vertices += block->vertices.size();
     lists.compiling->commands.push_back([block](Context& cc) {
         // A draw call fails between Begin and End (§2.6.3) and draws nothing.
         if (cc.insideBeginEnd) return cc.setError(GL_INVALID_OPERATION);
@@ -323,12 +342,13 @@ bool recordIndexedGeometry(Context& c, GLenum mode, const geometry::SoaBatch& un
     if (lists.block) return recordCommand(c, [](Context& cc) { cc.setError(GL_INVALID_OPERATION); });
     struct Indexed {
         GLenum mode;
-        geometry::SoaBatch unique;
+        geometry::FrozenBatch unique;
         std::vector<std::uint32_t> indices;
         unsigned attribs;
         state::CarriedColumns carried;
     };
-    auto rec = std::make_shared<const Indexed>(Indexed{mode, unique, indices, explicitAttribs, std::move(carried)});
+    auto rec = std::make_shared<const Indexed>(Indexed{mode, geometry::FrozenBatch(unique, explicitAttribs), indices, explicitAttribs, std::move(carried)});
+    lists.compiling->vertices += unique.size() + indices.size();
     lists.compiling->commands.push_back([rec](Context& cc) {
         if (cc.insideBeginEnd) return cc.setError(GL_INVALID_OPERATION);
         if (rec->indices.empty()) return;
@@ -347,28 +367,19 @@ bool recordIndexedGeometry(Context& c, GLenum mode, const geometry::SoaBatch& un
             return endPassthrough(cc);
         }
         // Attributes the draw did not take from arrays are the current values now.
-        geometry::SoaBatch batch = rec->unique;
+        // The recorded columns in place; what the recording did not set, the current values now.
+        geometry::SoaView batch = geometry::SoaView::of(rec->unique);
         const unsigned inherited = ~rec->attribs;
-        for (std::size_t i = 0; i < batch.size(); ++i) {
-            if (inherited & kAttrNormal) {
-                batch.nx[i] = cc.current.normal.x; batch.ny[i] = cc.current.normal.y; batch.nz[i] = cc.current.normal.z;
-            }
-            if (inherited & kAttrColor) {
-                batch.cr[i] = cc.current.color.r; batch.cg[i] = cc.current.color.g;
-                batch.cb[i] = cc.current.color.b; batch.ca[i] = cc.current.color.a;
-            }
-            if (inherited & kAttrSecondaryColor) {
-                batch.sr[i] = cc.current.secondaryColor.r; batch.sg[i] = cc.current.secondaryColor.g;
-                batch.sb[i] = cc.current.secondaryColor.b; batch.sa[i] = cc.current.secondaryColor.a;
-            }
-            if (inherited & kAttrTexCoord) {
-                batch.ts[i] = cc.current.texCoord.s; batch.tt[i] = cc.current.texCoord.t;
-                batch.tr[i] = cc.current.texCoord.p; batch.tq[i] = cc.current.texCoord.q;
-            }
-            if (inherited & kAttrEdgeFlag) batch.edge[i] = cc.current.edgeFlag ? 1 : 0;
+        if (inherited & kAttrNormal) batch.normal = geometry::Columns<3>{{}, cc.current.normal};
+        if (inherited & kAttrColor) batch.color = geometry::Columns<4>{{}, cc.current.color};
+        if (inherited & kAttrSecondaryColor) batch.secondaryColor = geometry::Columns<4>{{}, cc.current.secondaryColor};
+        if (inherited & kAttrTexCoord) batch.texCoord = geometry::Columns<4>{{}, cc.current.texCoord};
+        if (inherited & kAttrEdgeFlag) {
+            batch.edge = nullptr;
+            batch.edgeValue = cc.current.edgeFlag;
         }
-        const BlockExtras extras(batch, rec->carried, cc.texgenUsed && (rec->attribs & kAttrNormal));
-        cc.pipeline.drawIndexed(cc, rec->mode, geometry::SoaView::of(batch), rec->indices.data(), rec->indices.size(),
+        const BlockExtras extras(rec->unique, rec->carried, cc.texgenUsed && (rec->attribs & kAttrNormal));
+        cc.pipeline.drawIndexed(cc, rec->mode, batch, rec->indices.data(), rec->indices.size(),
                                 true, extras.mask ? &extras : nullptr);
         // As the recorded sequence of array elements would leave them (the last vertex's values).
         applyAttribs(cc, rec->unique.at(rec->indices.back()), rec->attribs);
@@ -385,6 +396,7 @@ bool recordBegin(Context& c, GLenum mode) {
         return recordCommand(c, [mode](Context&) { glBegin(mode); });
     }
     lists.block = std::make_unique<GeometryBlock>();
+    lists.blockVertices = geometry::SoaBatch{};
     lists.block->mode = mode;
     lists.blockAttribs = 0;
     return lists.compilingMode == GL_COMPILE;
@@ -395,7 +407,11 @@ bool recordEnd(Context& c) {
     if (!compiling(c)) return false;
     closeDriverSegment(c);
     if (!lists.block) return recordCommand(c, [](Context&) { glEnd(); });
+    lists.block->freeze(lists.blockVertices);
+    lists.blockVertices = geometry::SoaBatch{};  // a large block's storage goes now
     std::shared_ptr<const GeometryBlock> block(lists.block.release());
+    lists.compiling->blockIds.push_back(block->id);
+    lists.compiling->vertices += block->vertices.size();
     lists.compiling->commands.push_back([block](Context& cc) { replayBlock(cc, *block); });
     return lists.compilingMode == GL_COMPILE;
 }
@@ -425,7 +441,7 @@ bool recordVertexCompiling(Context& c, const glm::vec4& position, std::function<
     if (!lists.block) return recordCommand(c, std::move(replay));  // a vertex outside Begin in this list
     geometry::VertexIn v = lists.blockCurrent;
     v.position = position;
-    lists.block->vertices.push(v);
+    lists.blockVertices.push(v);
     lists.block->explicitAttribs.push_back(lists.blockAttribs);
     lists.blockAttribs = 0;  // attributes after this vertex start afresh
     lists.block->tailAttribs = 0;
@@ -451,13 +467,23 @@ GLSHIM_EXPORT GLuint glGenLists(GLsizei range) {
         return 0;
     }
     auto& lists = c->lists.lists;
-    // The first run of `range` unused names, scanning the gaps between used ones.
-    GLuint candidate = 1;
-    for (const auto& [name, list] : lists) {
-        if (name >= candidate && name - candidate >= static_cast<GLuint>(range)) break;
-        if (name >= candidate) candidate = name + 1;
+    // NOTE: names after the largest in use (as Mesa hands them out): one lookup, so a program's
+    // glGenLists(1) loop costs what it allocates. Only when the names above it run out are the
+    // gaps between used names scanned for a run of `range`.
+    const GLuint want = static_cast<GLuint>(range);
+    const GLuint top = lists.empty() ? 0u : lists.rbegin()->first;
+    GLuint candidate = 0;
+    if (0xFFFFFFFFu - top >= want) {
+        candidate = top + 1;
+    } else {
+        GLuint from = 1;
+        for (const auto& [name, list] : lists) {
+            if (name - from >= want) break;  // [from, name) is free and long enough
+            from = name + 1;
+        }
+        if (from != 0 && 0xFFFFFFFFu - from >= want - 1) candidate = from;
     }
-    if (candidate == 0 || 0xFFFFFFFFu - candidate < static_cast<GLuint>(range - 1)) {
+    if (candidate == 0) {
         c->setError(GL_OUT_OF_MEMORY);
         return 0;
     }
@@ -484,6 +510,7 @@ GLSHIM_EXPORT void glNewList(GLuint list, GLenum mode) {
     c->lists.compilingName = list;
     c->lists.compilingMode = mode;
     c->lists.block.reset();
+    c->lists.blockVertices = glshim::geometry::SoaBatch{};
     c->lists.openDriverList = 0;
 }
 
@@ -498,17 +525,23 @@ GLSHIM_EXPORT void glEndList(void) {
         // An unterminated glBegin: its primitive stays open when the list runs, for the
         // vertices and glEnd that follow it (another list, or immediate mode).
         lists.block->ended = false;
+        lists.block->freeze(lists.blockVertices);
+        lists.blockVertices = glshim::geometry::SoaBatch{};
         std::shared_ptr<const glshim::state::GeometryBlock> block(lists.block.release());
+        lists.compiling->blockIds.push_back(block->id);
+        lists.compiling->vertices += block->vertices.size();
         lists.compiling->commands.push_back([block](Context& cc) { replayBlock(cc, *block); });
     }
     // NOTE: the list is replaced only now, so a list can call its old definition while compiling.
     auto& slot = lists.lists[lists.compilingName];
     dropList(*c, slot);
+    const std::size_t replaced = slot ? slot->vertices : 0;
     slot = std::move(lists.compiling);
     lists.compiling.reset();
     lists.compilingName = 0;
     lists.compilingMode = 0;
     freeDriverLists(*c);
+    giveBackMemory(0, replaced);
 }
 
 GLSHIM_EXPORT void glCallList(GLuint list) {
@@ -568,9 +601,14 @@ GLSHIM_EXPORT void glDeleteLists(GLuint list, GLsizei range) {
     const GLuint room = 0xFFFFFFFFu - list;
     const GLuint last = static_cast<GLuint>(range - 1) > room ? 0xFFFFFFFFu : list + static_cast<GLuint>(range - 1);
     const auto from = lists.lower_bound(list), to = lists.upper_bound(last);
-    for (auto it = from; it != to; ++it) dropList(*c, it->second);
+    std::size_t gone = 0, vertices = 0;
+    for (auto it = from; it != to; ++it, ++gone) {
+        if (it->second) vertices += it->second->vertices;
+        dropList(*c, it->second);
+    }
     lists.erase(from, to);
     freeDriverLists(*c);
+    giveBackMemory(gone, vertices);
 }
 
 GLSHIM_EXPORT GLboolean glIsList(GLuint list) {

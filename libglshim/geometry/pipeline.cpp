@@ -112,8 +112,6 @@ AssemblyState Pipeline::assemblyState(const state::Context& c, GLenum mode, bool
     return s;
 }
 
-// Reused lit colors are bounded: past this many floats the cache starts again (64 MiB).
-constexpr std::size_t kMaxReuseFloats = std::size_t{16} << 20;
 // NOTE: the lighting state is compared through its object representation (bytes read, never
 // written back): padding that differs after a glPopAttrib only costs one relighting.
 
@@ -124,72 +122,38 @@ void Pipeline::beginReuse(std::uint64_t tag, const glm::vec3* normal, const glm:
     reuseColor_ = color ? *color : glm::vec4(0.0f);
 }
 
-void Pipeline::fillReuseInputs(const state::Context& c, ReuseEntry& e, std::size_t n) const {
-    std::memcpy(e.lighting, &c.lighting, sizeof e.lighting);
-    e.modelview = c.modelview.top();
-    e.normal = reuseNormal_;
+LitInputs Pipeline::reuseInputs(const state::Context& c, std::size_t n) const {
+    LitInputs in;
+    in.modelview = c.modelview.top();
+    in.normal = reuseNormal_;
     // The vertex color is a lighting input only under color material.
-    e.color = c.lighting.colorMaterialEnabled ? reuseColor_ : glm::vec4(0.0f);
-    e.normalize = c.transform.normalizeEnabled;
-    e.rescale = c.transform.rescaleNormalEnabled;
-    e.precision = kernels::precisionFromEnvironment();
-    e.count = n;
+    in.color = c.lighting.colorMaterialEnabled ? reuseColor_ : glm::vec4(0.0f);
+    in.normalize = c.transform.normalizeEnabled;
+    in.rescale = c.transform.rescaleNormalEnabled;
+    in.precision = kernels::precisionFromEnvironment();
+    in.count = n;
+    return in;
 }
 
-bool Pipeline::reuseLit(const state::Context& c, const ReuseKey& key, std::size_t n) {
-    const auto it = reuse_.find(key);
-    if (it == reuse_.end()) return false;
-    const ReuseEntry& e = it->second;
-    ReuseEntry now;
-    fillReuseInputs(c, now, n);
-    // Bytewise, so that a sign of zero or a NaN payload that changed is a change.
-    if (std::memcmp(e.lighting, now.lighting, sizeof e.lighting) != 0 ||
-        std::memcmp(&e.modelview, &now.modelview, sizeof e.modelview) != 0 ||
-        std::memcmp(&e.normal, &now.normal, sizeof e.normal) != 0 ||
-        std::memcmp(&e.color, &now.color, sizeof e.color) != 0 || e.normalize != now.normalize ||
-        e.rescale != now.rescale || e.precision != now.precision || e.count != n)
-        return false;
-    useLitColors(e.colors);
+bool Pipeline::reuseLit(const state::Context& c, const LitColorCache::Key& key, std::size_t n) {
+    const LitColorCache::Colors* kept = litCache_.find(key, c.lighting, reuseInputs(c, n));
+    if (!kept) return false;
+    useLitColors(*kept);
     return true;
 }
 
-void Pipeline::keepLit(const state::Context& c, const ReuseKey& key, std::size_t n) {
-    const Columns<4>* src[4] = {&lit_.frontPrimary, &lit_.frontSecondary, &lit_.backPrimary, &lit_.backSecondary};
-    // The earlier column a column aliases (one-sided, the back colors are the front ones), or -1.
-    int alias[4] = {-1, -1, -1, -1};
-    for (int k = 0; k < 4; ++k)
-        for (int j = 0; j < k && alias[k] < 0; ++j)
-            if (!src[k]->shared() && src[k]->col[0] == src[j]->col[0]) alias[k] = j;
-    std::size_t floats = 0;
-    for (int k = 0; k < 4; ++k) floats += (src[k]->shared() || alias[k] >= 0) ? 0 : 4 * n;
-    if (const auto old = reuse_.find(key); old != reuse_.end()) {
-        reuseFloats_ -= old->second.data.size();
-        reuse_.erase(old);
-    }
-    if (reuseFloats_ + floats > kMaxReuseFloats) {
-        reuse_.clear();
-        reuseFloats_ = 0;
-    }
-    ReuseEntry& e = reuse_[key];
-    fillReuseInputs(c, e, n);
-    e.data.resize(floats);
-    std::size_t at = 0;
-    for (int k = 0; k < 4; ++k) {
-        e.colors[k] = alias[k] >= 0 ? e.colors[alias[k]] : *src[k];
-        if (src[k]->shared() || alias[k] >= 0) continue;
-        for (int j = 0; j < 4; ++j) {
-            std::copy_n(src[k]->col[j], n, e.data.data() + at);
-            e.colors[k].col[j] = e.data.data() + at;
-            at += n;
-        }
-    }
-    reuseFloats_ += floats;
-    useLitColors(e.colors);  // lit_ now refers to the kept copy, so the next batch may overwrite out_
+void Pipeline::keepLit(const state::Context& c, const LitColorCache::Key& key, std::size_t n) {
+    const LitColorCache::Colors colors = {lit_.frontPrimary, lit_.frontSecondary, lit_.backPrimary,
+                                          lit_.backSecondary};
+    // Not kept (larger than the budget, or out of memory): lit_ goes on referring to out_, and
+    // the batch is lit again at the next replay.
+    if (const LitColorCache::Colors* kept = litCache_.store(key, c.lighting, reuseInputs(c, n), colors, n))
+        useLitColors(*kept);  // lit_ now refers to the kept copy, so the next batch may overwrite out_
 }
 
 void Pipeline::light(state::Context& c, const SoaView& in) {
     if (reuseTag_ == 0 || !c.lighting.lightingEnabled) return lightFresh(c, in);
-    const ReuseKey key{reuseTag_, reuseBatch_++};
+    const LitColorCache::Key key{reuseTag_, reuseBatch_++};
     if (reuseLit(c, key, in.count)) {
         lit_.count = in.count;
         lit_.serialBase = in.serialBase;

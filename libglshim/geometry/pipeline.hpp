@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "geometry/assembler.hpp"
+#include "geometry/lit_cache.hpp"
 #include "geometry/vertex.hpp"
 #include "kernels/simd.hpp"
 #include "state/current_group.hpp"
@@ -111,26 +112,16 @@ public:
     // precision reuses them instead of lighting again (issue 6).
     void beginReuse(std::uint64_t tag, const glm::vec3* normal, const glm::vec4* color);
     void endReuse() { reuseTag_ = 0; }
+    // Drops the lit colors kept for block `tag` (its list was deleted or redefined).
+    void forgetLit(std::uint64_t tag) { litCache_.forget(tag); }
+    std::size_t litCacheBytes() const { return litCache_.bytes(); }
 
     Stats stats;
 
 private:
-    // Lit colors of one lighting batch of a block, and the inputs they were lit from.
-    struct ReuseEntry {
-        unsigned char lighting[sizeof(state::LightingGroup)];  // a byte copy: -0 and NaN count as changes
-        glm::mat4 modelview{1.0f};
-        glm::vec3 normal{0.0f};
-        glm::vec4 color{0.0f};
-        bool normalize = false, rescale = false;
-        kernels::Precision precision = kernels::Precision::Exact;
-        std::size_t count = 0;
-        std::vector<float> data;  // the non-shared color columns
-        std::array<Columns<4>, 4> colors;  // front primary, front secondary, back primary, back secondary
-    };
-    using ReuseKey = std::pair<std::uint64_t, std::uint32_t>;  // block, batch index
-    void fillReuseInputs(const state::Context& c, ReuseEntry& e, std::size_t n) const;
-    bool reuseLit(const state::Context& c, const ReuseKey& key, std::size_t n);
-    void keepLit(const state::Context& c, const ReuseKey& key, std::size_t n);
+    LitInputs reuseInputs(const state::Context& c, std::size_t n) const;
+    bool reuseLit(const state::Context& c, const LitColorCache::Key& key, std::size_t n);
+    void keepLit(const state::Context& c, const LitColorCache::Key& key, std::size_t n);
     void lightFresh(state::Context& c, const SoaView& in);
     void setLitColors(const state::Context& c, const std::array<Columns<4>, 4>& computed);
     void useLitColors(const std::array<Columns<4>, 4>& colors);
@@ -192,8 +183,7 @@ private:
     std::uint32_t reuseBatch_ = 0;
     glm::vec3 reuseNormal_{0.0f};
     glm::vec4 reuseColor_{0.0f};
-    std::map<ReuseKey, ReuseEntry> reuse_;
-    std::size_t reuseFloats_ = 0;
+    LitColorCache litCache_;  // bounded in all it holds (geometry/lit_cache.hpp)
 };
 
 }  // namespace glshim::geometry

@@ -86,6 +86,68 @@ SoaView SoaView::of(const SoaBatch& b) {
     return v;
 }
 
+namespace {
+// The kAttr* group of each FrozenBatch column (0: the position).
+constexpr unsigned frozenGroup(int c) {
+    return c < 4 ? 0u : c < 7 ? kAttrNormal : c < 11 ? kAttrColor : c < 15 ? kAttrSecondaryColor : kAttrTexCoord;
+}
+const std::vector<float>& soaColumn(const SoaBatch& b, int c) {
+    const std::vector<float>* cols[FrozenBatch::kColumns] = {&b.px, &b.py, &b.pz, &b.pw, &b.nx, &b.ny, &b.nz,
+                                                             &b.cr, &b.cg, &b.cb, &b.ca, &b.sr, &b.sg, &b.sb,
+                                                             &b.sa, &b.ts, &b.tt, &b.tr, &b.tq};
+    return *cols[c];
+}
+}  // namespace
+
+FrozenBatch::FrozenBatch(const SoaBatch& b, unsigned used) : n_(b.size()), used_(used & kAllVertexAttribs) {
+    int kept = 0;
+    for (int c = 0; c < kColumns; ++c) {
+        const unsigned g = frozenGroup(c);
+        offset_[static_cast<std::size_t>(c)] = (g == 0 || (used_ & g)) ? kept++ : -1;
+    }
+    data_.resize(static_cast<std::size_t>(kept) * n_);
+    for (int c = 0; c < kColumns; ++c)
+        if (const std::int32_t o = offset_[static_cast<std::size_t>(c)]; o >= 0 && n_ > 0)
+            std::copy_n(soaColumn(b, c).data(), n_, data_.data() + static_cast<std::size_t>(o) * n_);
+    if (used_ & kAttrEdgeFlag) edge_.assign(b.edge.begin(), b.edge.end());
+}
+
+VertexIn FrozenBatch::at(std::size_t i) const {
+    VertexIn v;
+    auto get = [&](int c) { return column(c)[i]; };
+    v.position = {get(0), get(1), get(2), get(3)};
+    if (used_ & kAttrNormal) v.normal = {get(4), get(5), get(6)};
+    if (used_ & kAttrColor) v.color = {get(7), get(8), get(9), get(10)};
+    if (used_ & kAttrSecondaryColor) v.secondaryColor = {get(11), get(12), get(13), get(14)};
+    if (used_ & kAttrTexCoord) v.texCoord = {get(15), get(16), get(17), get(18)};
+    if (used_ & kAttrEdgeFlag) v.edgeFlag = edge_[i] != 0;
+    return v;
+}
+
+SoaView SoaView::of(const FrozenBatch& b) {
+    SoaView v;
+    v.count = b.size();
+    if (v.count == 0) return v;
+    const VertexIn defaults;
+    for (int k = 0; k < 4; ++k) v.position.col[k] = b.column(k);
+    if (b.used() & kAttrNormal)
+        for (int k = 0; k < 3; ++k) v.normal.col[k] = b.column(4 + k);
+    else
+        v.normal.value = defaults.normal;
+    Columns<4>* groups[] = {&v.color, &v.secondaryColor, &v.texCoord};
+    const unsigned bits[] = {kAttrColor, kAttrSecondaryColor, kAttrTexCoord};
+    const glm::vec4 values[] = {defaults.color, defaults.secondaryColor, defaults.texCoord};
+    for (int g = 0; g < 3; ++g) {
+        if (b.used() & bits[g])
+            for (int k = 0; k < 4; ++k) groups[g]->col[k] = b.column(7 + 4 * g + k);
+        else
+            groups[g]->value = values[g];
+    }
+    v.edge = b.edge();
+    v.edgeValue = defaults.edgeFlag;
+    return v;
+}
+
 SoaView SoaView::range(std::size_t first, std::size_t n) const {
     SoaView v = *this;
     v.count = n;

@@ -1,6 +1,7 @@
 // Vertices as the geometry layer carries them: submitted attributes, lit colors (GL 2.1 §2.6–2.7, §2.14).
 #pragma once
 
+#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <vector>
@@ -60,6 +61,34 @@ struct SoaBatch {
     bool operator==(const SoaBatch&) const = default;
 };
 
+// A recorded batch kept compactly (display-list blocks): only the attribute groups the
+// recording set (`used`, kAttr* bits; the position always), in one allocation of float columns
+// and one of edge flags. A group not kept reads as VertexIn's default and is never a lighting
+// input: a replay takes that attribute from the current values.
+class FrozenBatch {
+public:
+    FrozenBatch() = default;
+    FrozenBatch(const SoaBatch& b, unsigned used);  // throws std::bad_alloc
+    std::size_t size() const { return n_; }
+    unsigned used() const { return used_; }
+    VertexIn at(std::size_t i) const;
+    const float* column(int c) const {
+        const std::int32_t o = offset_[static_cast<std::size_t>(c)];
+        return o < 0 ? nullptr : data_.data() + static_cast<std::size_t>(o) * n_;
+    }
+    // The columns by index: 0–3 position, 4–6 normal, 7–10 color, 11–14 secondary, 15–18 texture.
+    static constexpr int kColumns = 19;
+    std::size_t bytes() const { return data_.capacity() * sizeof(float) + edge_.capacity(); }
+    const std::uint8_t* edge() const { return edge_.empty() ? nullptr : edge_.data(); }
+
+private:
+    std::size_t n_ = 0;
+    unsigned used_ = 0;
+    std::vector<float> data_;
+    std::vector<std::uint8_t> edge_;
+    std::array<std::int32_t, kColumns> offset_{};  // in columns of n floats; -1: not kept
+};
+
 // N float columns of a vertex range, or (columns null) one value every vertex shares: an
 // attribute with no enabled array takes the current value, so nothing is copied per vertex.
 template <int N>
@@ -97,6 +126,8 @@ struct SoaView {
     bool edgeValue = true;
 
     static SoaView of(const SoaBatch& b);
+    // The kept groups as columns; the others as VertexIn's defaults, shared.
+    static SoaView of(const FrozenBatch& b);
     SoaView range(std::size_t first, std::size_t n) const;
     VertexIn at(std::size_t i) const;
 };

@@ -44,7 +44,7 @@ struct CarriedColumns {
 struct GeometryBlock {
     std::uint64_t id = nextGeometryBlockId();  // tags its lit colors for reuse (Pipeline::beginReuse)
     GLenum mode = GL_POINTS;
-    geometry::SoaBatch vertices;
+    geometry::FrozenBatch vertices;  // only the attribute groups the block set (freeze)
     // Per vertex: the attributes the list set since the previous vertex or command (api::kAttr*);
     // the others keep whatever the current values are when the vertex is replayed.
     std::vector<std::uint8_t> explicitAttribs;
@@ -55,7 +55,22 @@ struct GeometryBlock {
     // before the vertex with the given index.
     std::vector<std::pair<std::size_t, std::function<void(Context&)>>> markers;
     bool ended = true;  // false: the list ends inside its glBegin, leaving the primitive open
-    CarriedColumns carried;  // a draw call's arrays of the attributes glshim does not light
+    // A draw call's arrays of the attributes glshim does not light (null: none).
+    std::shared_ptr<const CarriedColumns> carriedColumns;
+    const CarriedColumns& carried() const {
+        static const CarriedColumns none;
+        return carriedColumns ? *carriedColumns : none;
+    }
+
+    // Closes the recording of `recorded` (the vertices compiled into it): they move to their
+    // compact form. Throws std::bad_alloc.
+    void freeze(const geometry::SoaBatch& recorded) {
+        unsigned used = 0;
+        for (const std::uint8_t a : explicitAttribs) used |= a;
+        vertices = geometry::FrozenBatch(recorded, used);
+        explicitAttribs.shrink_to_fit();
+        markers.shrink_to_fit();
+    }
 };
 
 struct DisplayList {
@@ -63,6 +78,9 @@ struct DisplayList {
     std::vector<std::function<void(Context&)>> commands;
     // The driver's own lists holding the runs of forwarded commands (api/lists.cpp), freed with it.
     std::vector<GLuint> driverLists;
+    // The ids of its geometry blocks: their kept lit colors go when the list goes (api/lists.cpp).
+    std::vector<std::uint64_t> blockIds;
+    std::size_t vertices = 0;  // in its geometry blocks (how much a deletion gives back)
 };
 
 struct DisplayLists {
@@ -74,6 +92,7 @@ struct DisplayLists {
     GLenum compilingMode = 0;
     std::shared_ptr<DisplayList> compiling;
     std::unique_ptr<GeometryBlock> block;  // an open glBegin in the list being compiled
+    geometry::SoaBatch blockVertices;      // … and its vertices so far
     geometry::VertexIn blockCurrent;       // attribute values the open block has set
     std::uint8_t blockAttribs = 0;         // attributes set since the last vertex or command
 

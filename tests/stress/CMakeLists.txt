@@ -20,3 +20,10 @@ gtest_discover_tests(glshim_stress_fp_trap_tests TEST_PREFIX "fptraps." DISCOVER
 glshim_add_gtest(glshim_thread_tests threads_test.cpp)
 find_package(Threads REQUIRED)
 target_link_libraries(glshim_thread_tests PRIVATE Threads::Threads)
+
+# Resident-set bounds of lists and caches (issue 18.2): their own executable, so that nothing
+# else the process did counts; skipped under sanitizers, whose shadow memory is resident too.
+glshim_add_gtest(glshim_memory_tests memory_bounds_test.cpp)
+if(NOT GLSHIM_SANITIZE STREQUAL "")
+  target_compile_definitions(glshim_memory_tests PRIVATE GLSHIM_TEST_UNDER_SANITIZER)
+endif()

@@ -1,0 +1,142 @@
+// Issue 18.2: memory glshim holds for a program's lists is bounded by what the program keeps,
+// and comes back when the lists go. Each test measures the process's resident set (/proc/self/statm)
+// around a pattern of 10^5 or more calls and asserts a fixed budget derived from the data the
+// program keeps alive, never a timing. Under a sanitizer (its shadow memory and quarantine are
+// resident too) the bounds mean nothing, and the tests skip.
+#include <GL/gl.h>
+#include <gtest/gtest.h>
+
+#include <cstddef>
+#include <cstdio>
+#include <set>
+#include <unistd.h>
+
+#include "glshim/glshim.h"
+
+namespace glshim::test {
+namespace {
+
+constexpr std::size_t kMiB = std::size_t{1} << 20;
+
+std::size_t residentBytes() {
+    std::FILE* f = std::fopen("/proc/self/statm", "r");
+    if (!f) return 0;
+    unsigned long size = 0, resident = 0;
+    const int got = std::fscanf(f, "%lu %lu", &size, &resident);
+    std::fclose(f);
+    return got == 2 ? resident * static_cast<std::size_t>(sysconf(_SC_PAGESIZE)) : 0;
+}
+
+class MemoryBounds : public ::testing::Test {
+protected:
+    void SetUp() override {
+#ifdef GLSHIM_TEST_UNDER_SANITIZER
+        GTEST_SKIP() << "resident-set bounds are not meaningful under a sanitizer";
+#endif
+        ASSERT_NE(residentBytes(), 0u) << "/proc/self/statm unreadable";
+        // The capture backend, its record cleared as the test goes: what is measured is what glshim
+        // holds, not what a driver keeps of 10^5 draws it has not flushed.
+        GlshimContextDesc desc{GLSHIM_BACKEND_CAPTURE, 32, 32};
+        ctx_ = glshimCreateContext(&desc);
+        ASSERT_NE(ctx_, nullptr);
+        ASSERT_EQ(glshimMakeCurrent(ctx_), 1);
+        glEnable(GL_LIGHTING);
+        glEnable(GL_LIGHT0);
+        const float pos[4] = {0.3f, 0.5f, 1.0f, 0.0f};
+        glLightfv(GL_LIGHT0, GL_POSITION, pos);
+    }
+    void TearDown() override {
+        if (!ctx_) return;
+        glshimMakeCurrent(nullptr);
+        glshimDestroyContext(ctx_);
+    }
+    static void triangle(float t) {
+        glBegin(GL_TRIANGLES);
+        glNormal3f(0.0f, 0.0f, 1.0f);
+        glVertex3f(-0.5f, -0.5f, t);
+        glVertex3f(0.5f, -0.5f, t);
+        glVertex3f(0.0f, 0.5f, t);
+        glEnd();
+    }
+    GlshimContext* ctx_ = nullptr;
+};
+
+// The pattern a program that rebuilds a small list every frame makes: the replaced list's lit
+// colors go with it. (Before: +188 MB over 10^5 iterations, 1.9 KB each.)
+TEST_F(MemoryBounds, RedefiningAndCallingAListEveryFrameHoldsNothingMore) {
+    const GLuint list = glGenLists(1);
+    ASSERT_NE(list, 0u);
+    auto frame = [&](int i) {
+        glNewList(list, GL_COMPILE);
+        triangle(static_cast<float>(i % 7) * 0.01f);
+        glEndList();
+        glRotatef(1.0f, 0.0f, 0.0f, 1.0f);  // a new modelview: each replay lights again
+        glCallList(list);
+        glshimCaptureClear(ctx_);
+    };
+    for (int i = 0; i < 2000; ++i) frame(i);  // warm-up: the allocator's pools settle
+    const std::size_t before = residentBytes();
+    for (int i = 0; i < 100000; ++i) frame(i);
+    EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_NO_ERROR));
+    const std::size_t after = residentBytes();
+    // One 3-vertex list is alive: a few KiB. 8 MiB leaves room for the allocator's slack only.
+    EXPECT_LT(after, before + 8 * kMiB) << "grew by " << (after - before) / 1024 << " KiB";
+}
+
+// 2·10^5 one-triangle lists, each called (lit colors kept for each), then deleted: what glshim
+// held for them comes back. (Before: 670 MB held, not released by glDeleteLists.)
+TEST_F(MemoryBounds, DeletedListsGiveTheirMemoryBack) {
+    constexpr GLsizei kLists = 200000;
+    const std::size_t before = residentBytes();
+    const GLuint base = glGenLists(kLists);
+    ASSERT_NE(base, 0u);
+    for (GLsizei i = 0; i < kLists; ++i) {
+        glNewList(base + static_cast<GLuint>(i), GL_COMPILE);
+        triangle(0.0f);
+        glEndList();
+    }
+    for (GLsizei i = 0; i < kLists; ++i) {
+        glCallList(base + static_cast<GLuint>(i));
+        glshimCaptureClear(ctx_);
+    }
+    ASSERT_EQ(glGetError(), static_cast<GLenum>(GL_NO_ERROR));
+    const std::size_t full = residentBytes();
+    glDeleteLists(base, kLists);
+    ASSERT_EQ(glGetError(), static_cast<GLenum>(GL_NO_ERROR));
+    const std::size_t after = residentBytes();
+    std::printf("resident: before %zu MiB, with the lists %zu MiB, after glDeleteLists %zu MiB\n",
+                before / kMiB, full / kMiB, after / kMiB);
+    // The data is 200000 x 3 vertices of 7 floats (position, normal): 17 MB. The lists alive may
+    // take the data, 1 KiB of bookkeeping each (block, command, name), and the lit-color cache's
+    // budget (64 MiB, geometry/lit_cache.hpp). (Before: 670 MB for one-point lists.)
+    const std::size_t data = std::size_t{kLists} * 3 * 7 * sizeof(float);
+    EXPECT_LT(full, before + data + std::size_t{kLists} * 1024 + 64 * kMiB);
+    EXPECT_LT(after, before + 32 * kMiB) << "not given back after glDeleteLists";
+}
+
+// glGenLists(1) in a loop costs one lookup per call, and the names are new each time.
+TEST_F(MemoryBounds, GenListsOneAtATimeHandsOutNewNames) {
+    std::set<GLuint> names;
+    for (int i = 0; i < 100000; ++i) {
+        const GLuint n = glGenLists(1);
+        ASSERT_NE(n, 0u);
+        ASSERT_TRUE(names.insert(n).second) << "name " << n << " handed out twice";
+    }
+    for (const GLuint n : names) EXPECT_TRUE(glIsList(n));
+}
+
+// When the names above the largest in use run out, the gaps below are searched.
+TEST_F(MemoryBounds, GenListsFindsAGapWhenTheTopNameIsTaken) {
+    glNewList(0xFFFFFFFFu, GL_COMPILE);
+    glEndList();
+    glNewList(2, GL_COMPILE);
+    glEndList();
+    ASSERT_EQ(glGetError(), static_cast<GLenum>(GL_NO_ERROR));
+    EXPECT_EQ(glGenLists(1), 1u);
+    EXPECT_EQ(glGenLists(3), 3u);  // 1 and 2 are taken now
+    EXPECT_EQ(glGenLists(1), 6u);
+    EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_NO_ERROR));
+}
+
+}  // namespace
+}  // namespace glshim::test
