@@ -195,15 +195,10 @@ bool validMode(GLenum mode) { return mode <= GL_POLYGON; }
 bool vertexArrayEnabled(const Context& c) { return c.client.vertexArray.arrays[state::kVertexArray].enabled; }
 
 // Runs a draw body; running out of memory is GL_OUT_OF_MEMORY, never an exception through the C ABI.
+// A draw the pipeline had begun is abandoned (a draw call is never inside glBegin … glEnd).
 template <typename F>
 void guarded(Context& c, F&& body) {
-    try {
-        body();
-    } catch (const std::bad_alloc&) {
-        c.setError(GL_OUT_OF_MEMORY);
-    } catch (const std::length_error&) {
-        c.setError(GL_OUT_OF_MEMORY);
-    }
+    if (!withoutThrowing(c, body) && !c.insideBeginEnd) c.pipeline.abandon();
 }
 
 // DrawArrays once its arguments are valid (count ≥ 0, first ≥ 0, mode valid).

@@ -7,6 +7,8 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <new>
+#include <stdexcept>
 
 #include "backends/forward/proc.hpp"
 #include "state/context.hpp"
@@ -66,6 +68,20 @@ inline Context* ctxOutsideBeginEnd() {
         return nullptr;
     }
     return c;
+}
+
+// Runs `body`; running out of memory inside it is GL_OUT_OF_MEMORY raised into c, never an
+// exception through the C ABI (which would abort the program). False when it ran out.
+template <typename F>
+bool withoutThrowing(Context& c, F&& body) noexcept {
+    try {
+        body();
+        return true;
+    } catch (const std::bad_alloc&) {
+    } catch (const std::length_error&) {
+    }
+    c.setError(GL_OUT_OF_MEMORY);
+    return false;
 }
 
 // Signed integer → float, Table 2.9: (2c + 1) / (2^b − 1).

@@ -126,7 +126,7 @@ template <int N, typename T>
     if (recordVertex(*c, p, [p](Context&) { glVertex4fv(&p[0]); })) return;
     // NOTE: outside Begin/End a vertex has no effect on GL state (§2.6.3 leaves it undefined).
     if (!c->insideBeginEnd) return;
-    submitVertex(*c, p);
+    withoutThrowing(*c, [&] { submitVertex(*c, p); });  // out of memory: the vertex is lost
 }
 
 template <int N, typename T>
@@ -142,7 +142,9 @@ void vertexv(const T* v) {
             glm::vec4 p(0.0f, 0.0f, 0.0f, 1.0f);
             for (int k = 0; k < N; ++k) p[k] = v[k];
             if (c->passthroughBegin) return passthroughVertex(*c, p);
-            return c->pipeline.vertex(*c, p);
+            // Out of memory (a full batch's lighting): that batch is lost, the primitive goes on.
+            withoutThrowing(*c, [&] { c->pipeline.vertex(*c, p); });
+            return;
         }
     }
     vertexvConverted<N, T>(v);
@@ -167,7 +169,10 @@ GLSHIM_EXPORT void glBegin(GLenum mode) {
     if (adjacency) return c->setError(GL_INVALID_ENUM);
     c->insideBeginEnd = true;
     c->beginMode = mode;
-    c->pipeline.beginImmediate(*c, mode, false, c->texgenUsed);
+    if (!withoutThrowing(*c, [&] { c->pipeline.beginImmediate(*c, mode, false, c->texgenUsed); })) {
+        c->pipeline.abandon();
+        c->insideBeginEnd = false;  // GL_OUT_OF_MEMORY: no primitive begins
+    }
 }
 
 GLSHIM_EXPORT void glEnd(void) {
@@ -178,7 +183,7 @@ GLSHIM_EXPORT void glEnd(void) {
     if (recordEnd(*c)) return;
     if (!c->insideBeginEnd) return c->setError(GL_INVALID_OPERATION);
     if (c->passthroughBegin) return endPassthrough(*c);
-    c->pipeline.end(*c);
+    if (!withoutThrowing(*c, [&] { c->pipeline.end(*c); })) c->pipeline.abandon();
     c->insideBeginEnd = false;
 }
 

@@ -97,6 +97,19 @@ void replayBlock(Context& c, const GeometryBlock& b) {
     } else {
         c.insideBeginEnd = true;
         c.beginMode = b.mode;
+    }
+    // Out of memory before the block's glEnd, its primitive is closed all the same (unless the
+    // list leaves it open by design), and the pipeline is idle.
+    struct CloseOnThrow {
+        Context& c;
+        bool armed;
+        ~CloseOnThrow() {
+            if (!armed) return;
+            c.pipeline.abandon();
+            c.insideBeginEnd = false;
+        }
+    } closeOnThrow{c, begins && !through && b.ended};
+    if (begins && !through) {
         if (bulk) c.pipeline.begin(c, b.mode, true, extras.mask ? &extras : nullptr);
         else c.pipeline.beginImmediate(c, b.mode, true, c.texgenUsed);
     }
@@ -146,6 +159,7 @@ void replayBlock(Context& c, const GeometryBlock& b) {
     } else {
         c.setError(GL_INVALID_OPERATION);  // a marker ended it: the recorded glEnd fails
     }
+    closeOnThrow.armed = false;
 }
 
 void callList(Context& c, GLuint name) {
@@ -156,8 +170,10 @@ void callList(Context& c, GLuint name) {
     const std::shared_ptr<const DisplayList> keep = it->second;  // survives glDeleteLists in itself
     // NOTE: commands replayed here are not recorded again (glCallList under
     // GL_COMPILE_AND_EXECUTE records only the call).
+    // NOTE: a command that runs out of memory is GL_OUT_OF_MEMORY, and the list goes on with the
+    // next one (a block closes its primitive first: replayBlock).
     ++lists.callDepth;
-    for (const auto& cmd : keep->commands) cmd(c);
+    for (const auto& cmd : keep->commands) withoutThrowing(c, [&] { cmd(c); });
     --lists.callDepth;
     freeDriverLists(c);
 }
@@ -235,7 +251,13 @@ void dropList(Context& c, const std::shared_ptr<const DisplayList>& list) {
     for (const std::uint64_t id : list->blockIds) c.pipeline.forgetLit(id);
     if (list->driverLists.empty()) return;
     auto& pending = L(c).driverListsToFree;
-    pending.insert(pending.end(), list->driverLists.begin(), list->driverLists.end());
+    try {
+        pending.insert(pending.end(), list->driverLists.begin(), list->driverLists.end());
+    } catch (const std::bad_alloc&) {
+        // No room to defer: freed now unless a list is running (then the driver keeps them).
+        if (c.backendImpl && L(c).callDepth == 0)
+            for (GLuint name : list->driverLists) c.backendImpl->deleteDriverList(name);
+    }
 }
 
 // NOTE: after a deletion of many lists or of many vertices, the allocator hands its free pages
@@ -289,13 +311,14 @@ void closeDriverSegment(Context& c) {
     if (c.backendImpl) c.backendImpl->endDriverList();
 }
 
-bool recordCommand(Context& c, std::function<void(Context&)> replay) {
+namespace {
+void keepCommand(Context& c, std::function<void(Context&)> replay) {
     auto& lists = L(c);
-    if (!compiling(c)) return false;
     closeDriverSegment(c);
     if (lists.block) {
         // Attributes set before this command take effect before it, in order.
         GeometryBlock& b = *lists.block;
+        if (b.markers.capacity() - b.markers.size() < 2) b.markers.reserve(2 * b.markers.size() + 2);  // both or neither
         if (lists.blockAttribs) {
             const geometry::VertexIn values = lists.blockCurrent;
             const unsigned mask = lists.blockAttribs;
@@ -306,6 +329,15 @@ bool recordCommand(Context& c, std::function<void(Context&)> replay) {
         b.markers.emplace_back(lists.blockVertices.size(), std::move(replay));
     } else
         lists.compiling->commands.push_back(std::move(replay));
+}
+}  // namespace
+
+// NOTE: a command the list cannot keep for want of memory is GL_OUT_OF_MEMORY and missing from
+// the list (under GL_COMPILE_AND_EXECUTE it still executes); nothing else changes.
+bool recordCommand(Context& c, std::function<void(Context&)> replay) {
+    auto& lists = L(c);
+    if (!compiling(c)) return false;
+    withoutThrowing(c, [&] { keepCommand(c, std::move(replay)); });
     return lists.compilingMode == GL_COMPILE;
 }
 
@@ -387,6 +419,22 @@ bool recordIndexedGeometry(Context& c, GLenum mode, const geometry::SoaBatch& un
     return lists.compilingMode == GL_COMPILE;
 }
 
+namespace {
+// The open block into the list being compiled, in its compact form. The block is closed whatever
+// happens; std::bad_alloc (from here) leaves it out of the list.
+void closeBlock(Context& c) {
+    auto& lists = L(c);
+    std::unique_ptr<GeometryBlock> open = std::move(lists.block);
+    const geometry::SoaBatch recorded = std::move(lists.blockVertices);
+    lists.blockVertices = geometry::SoaBatch{};  // a large block's storage goes with `recorded`
+    open->freeze(recorded);
+    std::shared_ptr<const GeometryBlock> block(std::move(open));
+    lists.compiling->blockIds.push_back(block->id);
+    lists.compiling->commands.push_back([block](Context& cc) { replayBlock(cc, *block); });
+    lists.compiling->vertices += block->vertices.size();
+}
+}  // namespace
+
 bool recordBegin(Context& c, GLenum mode) {
     auto& lists = L(c);
     if (!compiling(c)) return false;
@@ -395,10 +443,14 @@ bool recordBegin(Context& c, GLenum mode) {
         // Fails at execution (nested Begin, bad mode): keep it as a plain command.
         return recordCommand(c, [mode](Context&) { glBegin(mode); });
     }
-    lists.block = std::make_unique<GeometryBlock>();
-    lists.blockVertices = geometry::SoaBatch{};
-    lists.block->mode = mode;
-    lists.blockAttribs = 0;
+    // Out of memory, the block is not opened: its vertices and glEnd are kept as commands.
+    withoutThrowing(c, [&] {
+        lists.block = std::make_unique<GeometryBlock>();
+        lists.blockVertices = geometry::SoaBatch{};
+        lists.blockOutOfMemory = false;
+        lists.block->mode = mode;
+        lists.blockAttribs = 0;
+    });
     return lists.compilingMode == GL_COMPILE;
 }
 
@@ -407,12 +459,7 @@ bool recordEnd(Context& c) {
     if (!compiling(c)) return false;
     closeDriverSegment(c);
     if (!lists.block) return recordCommand(c, [](Context&) { glEnd(); });
-    lists.block->freeze(lists.blockVertices);
-    lists.blockVertices = geometry::SoaBatch{};  // a large block's storage goes now
-    std::shared_ptr<const GeometryBlock> block(lists.block.release());
-    lists.compiling->blockIds.push_back(block->id);
-    lists.compiling->vertices += block->vertices.size();
-    lists.compiling->commands.push_back([block](Context& cc) { replayBlock(cc, *block); });
+    withoutThrowing(c, [&] { closeBlock(c); });
     return lists.compilingMode == GL_COMPILE;
 }
 
@@ -441,8 +488,22 @@ bool recordVertexCompiling(Context& c, const glm::vec4& position, std::function<
     if (!lists.block) return recordCommand(c, std::move(replay));  // a vertex outside Begin in this list
     geometry::VertexIn v = lists.blockCurrent;
     v.position = position;
-    lists.blockVertices.push(v);
-    lists.block->explicitAttribs.push_back(lists.blockAttribs);
+    // Once a vertex could not be kept, the rest of the block is dropped without trying again.
+    if (lists.blockOutOfMemory) return lists.compilingMode == GL_COMPILE;
+    // Both or neither (SoaBatch::push changes nothing when it throws).
+    const bool kept = withoutThrowing(c, [&] {
+        lists.block->explicitAttribs.push_back(lists.blockAttribs);
+        try {
+            lists.blockVertices.push(v);
+        } catch (...) {
+            lists.block->explicitAttribs.pop_back();
+            throw;
+        }
+    });
+    if (!kept) {
+        lists.blockOutOfMemory = true;
+        return lists.compilingMode == GL_COMPILE;
+    }
     lists.blockAttribs = 0;  // attributes after this vertex start afresh
     lists.block->tailAttribs = 0;
     return lists.compilingMode == GL_COMPILE;
@@ -506,7 +567,8 @@ GLSHIM_EXPORT void glNewList(GLuint list, GLenum mode) {
     if (mode != GL_COMPILE && mode != GL_COMPILE_AND_EXECUTE) return c->setError(GL_INVALID_ENUM);
     if (list == 0) return c->setError(GL_INVALID_VALUE);
     if (c->lists.compiling) return c->setError(GL_INVALID_OPERATION);
-    c->lists.compiling = std::make_shared<DisplayList>();
+    // Out of memory, no list is compiled: the commands that follow execute (GL_OUT_OF_MEMORY).
+    if (!withoutThrowing(*c, [&] { c->lists.compiling = std::make_shared<DisplayList>(); })) return;
     c->lists.compilingName = list;
     c->lists.compilingMode = mode;
     c->lists.block.reset();
@@ -525,18 +587,17 @@ GLSHIM_EXPORT void glEndList(void) {
         // An unterminated glBegin: its primitive stays open when the list runs, for the
         // vertices and glEnd that follow it (another list, or immediate mode).
         lists.block->ended = false;
-        lists.block->freeze(lists.blockVertices);
-        lists.blockVertices = glshim::geometry::SoaBatch{};
-        std::shared_ptr<const glshim::state::GeometryBlock> block(lists.block.release());
-        lists.compiling->blockIds.push_back(block->id);
-        lists.compiling->vertices += block->vertices.size();
-        lists.compiling->commands.push_back([block](Context& cc) { replayBlock(cc, *block); });
+        withoutThrowing(*c, [&] { closeBlock(*c); });
     }
     // NOTE: the list is replaced only now, so a list can call its old definition while compiling.
-    auto& slot = lists.lists[lists.compilingName];
-    dropList(*c, slot);
-    const std::size_t replaced = slot ? slot->vertices : 0;
-    slot = std::move(lists.compiling);
+    // Out of memory for its name, the list is not defined and compilation ends all the same.
+    std::size_t replaced = 0;
+    withoutThrowing(*c, [&] {
+        auto& slot = lists.lists[lists.compilingName];
+        dropList(*c, slot);
+        replaced = slot ? slot->vertices : 0;
+        slot = std::move(lists.compiling);
+    });
     lists.compiling.reset();
     lists.compilingName = 0;
     lists.compilingMode = 0;
@@ -563,8 +624,12 @@ GLSHIM_EXPORT void glCallLists(GLsizei n, GLenum type, const GLvoid* lists) {
         std::vector<GLubyte> copy;
         const bool ok = n >= 0 && validCallListsType(type) && lists;
         if (ok) {
+            // Out of memory for the copy, the call is not compiled (GL_OUT_OF_MEMORY).
             const auto* bytes = static_cast<const GLubyte*>(lists);
-            copy.assign(bytes, bytes + static_cast<std::size_t>(n) * callListsElementSize(type));
+            if (!withoutThrowing(*c, [&] {
+                    copy.assign(bytes, bytes + static_cast<std::size_t>(n) * callListsElementSize(type));
+                }))
+                return;
         }
         const bool skip = recordCommand(*c, [n, type, ok, copy = std::move(copy)](Context& cc) {
             if (n < 0) return cc.setError(GL_INVALID_VALUE);

@@ -429,10 +429,17 @@ void Pipeline::flushFull(state::Context& c) {
 
 void Pipeline::flushLighting(state::Context& c) {
     if (pending_.count == 0) return;
+    // Lit or lost to std::bad_alloc, the batch is done: the next vertex starts a new one (a full
+    // batch left pending would be written past its end).
+    struct Done {
+        Pipeline& p;
+        ~Done() {
+            p.sequenceFlushed_ += static_cast<std::uint32_t>(p.pending_.count);
+            p.pending_.count = 0;
+        }
+    } done{*this};
     light(c, pending_.view());
     assembler_.push(lit_);
-    sequenceFlushed_ += static_cast<std::uint32_t>(pending_.count);
-    pending_.count = 0;
 }
 
 void Pipeline::end(state::Context& c) {

@@ -75,6 +75,14 @@ public:
     void flushLighting(state::Context& c);
     void end(state::Context& c);
     bool active() const { return active_; }
+    // After std::bad_alloc inside a sequence: what was pending is dropped and the pipeline is
+    // idle, ready for the next begin.
+    void abandon() {
+        pending_.count = 0;
+        immediate_ = false;
+        active_ = false;
+        reuseTag_ = 0;
+    }
 
     // Vertices of the open sequence given in bulk (after any pending ones), lit in place.
     void submit(state::Context& c, const SoaView& vertices);

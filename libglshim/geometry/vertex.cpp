@@ -50,6 +50,12 @@ void SoaBatch::clear() {
 }
 
 void SoaBatch::push(const VertexIn& v) {
+    // Every column grows first (std::bad_alloc leaves the batch as it was, with room in some
+    // columns at most), then none allocates.
+    bool full = edge.size() == edge.capacity();
+    for (const auto* c : {&px, &py, &pz, &pw, &nx, &ny, &nz, &cr, &cg, &cb, &ca, &sr, &sg, &sb, &sa, &ts, &tt, &tr, &tq})
+        full = full || c->size() == c->capacity();
+    if (full) reserve(px.size() < 16 ? 16 : 2 * px.size());
     px.push_back(v.position.x); py.push_back(v.position.y); pz.push_back(v.position.z); pw.push_back(v.position.w);
     nx.push_back(v.normal.x); ny.push_back(v.normal.y); nz.push_back(v.normal.z);
     cr.push_back(v.color.r); cg.push_back(v.color.g); cb.push_back(v.color.b); ca.push_back(v.color.a);

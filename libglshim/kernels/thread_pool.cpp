@@ -2,6 +2,8 @@
 #include "kernels/thread_pool.hpp"
 
 #include <algorithm>
+#include <new>
+#include <system_error>
 
 namespace glshim::kernels {
 
@@ -58,15 +60,30 @@ void ThreadPool::parallelFor(std::size_t n, unsigned parts, std::size_t align,
     }
     std::size_t chunk = (n + parts - 1) / parts;
     chunk = (chunk + align - 1) / align * align;
+    // NOTE: with no memory or no thread to spare, the batch is lit on this thread alone (the
+    // result is the same: the parts are independent).
     std::vector<std::pair<std::size_t, std::size_t>> ranges;
-    for (std::size_t b = 0; b < n; b += chunk) ranges.emplace_back(b, std::min(n, b + chunk));
-    {
+    bool parallel = false;
+    try {
+        for (std::size_t b = 0; b < n; b += chunk) ranges.emplace_back(b, std::min(n, b + chunk));
+        const unsigned helpers = static_cast<unsigned>(ranges.size() - 1);
         std::lock_guard<std::mutex> lk(m_);
-        ensureWorkers(static_cast<unsigned>(ranges.size() - 1));
-        ranges_ = ranges;
-        job_ = &fn;
-        pending_ = static_cast<unsigned>(ranges.size() - 1);
-        ++generation_;
+        try {
+            ensureWorkers(helpers);
+        } catch (const std::system_error&) {
+        }
+        if (workers_.size() >= helpers) {
+            ranges_ = ranges;
+            job_ = &fn;
+            pending_ = helpers;
+            ++generation_;
+            parallel = true;
+        }
+    } catch (const std::bad_alloc&) {
+    }
+    if (!parallel) {
+        fn(0, n);
+        return;
     }
     wake_.notify_all();
     fn(ranges[0].first, ranges[0].second);

@@ -93,6 +93,7 @@ struct DisplayLists {
     std::shared_ptr<DisplayList> compiling;
     std::unique_ptr<GeometryBlock> block;  // an open glBegin in the list being compiled
     geometry::SoaBatch blockVertices;      // … and its vertices so far
+    bool blockOutOfMemory = false;         // a vertex of it could not be kept (GL_OUT_OF_MEMORY)
     geometry::VertexIn blockCurrent;       // attribute values the open block has set
     std::uint8_t blockAttribs = 0;         // attributes set since the last vertex or command
 

@@ -27,3 +27,10 @@ glshim_add_gtest(glshim_memory_tests memory_bounds_test.cpp)
 if(NOT GLSHIM_SANITIZE STREQUAL "")
   target_compile_definitions(glshim_memory_tests PRIVATE GLSHIM_TEST_UNDER_SANITIZER)
 endif()
+
+# Out of memory on every path (issue 18.1): each case in a child process under an address-space
+# cap; skipped under sanitizers (their shadow memory reserves more than any cap).
+glshim_add_gtest(glshim_out_of_memory_tests out_of_memory_test.cpp)
+if(NOT GLSHIM_SANITIZE STREQUAL "")
+  target_compile_definitions(glshim_out_of_memory_tests PRIVATE GLSHIM_TEST_UNDER_SANITIZER)
+endif()
