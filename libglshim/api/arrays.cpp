@@ -301,6 +301,9 @@ bool restartIndex(Context& c, GLenum type, std::uint32_t* index) {
     return false;
 }
 
+// Indices per part of a large indexed draw (drawElementRun).
+constexpr std::size_t kIndexPart = std::size_t{1} << 18;
+
 // The indices `idx` (element values) as one primitive sequence of `mode`: each referenced vertex
 // is fetched and lit once, primitives follow the remapped indices; a list keeps it in that form.
 void drawElementRun(Context& c, GLenum mode, std::vector<std::uint32_t> idx, DrawSources& s, BufferMaps& maps) {
@@ -309,6 +312,25 @@ void drawElementRun(Context& c, GLenum mode, std::vector<std::uint32_t> idx, Dra
     if (maxIndex >= s.limit) return drawError(c, GL_INVALID_OPERATION);  // an index past a buffer's end
     geometry::SoaBatch batch;
     std::vector<std::uint32_t> unique;
+    if (!compiling(c) && idx.size() > kIndexPart) {
+        ArrayExtras extras;
+        extras.resolve(c, &maps, c.texgenUsed);
+        if (extras.mask == 0) {
+            // NOTE: a large draw goes in parts of kIndexPart indices: each part's vertices are
+            // gathered and lit once (a vertex in two parts twice), so what the draw needs beside
+            // the program's arrays is bounded by the part, not by the draw.
+            c.pipeline.begin(c, mode, false, nullptr);
+            std::vector<std::uint32_t> part;
+            for (std::size_t at = 0; at < idx.size(); at += kIndexPart) {
+                const std::size_t m = std::min(kIndexPart, idx.size() - at);
+                part.assign(idx.begin() + static_cast<std::ptrdiff_t>(at), idx.begin() + static_cast<std::ptrdiff_t>(at + m));
+                compactIndices(part, unique);
+                c.pipeline.pushIndexed(c, gatherColumns(c, s, unique.data(), 0, unique.size(), batch), part.data(), m);
+            }
+            c.pipeline.end(c);
+            return;
+        }
+    }
     compactIndices(idx, unique);
     if (compiling(c)) {
         gatherVertices(c, s, unique.data(), 0, unique.size(), batch);
@@ -354,12 +376,14 @@ void drawElements(Context& c, GLenum mode, GLsizei count, GLenum type, const voi
         maps.release();
     } else if (!indices) {
         return drawError(c, GL_INVALID_VALUE);  // a glshim guard, as for NULL v-form pointers
-    } else {
-        idx.resize(n);
-        readIndices(type, indices, n, idx.data());
     }
     DrawSources s;
     if (const GLenum err = resolveSources(c, s, &maps)) return drawError(c, err);
+    if (!elementArrayBuffer(c)) {
+        // The program's own indices are copied only once the draw is known to read them.
+        idx.resize(n);
+        readIndices(type, indices, n, idx.data());
+    }
     std::uint32_t restart = 0;
     if (!restartIndex(c, type, &restart)) return drawElementRun(c, mode, std::move(idx), s, maps);
     // NOTE: the restart index ends one primitive sequence and starts the next; it is never a vertex

@@ -37,16 +37,21 @@ void applyAttribs(Context& c, const geometry::VertexIn& v, unsigned mask) {
 class BlockExtras final : public backends::ExtraAttributes {
 public:
     BlockExtras(const geometry::FrozenBatch& vertices, const state::CarriedColumns& carried, bool normals)
-        : vertices_(vertices), carried_(carried) {
+        : single_(&vertices), carried_(carried) {
+        mask = carried.mask | (normals ? kAttrNormal : 0u);
+    }
+    BlockExtras(const geometry::FrozenParts& vertices, const state::CarriedColumns& carried, bool normals)
+        : parts_(&vertices), carried_(carried) {
         mask = carried.mask | (normals ? kAttrNormal : 0u);
     }
     void fetch(unsigned bit, const std::uint32_t* serials, std::size_t n, float* out) const override {
         if (bit == kAttrNormal) {
             for (std::size_t i = 0; i < n; ++i) {
                 const std::size_t s = serials[i];
-                out[4 * i] = vertices_.column(4)[s];
-                out[4 * i + 1] = vertices_.column(5)[s];
-                out[4 * i + 2] = vertices_.column(6)[s];
+                const glm::vec3 nv = single_ ? single_->at(s).normal : parts_->at(s).normal;
+                out[4 * i] = nv.x;
+                out[4 * i + 1] = nv.y;
+                out[4 * i + 2] = nv.z;
                 out[4 * i + 3] = 0.0f;
             }
             return;
@@ -59,7 +64,8 @@ public:
     }
 
 private:
-    const geometry::FrozenBatch& vertices_;
+    const geometry::FrozenBatch* single_ = nullptr;
+    const geometry::FrozenParts* parts_ = nullptr;
     const state::CarriedColumns& carried_;
 };
 
@@ -125,16 +131,21 @@ void replayBlock(Context& c, const GeometryBlock& b) {
         // Every vertex sets the same attributes, so the others keep their current values through
         // the block: the block's columns go to the pipeline in bulk, as a draw call's would, and
         // the current values end as the last vertex (and the attributes after it) left them.
-        geometry::SoaView v = geometry::SoaView::of(b.vertices);
-        if (!(mask & kAttrNormal)) v.normal = geometry::Columns<3>{{}, c.current.normal};
-        if (!(mask & kAttrColor)) v.color = geometry::Columns<4>{{}, c.current.color};
-        if (!(mask & kAttrSecondaryColor)) v.secondaryColor = geometry::Columns<4>{{}, c.current.secondaryColor};
-        if (!(mask & kAttrTexCoord)) v.texCoord = geometry::Columns<4>{{}, c.current.texCoord};
-        if (!(mask & kAttrEdgeFlag)) {
-            v.edge = nullptr;
-            v.edgeValue = c.current.edgeFlag;
+        std::uint32_t serial = 0;  // the block's vertex numbers run on across its parts
+        for (const geometry::FrozenBatch& part : b.vertices.parts()) {
+            geometry::SoaView v = geometry::SoaView::of(part);
+            v.serialBase = serial;
+            serial += static_cast<std::uint32_t>(part.size());
+            if (!(mask & kAttrNormal)) v.normal = geometry::Columns<3>{{}, c.current.normal};
+            if (!(mask & kAttrColor)) v.color = geometry::Columns<4>{{}, c.current.color};
+            if (!(mask & kAttrSecondaryColor)) v.secondaryColor = geometry::Columns<4>{{}, c.current.secondaryColor};
+            if (!(mask & kAttrTexCoord)) v.texCoord = geometry::Columns<4>{{}, c.current.texCoord};
+            if (!(mask & kAttrEdgeFlag)) {
+                v.edge = nullptr;
+                v.edgeValue = c.current.edgeFlag;
+            }
+            c.pipeline.submit(c, v);
         }
-        c.pipeline.submit(c, v);
         applyAttribs(c, b.vertices.at(n - 1), mask);
     }
     for (std::size_t i = bulk ? n : 0; i < n; ++i) {
@@ -322,11 +333,11 @@ void keepCommand(Context& c, std::function<void(Context&)> replay) {
         if (lists.blockAttribs) {
             const geometry::VertexIn values = lists.blockCurrent;
             const unsigned mask = lists.blockAttribs;
-            b.markers.emplace_back(lists.blockVertices.size(), [values, mask](Context& cc) { applyAttribs(cc, values, mask); });
+            b.markers.emplace_back(b.vertices.size() + lists.blockVertices.size(), [values, mask](Context& cc) { applyAttribs(cc, values, mask); });
             lists.blockAttribs = 0;
             b.tailAttribs = 0;
         }
-        b.markers.emplace_back(lists.blockVertices.size(), std::move(replay));
+        b.markers.emplace_back(b.vertices.size() + lists.blockVertices.size(), std::move(replay));
     } else
         lists.compiling->commands.push_back(std::move(replay));
 }
@@ -352,7 +363,9 @@ bool recordGeometry(Context& c, GLenum mode, const geometry::SoaBatch& vertices,
     }
     auto block = std::make_shared<GeometryBlock>();
     block->mode = mode;
-    block->vertices = geometry::FrozenBatch(vertices, explicitAttribs);
+    for (std::size_t at = 0; at < vertices.size(); at += geometry::FrozenParts::kPart)
+        block->vertices.append(geometry::FrozenBatch(vertices, explicitAttribs, at,
+                                                     std::min(geometry::FrozenParts::kPart, vertices.size() - at)));
     block->explicitAttribs.assign(vertices.size(), static_cast<std::uint8_t>(explicitAttribs));
     if (carried.mask) block->carriedColumns = std::make_shared<const state::CarriedColumns>(std::move(carried));
     lists.compiling->blockIds.push_back(block->id);
@@ -503,6 +516,11 @@ bool recordVertexCompiling(Context& c, const glm::vec4& position, std::function<
     if (!kept) {
         lists.blockOutOfMemory = true;
         return lists.compilingMode == GL_COMPILE;
+    }
+    // A full part goes to its compact form now: recording holds at most one part uncompacted.
+    if (lists.blockVertices.size() == geometry::FrozenParts::kPart) {
+        if (withoutThrowing(c, [&] { lists.block->freezePart(lists.blockVertices); })) lists.blockVertices.clear();
+        else lists.blockOutOfMemory = true;
     }
     lists.blockAttribs = 0;  // attributes after this vertex start afresh
     lists.block->tailAttribs = 0;

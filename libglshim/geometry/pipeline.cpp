@@ -329,11 +329,15 @@ bool Pipeline::lightOnce(state::Context& c, const SoaView& in) {
 }
 
 void Pipeline::lightAndAssemble(state::Context& c, const SoaView& in) {
-    // Large draws are lit at once, split across the thread pool (GLSHIM_THREADS; identical
-    // results), then assembled.
+    // Large draws are lit in parts of kParallelPart vertices, each split across the thread pool
+    // (GLSHIM_THREADS; identical results), then assembled: the scratch a part needs is bounded
+    // (16 MiB of lit colors), whatever the draw's size.
     if (in.count >= kernels::kParallelVertices && threads() > 1) {
-        light(c, in);
-        assembler_.push(lit_);
+        constexpr std::size_t kParallelPart = std::size_t{1} << 18;
+        for (std::size_t first = 0; first < in.count; first += kParallelPart) {
+            light(c, in.range(first, std::min(kParallelPart, in.count - first)));
+            assembler_.push(lit_);
+        }
         return;
     }
     // Otherwise in batches, so the evaluator's output stays in cache until assembly reads it.
@@ -629,6 +633,13 @@ void Pipeline::drawIndexed(state::Context& c, GLenum mode, const SoaView& unique
     assembler_.push(lit_, indices, count);
     stats.verticesSubmitted += count;
     end(c);
+}
+
+void Pipeline::pushIndexed(state::Context& c, const SoaView& unique, const std::uint32_t* indices,
+                           std::size_t count) {
+    light(c, unique);
+    assembler_.push(lit_, indices, count);
+    stats.verticesSubmitted += count;
 }
 
 }  // namespace glshim::geometry

@@ -92,6 +92,11 @@ public:
     void drawBatch(state::Context& c, GLenum mode, const SoaBatch& vertices) {
         drawBatch(c, mode, SoaView::of(vertices));
     }
+    // One part of an indexed sequence opened by begin: each vertex of `unique` is lit once, then
+    // the primitives follow `indices` into it. The assembler carries a primitive across parts,
+    // so a large draw goes in parts of bounded size (a vertex's serial number is its position
+    // in its part's `unique`: parts are for draws without extra attributes).
+    void pushIndexed(state::Context& c, const SoaView& unique, const std::uint32_t* indices, std::size_t count);
     // Indexed: each vertex of `unique` is lit once, then primitives follow `indices` into it
     // (a vertex's serial number is its position in `unique`).
     void drawIndexed(state::Context& c, GLenum mode, const SoaView& unique, const std::uint32_t* indices,

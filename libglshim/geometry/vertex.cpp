@@ -105,7 +105,8 @@ const std::vector<float>& soaColumn(const SoaBatch& b, int c) {
 }
 }  // namespace
 
-FrozenBatch::FrozenBatch(const SoaBatch& b, unsigned used) : n_(b.size()), used_(used & kAllVertexAttribs) {
+FrozenBatch::FrozenBatch(const SoaBatch& b, unsigned used, std::size_t first, std::size_t n)
+    : n_(n), used_(used & kAllVertexAttribs) {
     int kept = 0;
     for (int c = 0; c < kColumns; ++c) {
         const unsigned g = frozenGroup(c);
@@ -114,8 +115,9 @@ FrozenBatch::FrozenBatch(const SoaBatch& b, unsigned used) : n_(b.size()), used_
     data_.resize(static_cast<std::size_t>(kept) * n_);
     for (int c = 0; c < kColumns; ++c)
         if (const std::int32_t o = offset_[static_cast<std::size_t>(c)]; o >= 0 && n_ > 0)
-            std::copy_n(soaColumn(b, c).data(), n_, data_.data() + static_cast<std::size_t>(o) * n_);
-    if (used_ & kAttrEdgeFlag) edge_.assign(b.edge.begin(), b.edge.end());
+            std::copy_n(soaColumn(b, c).data() + first, n_, data_.data() + static_cast<std::size_t>(o) * n_);
+    if (used_ & kAttrEdgeFlag)
+        edge_.assign(b.edge.begin() + static_cast<std::ptrdiff_t>(first), b.edge.begin() + static_cast<std::ptrdiff_t>(first + n_));
 }
 
 VertexIn FrozenBatch::at(std::size_t i) const {

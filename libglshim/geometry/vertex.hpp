@@ -68,7 +68,9 @@ struct SoaBatch {
 class FrozenBatch {
 public:
     FrozenBatch() = default;
-    FrozenBatch(const SoaBatch& b, unsigned used);  // throws std::bad_alloc
+    FrozenBatch(const SoaBatch& b, unsigned used) : FrozenBatch(b, used, 0, b.size()) {}
+    // Vertices [first, first + n) of b. Throws std::bad_alloc.
+    FrozenBatch(const SoaBatch& b, unsigned used, std::size_t first, std::size_t n);
     std::size_t size() const { return n_; }
     unsigned used() const { return used_; }
     VertexIn at(std::size_t i) const;
@@ -87,6 +89,25 @@ private:
     std::vector<float> data_;
     std::vector<std::uint8_t> edge_;
     std::array<std::int32_t, kColumns> offset_{};  // in columns of n floats; -1: not kept
+};
+
+// A recorded sequence kept as FrozenBatch parts of kPart vertices (the last one shorter), so
+// that recording holds at most one part in uncompacted form.
+class FrozenParts {
+public:
+    static constexpr std::size_t kPart = 65536;
+    void append(FrozenBatch b) {  // throws std::bad_alloc (then nothing changed)
+        const std::size_t n = b.size();
+        parts_.push_back(std::move(b));
+        n_ += n;
+    }
+    std::size_t size() const { return n_; }
+    VertexIn at(std::size_t i) const { return parts_[i / kPart].at(i % kPart); }
+    const std::vector<FrozenBatch>& parts() const { return parts_; }
+
+private:
+    std::vector<FrozenBatch> parts_;
+    std::size_t n_ = 0;
 };
 
 // N float columns of a vertex range, or (columns null) one value every vertex shares: an

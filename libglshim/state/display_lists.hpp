@@ -44,7 +44,7 @@ struct CarriedColumns {
 struct GeometryBlock {
     std::uint64_t id = nextGeometryBlockId();  // tags its lit colors for reuse (Pipeline::beginReuse)
     GLenum mode = GL_POINTS;
-    geometry::FrozenBatch vertices;  // only the attribute groups the block set (freeze)
+    geometry::FrozenParts vertices;  // only the attribute groups each part set (freezePart)
     // Per vertex: the attributes the list set since the previous vertex or command (api::kAttr*);
     // the others keep whatever the current values are when the vertex is replayed.
     std::vector<std::uint8_t> explicitAttribs;
@@ -62,12 +62,17 @@ struct GeometryBlock {
         return carriedColumns ? *carriedColumns : none;
     }
 
-    // Closes the recording of `recorded` (the vertices compiled into it): they move to their
-    // compact form. Throws std::bad_alloc.
-    void freeze(const geometry::SoaBatch& recorded) {
+    // Appends the vertices recorded since the last part (`recorded`, whose vertex i is the
+    // block's vertex vertices.size() + i) as a part, keeping the groups they set. Throws
+    // std::bad_alloc, changing nothing.
+    void freezePart(const geometry::SoaBatch& recorded) {
         unsigned used = 0;
-        for (const std::uint8_t a : explicitAttribs) used |= a;
-        vertices = geometry::FrozenBatch(recorded, used);
+        for (std::size_t i = vertices.size(); i < explicitAttribs.size(); ++i) used |= explicitAttribs[i];
+        vertices.append(geometry::FrozenBatch(recorded, used));
+    }
+    // Closes the recording: the last part, then what was reserved goes.
+    void freeze(const geometry::SoaBatch& recorded) {
+        if (!recorded.empty()) freezePart(recorded);
         explicitAttribs.shrink_to_fit();
         markers.shrink_to_fit();
     }

@@ -434,22 +434,6 @@ private:
     }
 
     void record(const Op& op) {
-        if (op.kind == OpKind::Rect) {
-            // §2.10: exactly Begin(POLYGON), four vertices, End; a list keeps that sequence.
-            Op b;
-            b.kind = OpKind::Begin;
-            b.e[0] = GL_POLYGON;
-            m_.compiling->push_back(b);
-            for (int k = 0; k < 4; ++k) {
-                Op v;
-                v.kind = OpKind::Vertex;
-                m_.compiling->push_back(v);
-            }
-            Op e;
-            e.kind = OpKind::End;
-            m_.compiling->push_back(e);
-            return;
-        }
         Op r = op;
         if (op.kind == OpKind::DrawArrays || op.kind == OpKind::DrawElements) {
             const DrawCheck d = drawCheck(op);
@@ -730,12 +714,11 @@ private:
                 m.cur.edgeUnknown = false;
                 return;
             case OpKind::Rect:
-                // §2.6.3: not allowed between Begin and End: an error, ignored. (Compiled under
-                // COMPILE_AND_EXECUTE it runs as the sequence it stands for: the Begin fails and
-                // its End closes the open primitive.)
+                // §2.6.3: not allowed between Begin and End: an error, ignored. A list keeps the
+                // glRect itself (§5.4), which fails the same way when the list runs inside a
+                // primitive (its Begin(POLYGON) … End never closes the open one).
                 if (!in) return;  // Begin(POLYGON) … End: no state left behind
                 m.setError(GL_INVALID_OPERATION);
-                if (m.compilingNow()) m.inside = false;
                 return;
             case OpKind::NewList:
                 if (in) return m.setError(GL_INVALID_OPERATION);

@@ -6,10 +6,13 @@
 #include <GL/gl.h>
 #include <gtest/gtest.h>
 
+#include <sys/resource.h>
+#include <unistd.h>
+
 #include <cstddef>
 #include <cstdio>
 #include <set>
-#include <unistd.h>
+#include <vector>
 
 #include "glshim/glshim.h"
 
@@ -27,6 +30,12 @@ std::size_t residentBytes() {
     return got == 2 ? resident * static_cast<std::size_t>(sysconf(_SC_PAGESIZE)) : 0;
 }
 
+std::size_t peakResidentBytes() {
+    rusage u{};
+    getrusage(RUSAGE_SELF, &u);
+    return static_cast<std::size_t>(u.ru_maxrss) * 1024;
+}
+
 class MemoryBounds : public ::testing::Test {
 protected:
     void SetUp() override {
@@ -36,7 +45,7 @@ protected:
         ASSERT_NE(residentBytes(), 0u) << "/proc/self/statm unreadable";
         // The capture backend, its record cleared as the test goes: what is measured is what glshim
         // holds, not what a driver keeps of 10^5 draws it has not flushed.
-        GlshimContextDesc desc{GLSHIM_BACKEND_CAPTURE, 32, 32};
+        GlshimContextDesc desc{backend(), 32, 32};
         ctx_ = glshimCreateContext(&desc);
         ASSERT_NE(ctx_, nullptr);
         ASSERT_EQ(glshimMakeCurrent(ctx_), 1);
@@ -45,6 +54,7 @@ protected:
         const float pos[4] = {0.3f, 0.5f, 1.0f, 0.0f};
         glLightfv(GL_LIGHT0, GL_POSITION, pos);
     }
+    virtual GlshimBackend backend() const { return GLSHIM_BACKEND_CAPTURE; }
     void TearDown() override {
         if (!ctx_) return;
         glshimMakeCurrent(nullptr);
@@ -136,6 +146,66 @@ TEST_F(MemoryBounds, GenListsFindsAGapWhenTheTopNameIsTaken) {
     EXPECT_EQ(glGenLists(3), 3u);  // 1 and 2 are taken now
     EXPECT_EQ(glGenLists(1), 6u);
     EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_NO_ERROR));
+}
+
+// The forward backend (the driver draws what glshim lit): large lists and draws.
+class LargeDraws : public MemoryBounds {
+protected:
+    GlshimBackend backend() const override { return GLSHIM_BACKEND_FORWARD; }
+};
+
+// A list of 10^7 vertices: compiled in compact parts, replayed in bounded parts, given back when
+// deleted. (Before: 2.87 GB peak on its first replay, 2.18 GB kept after glDeleteLists; Mesa
+// 0.42 GB.)
+TEST_F(LargeDraws, ATenMillionVertexListPeaksNearItsDataAndGoesWithIt) {
+    constexpr int kVertices = 10000000;
+    const std::size_t before = residentBytes();
+    glNewList(1, GL_COMPILE);
+    glBegin(GL_TRIANGLES);
+    for (int i = 0; i < kVertices; ++i) {
+        glNormal3f(0.0f, 0.0f, 1.0f);
+        glVertex3f(static_cast<float>(i % 3), static_cast<float>(i % 5), 0.0f);
+    }
+    glEnd();
+    glEndList();
+    glCallList(1);
+    glFinish();
+    ASSERT_EQ(glGetError(), static_cast<GLenum>(GL_NO_ERROR));
+    const std::size_t peak = peakResidentBytes();
+    glDeleteLists(1, 1);
+    const std::size_t after = residentBytes();
+    std::printf("resident: before %zu MiB, peak %zu MiB, after glDeleteLists %zu MiB\n", before / kMiB,
+                peak / kMiB, after / kMiB);
+    // The data: 7 floats (position, normal) and one attribute byte per vertex, 290 MB. Beside
+    // it: one part being recorded, the replay's parts and the driver's own buffers, 256 MiB.
+    const std::size_t data = std::size_t{kVertices} * (7 * sizeof(float) + 1);
+    EXPECT_LT(peak, before + data + 256 * kMiB);
+    EXPECT_LT(after, before + 160 * kMiB) << "not given back after glDeleteLists";
+}
+
+// glDrawElements of 10^7 indices goes in bounded parts. (Before: +958 MB; Mesa +87 MB.)
+TEST_F(LargeDraws, TenMillionIndicesDrawInBoundedParts) {
+    constexpr std::size_t kVertices = 10000000;
+    std::vector<float> positions(3 * kVertices), normals(3 * kVertices);
+    std::vector<GLuint> indices(kVertices);
+    for (std::size_t i = 0; i < kVertices; ++i) {
+        positions[3 * i] = static_cast<float>(i % 3);
+        positions[3 * i + 1] = static_cast<float>(i % 5);
+        normals[3 * i + 2] = 1.0f;
+        indices[i] = static_cast<GLuint>(kVertices - 1 - i);
+    }
+    glEnableClientState(GL_VERTEX_ARRAY);
+    glEnableClientState(GL_NORMAL_ARRAY);
+    glVertexPointer(3, GL_FLOAT, 0, positions.data());
+    glNormalPointer(GL_FLOAT, 0, normals.data());
+    const std::size_t before = residentBytes();
+    glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(kVertices / 3 * 3), GL_UNSIGNED_INT, indices.data());
+    glFinish();
+    ASSERT_EQ(glGetError(), static_cast<GLenum>(GL_NO_ERROR));
+    const std::size_t peak = peakResidentBytes();
+    std::printf("resident: before the draw %zu MiB, peak %zu MiB\n", before / kMiB, peak / kMiB);
+    // glshim's copy of the indices (4 bytes each) and 192 MiB for the parts and the driver.
+    EXPECT_LT(peak, before + kVertices * sizeof(GLuint) + 192 * kMiB);
 }
 
 }  // namespace

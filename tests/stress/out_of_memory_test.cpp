@@ -105,14 +105,14 @@ TEST_F(OutOfMemory, RecordingAListPastTheCapIsGlOutOfMemory) {
     EXPECT_TRUE(inChild([](Child& t, GlshimContext*) {
         glNewList(1, GL_COMPILE);
         glBegin(GL_TRIANGLES);
-        t.expect(Child::cap(128 * kMiB), "setrlimit");
+        t.expect(Child::cap(32 * kMiB), "setrlimit");
         for (int i = 0; i < (4 << 20); ++i) {
             glNormal3f(0.0f, 0.0f, 1.0f);
             glVertex3f(static_cast<float>(i % 3), static_cast<float>(i % 5), 0.0f);
         }
         glEnd();
         glEndList();
-        t.expect(glGetError() == GL_OUT_OF_MEMORY, "4M vertices under a 128 MiB cap: GL_OUT_OF_MEMORY");
+        t.expect(glGetError() == GL_OUT_OF_MEMORY, "4M vertices (112 MB kept) under a 32 MiB cap: GL_OUT_OF_MEMORY");
         Child::uncap();
         glCallList(1);  // whatever the list kept runs
         t.expect(glGetError() == GL_NO_ERROR, "the list runs without error");
