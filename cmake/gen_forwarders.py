@@ -50,6 +50,9 @@ NOT_COMPILED_LATER = re.compile(
     r"BindFragDataLocation|ProgramBinary|ProgramParameteri|ShaderBinary|ReleaseShaderCompiler|DebugMessage|"
     r"ObjectLabel|ObjectPtrLabel|PushDebugGroup|PopDebugGroup|TexStorage|TextureStorage|TexBuffer|TextureBuffer)")
 
+# glRasterPos in all its forms (GL 2.1 §2.13): lit by glshim at its own position.
+RASTER_POS = re.compile(r"^glRasterPos([234])(s|i|f|d)(v?)$")
+
 # Pointer-taking commands of GL 1.0-2.1 whose element count is known: recorded with their data
 # copied (again only where glshim keeps the list). name -> (element type, max count, count expression)
 COPY_SIZES = {
@@ -207,6 +210,30 @@ def gl_body(name, ret, plist, argnames, legacy, core_profile):
             rec_args = ", ".join("P_" if a == ptrarg else a for a in argnames)
             body.append("    GLSHIM_COMPILE_INSIDE_BEGIN_END_V(%s, %d, %d, %s, %s(%s));"
                         % (element_type(ptype), count, count, ptrarg, name, rec_args))
+    elif RASTER_POS.match(name):
+        # NOTE: glshim keeps a glRasterPos in its own list even above a driver's lists: the
+        # position is lit when the list runs (GL 2.1 §2.13, §5.4), which a driver list, its
+        # lighting off, would not do.
+        m = RASTER_POS.match(name)
+        n, vector = int(m.group(1)), m.group(3) == "v"
+        if vector:
+            t, cnt, _ = COPY_SIZES[name]
+            body.append("    GLSHIM_COMPILE_V(%s, %d, %d, %s, %s(P_));" % (t, cnt, cnt, argnames[0], name))
+            comps = ["%s[%d]" % (argnames[0], k) for k in range(n)]
+        else:
+            body.append("    GLSHIM_COMPILE(%s(%s));" % (name, call_args))
+            comps = list(argnames)
+        comps = ["glshim::forward::rasterCoordinate(%s)" % x for x in comps] + ["0.0f", "1.0f"][n - 2:]
+        body.append("    const float p_[4] = {%s};" % ", ".join(comps) if not vector else
+                    "    float p_[4] = {0.0f, 0.0f, 0.0f, 1.0f};")
+        if vector:
+            body.append("    for (int k_ = 0; %s && k_ < %d; ++k_) p_[k_] = glshim::forward::rasterCoordinate(%s[k_]);"
+                        % (argnames[0], n, argnames[0]))
+        body.append("    if (!glshim::forward::beforeRasterPos(%s, \"%s\", %s)) return;"
+                    % (" | ".join(gl_flags(name, inside, core_profile)), name,
+                       "%s ? p_ : nullptr" % argnames[0] if vector else "p_"))
+        body.extend(call_driver(name, ret, call_args))
+        return body
     elif name in legacy and not NOT_COMPILED.match(name) and ret == "void":
         # Where glshim keeps display lists itself (no driver lists below it), the command is
         # recorded as a call of this entry point; the driver compiles it otherwise.
@@ -221,22 +248,33 @@ def gl_body(name, ret, plist, argnames, legacy, core_profile):
             body.append("    glshim::forward::notCompiled(\"%s\");" % name)
         else:
             body.append("    GLSHIM_COMPILE_FORWARDED(%s(%s));" % (name, call_args))
+    flags = gl_flags(name, inside, core_profile)
+    fl = " | ".join(flags) if flags else "0u"
+    ret_default = "" if ret == "void" else " {}"
+    body.append("    if (!glshim::forward::beforeCall(%s, \"%s\")) return%s;" % (fl, name, ret_default))
+    body.extend(call_driver(name, ret, call_args))
+    return body
+
+
+def gl_flags(name, inside, core_profile):
+    """What the forwarder of `name` tells beforeCall about its command (forwarding.hpp CallFlags)."""
     flags = []
     if inside:
         flags.append("glshim::forward::kInsideBeginEnd")
-    if name.startswith("glRasterPos"):
+    if RASTER_POS.match(name):
         flags.append("glshim::forward::kRasterPos")
     if name in core_profile:
         flags.append("glshim::forward::kCoreProfile")
     if NOT_COMPILED.match(name) or NOT_COMPILED_LATER.match(name):
         flags.append("glshim::forward::kNotCompiled")
-    fl = " | ".join(flags) if flags else "0u"
+    return flags
+
+
+def call_driver(name, ret, call_args):
     ret_default = "" if ret == "void" else " {}"
-    body.append("    if (!glshim::forward::beforeCall(%s, \"%s\")) return%s;" % (fl, name, ret_default))
-    body.append("    auto* fn_ = real_.get();")
-    body.append("    if (!fn_) return%s;" % ret_default)
-    body.append("    %sfn_(%s);" % ("" if ret == "void" else "return ", call_args))
-    return body
+    return ["    auto* fn_ = real_.get();",
+            "    if (!fn_) return%s;" % ret_default,
+            "    %sfn_(%s);" % ("" if ret == "void" else "return ", call_args)]
 
 
 def ws_body(name, ret, argnames, library):

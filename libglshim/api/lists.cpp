@@ -260,7 +260,7 @@ void replayDriverList(Context& c, GLuint name) {
         flushPassthroughAttributes(c);
     } else {
         const state::NonStopFloatingPoint nonStop;  // driverSync lights the raster position
-        b->sync(state::driverSync(c, false));
+        b->sync(state::driverSync(c));
     }
     b->callDriverList(name);
     shaderStateChanged(c);  // the list may bind a program
@@ -273,7 +273,7 @@ void openDriverSegment(Context& c) {
     if (!compiling(c) || lists.openDriverList != 0 || !c.backendImpl) return;
     if (lists.compilingMode == GL_COMPILE_AND_EXECUTE) {
         const state::NonStopFloatingPoint nonStop;
-        c.backendImpl->sync(state::driverSync(c, false));  // the forwarded commands also execute now
+        c.backendImpl->sync(state::driverSync(c));  // the forwarded commands also execute now
     }
     const GLuint name = c.backendImpl->newDriverList(lists.compilingMode);
     if (name == 0) return;

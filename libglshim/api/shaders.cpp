@@ -113,7 +113,7 @@ bool passThrough(Context& c) {
 
 void syncForPassThrough(Context& c) {
     const state::NonStopFloatingPoint nonStop;
-    backends::DriverSync s = state::driverSync(c, false);
+    backends::DriverSync s = state::driverSync(c);
     backends::DriverLighting lighting;
     if (vertexStageIsProgram(c)) {
         lighting = state::driverLighting(c);

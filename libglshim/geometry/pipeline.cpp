@@ -358,7 +358,7 @@ void Pipeline::begin(state::Context& c, GLenum mode, bool fromList, const backen
     active_ = true;
     immediate_ = false;
     sequenceFlushed_ = 0;
-    if (c.backendImpl && c.backendImpl->forwards()) c.backendImpl->sync(state::driverSync(c, false));
+    if (c.backendImpl && c.backendImpl->forwards()) c.backendImpl->sync(state::driverSync(c));
     pending_.count = 0;
     AssemblyState a = assemblyState(c, mode, fromList);
     a.extras = extras;
@@ -525,7 +525,7 @@ bool Pipeline::drawsDirect(const state::Context& c, GLenum mode, std::size_t cou
 void Pipeline::drawDirect(state::Context& c, const backends::DirectDraw& arrays, const DirectGather& gather,
                           const DirectRelease& release) {
     backends::Backend* backend = c.backendImpl.get();
-    backend->sync(state::driverSync(c, false));
+    backend->sync(state::driverSync(c));
     stats.draws += 1;
     backends::DirectDraw d = arrays;
     // NOTE: Mesa applies edge flags to strips and fans under GL_LINE polygon mode; the spec does
@@ -628,7 +628,7 @@ void Pipeline::drawIndexed(state::Context& c, GLenum mode, const SoaView& unique
 
 namespace glshim::state {
 
-backends::DriverSync driverSync(const Context& c, bool litColor) {
+backends::DriverSync driverSync(const Context& c, const float* rasterPosition) {
     backends::DriverSync s;
     s.modelview = c.modelview.top();
     s.projection = c.projection.top();
@@ -647,12 +647,15 @@ backends::DriverSync driverSync(const Context& c, bool litColor) {
     for (std::size_t u = 0; u < s.texCoords.size(); ++u) s.texCoords[u] = c.current.texCoordOf(static_cast<GLuint>(u));
     s.fogCoord = c.current.fogCoord;
     s.edgeFlag = c.current.edgeFlag;
-    if (litColor && c.lighting.lightingEnabled) {
-        // NOTE: the raster position is lit like a vertex (§2.13); glshim lights it at the
-        // object-space origin with the current normal, since the position is the driver's.
+    if (rasterPosition && c.lighting.lightingEnabled) {
+        // NOTE: the raster position is lit like a vertex (GL 2.1 §2.13): at its own eye-space
+        // position (modelview × the object coordinates of glRasterPos), with the current normal
+        // and color; the raster color is the front color, never the back one. The driver, its
+        // lighting off, takes these as its current colors for the position it transforms and clips.
         kernels::ReferenceInputs ri = geometry::lightingInputs(c);
         ri.currentColor = c.current.color;
-        const float pos[4] = {0, 0, 0, 1};
+        ri.currentSecondaryColor = c.current.secondaryColor;
+        const float* pos = rasterPosition;
         const float* n = &c.current.normal[0];
         float pri[4], sec[4];
         kernels::lightReference(ri, kernels::VertexBatch::packed(1, pos, n, nullptr),

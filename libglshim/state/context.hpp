@@ -199,9 +199,10 @@ struct Context {
     void adoptDriverLimits(int modelview, int projection, int texture, int attrib, int clientAttrib);
 };
 
-// What a driver below glshim must match before a forwarded command or a draw; with
-// `litColor` the color is lit as a raster position at the object-space origin would be.
-backends::DriverSync driverSync(const Context& c, bool litColor);
+// What a driver below glshim must match before a forwarded command or a draw. With a
+// `rasterPosition` (the object coordinates x, y, z, w of a glRasterPos about to reach the driver)
+// and lighting on, the colors are those the position is lit to (GL 2.1 §2.13).
+backends::DriverSync driverSync(const Context& c, const float* rasterPosition = nullptr);
 // The lighting state as the driver's fixed-function state holds it, for draws whose vertex stage
 // is the program's (shaders read it).
 backends::DriverLighting driverLighting(const Context& c);

@@ -63,7 +63,9 @@ void missingDriverFunction(const char* name, const char* library) {
                  library, library);
 }
 
-bool beforeCall(unsigned flags, const char* name) {
+namespace {
+
+bool before(unsigned flags, const char* name, const float* rasterPosition) {
     state::Context* c = state::current();
     if (!c) {
         // Not glshim's context: a driver context glshim does not serve goes as issued; one made
@@ -93,6 +95,10 @@ bool beforeCall(unsigned flags, const char* name) {
         if (c->lists.block && (flags & kInsideBeginEnd)) {
             // Recorded by glshim among the vertices of the list's glBegin (the generated
             // forwarder did); here it executes too (GL_COMPILE_AND_EXECUTE).
+        } else if (flags & kRasterPos) {
+            // NOTE: recorded by glshim (the generated forwarder did), not the driver: the list
+            // lights it when it runs, by the lighting of that moment (GL 2.1 §5.4); here it
+            // executes too (GL_COMPILE_AND_EXECUTE).
         } else if (c->passthroughBegin) {
             // NOTE: the driver is between glBegin and glEnd (GL_COMPILE_AND_EXECUTE): it can start
             // no list there; the command executes and the list does not keep it.
@@ -113,10 +119,26 @@ bool beforeCall(unsigned flags, const char* name) {
     // NOTE: the driver's copy of glshim's state changes only with glshim's own entry points; a
     // raster position samples the lit color, which the last sync may not have given.
     if (c->stateEpoch == c->syncedEpoch && !(flags & kRasterPos)) return true;
+    if ((flags & kRasterPos) && api::vertexStageIsProgram(*c)) {
+        // The program's vertex shader processes the raster position (GL 2.1 §2.13): it reads the
+        // current values unlit and the lighting state glshim keeps.
+        api::syncForPassThrough(*c);
+        c->syncedEpoch = c->stateEpoch;
+        return true;
+    }
     const state::NonStopFloatingPoint nonStop;  // driverSync lights the raster position
-    c->backendImpl->sync(state::driverSync(*c, (flags & kRasterPos) != 0));
-    c->syncedEpoch = (flags & kRasterPos) ? ~std::uint64_t{0} : c->stateEpoch;
+    const bool lit = (flags & kRasterPos) && c->lighting.lightingEnabled;
+    c->backendImpl->sync(state::driverSync(*c, (flags & kRasterPos) ? rasterPosition : nullptr));
+    c->syncedEpoch = lit ? ~std::uint64_t{0} : c->stateEpoch;
     return true;
+}
+
+}  // namespace
+
+bool beforeCall(unsigned flags, const char* name) { return before(flags, name, nullptr); }
+
+bool beforeRasterPos(unsigned flags, const char* name, const float* position) {
+    return before(flags | kRasterPos, name, position);
 }
 
 bool compilesInGlshim(state::Context& c) { return !(c.backendImpl && c.backendImpl->compilesLists()); }

@@ -6,6 +6,7 @@
 #include <GL/glext.h>
 
 #include <array>
+#include <limits>
 
 #include "api/common.hpp"
 #include "api/lists.hpp"
@@ -16,7 +17,7 @@ namespace glshim::forward {
 // What a generated forwarder tells beforeCall about its command.
 enum CallFlags : unsigned {
     kInsideBeginEnd = 1u << 0,  // legal between glBegin and glEnd
-    kRasterPos = 1u << 1,       // sets the raster position from the current color (lit when lighting is on)
+    kRasterPos = 1u << 1,       // glRasterPos: lit at its own position when lighting is on; kept by glshim's lists
     kCoreProfile = 1u << 2,     // declared by glcorearb.h: exists in the core profile
     kNotCompiled = 1u << 3,     // never held by a display list: executes at once (GL 4.6 compat §21.4.1)
 };
@@ -28,6 +29,19 @@ enum CallFlags : unsigned {
 // backend has no driver, or the core backend drops a command the core profile lacks (one warning
 // per feature).
 bool beforeCall(unsigned flags, const char* name);
+
+// As beforeCall for a glRasterPos of the object coordinates `position` (x, y, z, w; nullptr where
+// the program gave none): the driver, its lighting off, receives as its current colors those the
+// position is lit to when lighting is on (GL 2.1 §2.13), and then transforms and clips it itself.
+bool beforeRasterPos(unsigned flags, const char* name, const float* position);
+
+// A glRasterPos coordinate as the lighting takes it: a double beyond the float range saturates
+// (its conversion would be undefined), NaN stays NaN.
+inline float rasterCoordinate(double v) {
+    constexpr double kMax = std::numeric_limits<float>::max();
+    return v > kMax ? std::numeric_limits<float>::infinity() : v < -kMax ? -std::numeric_limits<float>::infinity()
+                                                                         : static_cast<float>(v);
+}
 
 // True when glshim keeps the display list being compiled itself (no driver lists below it) and
 // records forwarded commands as calls of their entry points.
