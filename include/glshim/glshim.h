@@ -37,10 +37,16 @@ typedef struct GlshimContext GlshimContext;
 /* Creates a context. desc may be NULL (null backend). GLSHIM_BACKEND_FORWARD creates a headless
  * OSMesa compatibility context of width x height that glshim draws into, GLSHIM_BACKEND_CORE an
  * OSMesa 3.3 core-profile one drawn by the core backend (glshimMakeCurrent makes both current).
- * Returns NULL if the backend is not available. The new context is not made current. */
+ * Returns NULL if the backend is not available or memory for the context (its pixels: width x
+ * height x 4 bytes) cannot be had. The new context is not made current. */
 GLSHIM_API GlshimContext* glshimCreateContext(const GlshimContextDesc* desc);
 
-/* Makes ctx current on the calling thread (NULL releases). Returns 1 on success. */
+/* Makes ctx current on the calling thread (NULL releases), and for a FORWARD or CORE context its
+ * OSMesa context too; a release, or a switch to a context without one, leaves the thread without
+ * that OSMesa context. Returns 1 on success. Returns 0 and changes nothing (the calling thread
+ * keeps its context, the other thread its own) if ctx is current on another thread (as EGL's
+ * EGL_BAD_ACCESS), or if the driver cannot make its OSMesa context current (a drawable larger
+ * than the driver's GL_MAX_VIEWPORT_DIMS). */
 GLSHIM_API int glshimMakeCurrent(GlshimContext* ctx);
 
 /* The calling thread's current context, or NULL. */

@@ -6,23 +6,27 @@
 #include "kernels/simd.hpp"
 #include "state/handle.hpp"
 
+#include <new>
+
 
 using namespace glshim::api;
 
 GLSHIM_EXPORT GlshimContext* glshimCreateContext(const GlshimContextDesc* desc) {
     const GlshimContextDesc d = desc ? *desc : GlshimContextDesc{GLSHIM_BACKEND_NULL, 0, 0};
     if (d.width < 0 || d.height < 0) return nullptr;
-    if (d.backend == GLSHIM_BACKEND_FORWARD || d.backend == GLSHIM_BACKEND_CORE)
-        return glshim::backends::createHeadlessContext(d);
-    GlshimContext* handle = glshim::state::newContext(d.backend);
-    if (handle) handle->impl.viewport.viewport = {0, 0, d.width, d.height};
-    return handle;
+    // Every allocation below turns its failure into nullptr; none may escape a C function.
+    try {
+        if (d.backend == GLSHIM_BACKEND_FORWARD || d.backend == GLSHIM_BACKEND_CORE)
+            return glshim::backends::createHeadlessContext(d);
+        GlshimContext* handle = glshim::state::newContext(d.backend);
+        if (handle) handle->impl.viewport.viewport = {0, 0, d.width, d.height};
+        return handle;
+    } catch (const std::bad_alloc&) {
+        return nullptr;
+    }
 }
 
-GLSHIM_EXPORT int glshimMakeCurrent(GlshimContext* ctx) {
-    glshim::state::makeCurrentHandle(ctx);
-    return 1;
-}
+GLSHIM_EXPORT int glshimMakeCurrent(GlshimContext* ctx) { return glshim::state::makeCurrentHandle(ctx, true) ? 1 : 0; }
 
 GLSHIM_EXPORT GlshimContext* glshimGetCurrentContext(void) { return glshim::state::currentHandle(); }
 

@@ -80,9 +80,17 @@ void afterMakeCurrent(const void* driverCtx, Platform platform, const char* via)
     glshim::forward::setCurrentPlatform(driverCtx ? platform : Platform::None);
     GlshimContext* h = glshim::state::contextForDriver(driverCtx, platformName(platform), via, &foreign);
     glshim::state::setForeignCurrent(foreign);
-    const bool fresh = h && h->impl.viewport.viewport == std::array<int, 4>{0, 0, 0, 0};
-    glshim::state::makeCurrentHandle(h);
-    if (fresh) {
+    if (!glshim::state::makeCurrentHandle(h, false)) {
+        // NOTE: the driver let a context current on another thread be made current here too
+        // (OSMesa does not check; EGL and GLX refuse): glshim's state for it stays with the other
+        // thread, and this thread's calls reach the driver as issued.
+        glshim::state::warnOnce(std::string(via) +
+                                ": the context is current on another thread; glshim leaves it to the driver on this one");
+        glshim::state::makeCurrentHandle(nullptr, false);
+        glshim::state::setForeignCurrent(true);
+        return;
+    }
+    if (h && h->impl.viewport.viewport == std::array<int, 4>{0, 0, 0, 0}) {
         // The viewport starts as the drawable's size on first make-current (§2.11.1): ask the driver.
         static constinit Proc<void (*)(GLenum, GLint*)> getIntegerv("glGetIntegerv");
         if (auto* f = getIntegerv.get()) {

@@ -6,6 +6,7 @@
 #include <cstring>
 #include <map>
 #include <mutex>
+#include <new>
 #include <optional>
 #include <set>
 
@@ -77,29 +78,54 @@ void finishDestroy(GlshimContext* handle) {
     delete handle;
 }
 
-// Makes handle the slot's context; deletes the previous one if this was its last thread and its
-// destruction was requested meanwhile.
-void switchCurrent(CurrentSlot& slot, GlshimContext* handle) {
-    GlshimContext* old = slot.handle;
-    if (old == handle) return;
-    GlshimContext* dead = nullptr;
+// Takes the calling thread's hold on handle: false if another thread has it current.
+bool hold(GlshimContext* handle) {
+    std::lock_guard<std::mutex> lock(registry().mutex);
+    if (handle->currentThreads > 0) return false;
+    ++handle->currentThreads;
+    return true;
+}
+
+// Drops a hold; deletes handle if it was the last and its destruction was requested meanwhile.
+void drop(GlshimContext* handle) {
+    bool dead = false;
     {
         std::lock_guard<std::mutex> lock(registry().mutex);
-        if (handle) ++handle->currentThreads;
-        if (old && --old->currentThreads == 0 && old->destroyRequested) dead = old;
+        dead = --handle->currentThreads == 0 && handle->destroyRequested;
+    }
+    if (dead) finishDestroy(handle);
+}
+
+// Makes handle the slot's context (state::makeCurrentHandle).
+bool switchCurrent(CurrentSlot& slot, GlshimContext* handle, bool bindDriver) {
+    GlshimContext* old = slot.handle;
+    if (old == handle) return !(bindDriver && handle && handle->onMakeCurrent) || handle->onMakeCurrent();
+    if (handle && !hold(handle)) return false;
+    if (bindDriver) {
+        if (handle && handle->onMakeCurrent) {
+            if (!handle->onMakeCurrent()) {
+                // NOTE: a driver that refuses may have let go of the previous context: bind it again.
+                if (old && old->onMakeCurrent) old->onMakeCurrent();
+                drop(handle);
+                return false;
+            }
+        } else if (old && old->onRelease) {
+            // While the hold on old keeps its driver context alive.
+            old->onRelease();
+        }
     }
     slot.handle = handle;
     setCurrent(handle ? &handle->impl : nullptr);
-    if (dead) finishDestroy(dead);
+    if (old) drop(old);
+    return true;
 }
 
-CurrentSlot::~CurrentSlot() { switchCurrent(*this, nullptr); }
+CurrentSlot::~CurrentSlot() { switchCurrent(*this, nullptr, true); }
 
 }  // namespace
 
-void makeCurrentHandle(GlshimContext* handle) {
-    switchCurrent(tCurrent, handle);
-    if (handle && handle->onMakeCurrent) handle->onMakeCurrent();
+bool makeCurrentHandle(GlshimContext* handle, bool bindDriver) {
+    if (!switchCurrent(tCurrent, handle, bindDriver)) return false;
     Context* c = handle ? &handle->impl : nullptr;
     if (c && !c->driverLimitsRead && c->backend == GLSHIM_BACKEND_FORWARD && c->backendImpl) {
         // The stack depths a program sees are the driver's (Table 6.50 limits).
@@ -112,13 +138,14 @@ void makeCurrentHandle(GlshimContext* handle) {
                              limit(GL_MAX_TEXTURE_STACK_DEPTH), limit(GL_MAX_ATTRIB_STACK_DEPTH),
                              limit(GL_MAX_CLIENT_ATTRIB_STACK_DEPTH));
     }
+    return true;
 }
 
 GlshimContext* currentHandle() { return tCurrent.handle; }
 
 void destroyHandle(GlshimContext* handle) {
     if (!handle) return;
-    if (tCurrent.handle == handle) switchCurrent(tCurrent, nullptr);
+    if (tCurrent.handle == handle) switchCurrent(tCurrent, nullptr, true);
     {
         std::lock_guard<std::mutex> lock(registry().mutex);
         if (handle->currentThreads > 0) {
@@ -150,16 +177,20 @@ void unregisterContext(GlshimContext* handle) {
 }
 
 GlshimContext* newContext(GlshimBackend backend) {
-    auto* h = new GlshimContext(backend);
-    switch (backend) {
-        case GLSHIM_BACKEND_CAPTURE: h->impl.backendImpl = std::make_unique<backends::CaptureBackend>(); break;
-        case GLSHIM_BACKEND_FORWARD: h->impl.backendImpl = std::make_unique<backends::ForwardBackend>(); break;
-        case GLSHIM_BACKEND_CORE: h->impl.backendImpl = std::make_unique<backends::CoreBackend>(); break;
-        case GLSHIM_BACKEND_NULL: break;
-        default: delete h; return nullptr;
+    try {
+        auto h = std::make_unique<GlshimContext>(backend);
+        switch (backend) {
+            case GLSHIM_BACKEND_CAPTURE: h->impl.backendImpl = std::make_unique<backends::CaptureBackend>(); break;
+            case GLSHIM_BACKEND_FORWARD: h->impl.backendImpl = std::make_unique<backends::ForwardBackend>(); break;
+            case GLSHIM_BACKEND_CORE: h->impl.backendImpl = std::make_unique<backends::CoreBackend>(); break;
+            case GLSHIM_BACKEND_NULL: break;
+            default: return nullptr;
+        }
+        registerContext(h.get());
+        return h.release();
+    } catch (const std::bad_alloc&) {
+        return nullptr;  // NOTE: registerContext is the last step that can fail: nothing to undo
     }
-    registerContext(h);
-    return h;
 }
 
 GlshimContext* contextForDriver(const void* driverContext, const char* platform, const char* via, bool* foreign) {
@@ -191,10 +222,19 @@ GlshimContext* contextForDriver(const void* driverContext, const char* platform,
         return nullptr;
     }
     GlshimContext* h = newContext(*choice.backend);
-    h->origin = origin;
-    std::lock_guard<std::mutex> lock(r.mutex);
-    r.byDriver[driverContext] = h;
-    return h;
+    try {
+        if (!h) throw std::bad_alloc();
+        h->origin = origin;
+        std::lock_guard<std::mutex> lock(r.mutex);
+        r.byDriver[driverContext] = h;
+        return h;
+    } catch (const std::bad_alloc&) {
+        // No memory for glshim's state: the driver gets this bind's calls as issued (and the next
+        // make-current tries again).
+        destroyHandle(h);
+        *foreign = true;
+        return nullptr;
+    }
 }
 
 void requestDriverBackend(const void* driverContext, GlshimBackend backend) {

@@ -15,18 +15,24 @@ struct GlshimContext {
     }
     glshim::state::Context impl;
     std::function<void()> onDestroy;      // releases what the context owns outside glshim (a driver context)
-    std::function<void()> onMakeCurrent;  // makes that driver context current too
+    std::function<bool()> onMakeCurrent;  // makes that driver context current too; false if the driver refuses
+    std::function<void()> onRelease;      // leaves the calling thread without that driver context
     std::string origin;  // what the context is and how glshim reached it (GLSHIM_LOG=info, GLSHIM_STATS)
-    // Threads it is current on, and a destruction waiting for them (state::destroyHandle);
-    // both guarded by the context registry's mutex.
+    // The thread it is current on (at most one: state::makeCurrentHandle), and a destruction
+    // waiting for it to let go (state::destroyHandle); both guarded by the context registry's mutex.
     int currentThreads = 0;
     bool destroyRequested = false;
 };
 
 namespace glshim::state {
 
-// Makes handle current on this thread (nullptr: none). A thread that ends releases its context.
-void makeCurrentHandle(GlshimContext* handle);
+// Makes handle current on this thread (nullptr: none), and with bindDriver the driver context
+// glshim made for it (onMakeCurrent; a release or a switch to a context without one unbinds the
+// previous one's, onRelease). bindDriver is false when the program's own make-current already
+// set the driver's binding. False, and nothing changed, if handle is current on another thread
+// (EGL 1.4 §3.7.3: EGL_BAD_ACCESS) or the driver refuses its context. A thread that ends
+// releases its context.
+bool makeCurrentHandle(GlshimContext* handle, bool bindDriver);
 GlshimContext* currentHandle();
 // Destroys handle: now if it is current nowhere (the calling thread releases it first), else
 // when the last thread it is current on releases it (EGL 1.4 §3.7.1 defers the same way).
