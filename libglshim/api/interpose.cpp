@@ -280,8 +280,9 @@ GLSHIM_EXPORT GLboolean OSMesaMakeCurrent(void* ctx, void* buffer, GLenum type, 
 
 GLSHIM_EXPORT void OSMesaDestroyContext(void* ctx) {
     static constinit Proc<void (*)(void*)> real("OSMesaDestroyContext");
-    glshim::state::destroyContextForDriver(ctx);
-    if (auto* f = real.get()) f(ctx);
+    // NOTE: OSMesa would free a context another thread is drawing with: glshim defers that
+    // destruction to the thread's release, as EGL and GLX drivers do themselves.
+    glshim::state::destroyContextForDriver(ctx, real.get());
 }
 
 GLSHIM_EXPORT VoidFn OSMesaGetProcAddress(const char* name) {

@@ -196,6 +196,9 @@ GlshimContext* newContext(GlshimBackend backend) {
 GlshimContext* contextForDriver(const void* driverContext, const char* platform, const char* via, bool* foreign) {
     *foreign = false;
     if (!driverContext) return nullptr;
+    // NOTE: made current again on the thread that has it, maybe after the program destroyed it
+    // (which waits for this thread's release): the same state, not a second one.
+    if (tCurrent.handle && tCurrent.handle->driverContext == driverContext) return tCurrent.handle;
     Registry& r = registry();
     std::optional<GlshimBackend> requested;
     {
@@ -225,6 +228,7 @@ GlshimContext* contextForDriver(const void* driverContext, const char* platform,
     try {
         if (!h) throw std::bad_alloc();
         h->origin = origin;
+        h->driverContext = driverContext;
         std::lock_guard<std::mutex> lock(r.mutex);
         r.byDriver[driverContext] = h;
         return h;
@@ -244,7 +248,8 @@ void requestDriverBackend(const void* driverContext, GlshimBackend backend) {
     r.requested[driverContext] = backend;
 }
 
-void destroyContextForDriver(const void* driverContext) {
+void destroyContextForDriver(const void* driverContext, void (*destroyDriver)(void*)) {
+    void* const driver = const_cast<void*>(driverContext);
     GlshimContext* h = nullptr;
     {
         Registry& r = registry();
@@ -252,11 +257,19 @@ void destroyContextForDriver(const void* driverContext) {
         r.requested.erase(driverContext);
         r.foreign.erase(driverContext);
         const auto it = r.byDriver.find(driverContext);
-        if (it == r.byDriver.end()) return;
-        h = it->second;
-        r.byDriver.erase(it);  // the driver may reuse the address for its next context at once
+        if (it != r.byDriver.end()) {
+            h = it->second;
+            r.byDriver.erase(it);  // the driver may reuse the address for its next context once destroyed
+            // NOTE: a driver context (OSMesa) is not destroyed under a thread that has it current:
+            // it goes with glshim's state for it, after that thread's release.
+            if (destroyDriver) h->onDestroy = [destroyDriver, driver] { destroyDriver(driver); };
+        }
     }
-    destroyHandle(h);
+    if (h) {
+        destroyHandle(h);
+    } else if (destroyDriver) {
+        destroyDriver(driver);
+    }
 }
 
 }  // namespace glshim::state

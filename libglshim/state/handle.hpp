@@ -18,6 +18,7 @@ struct GlshimContext {
     std::function<bool()> onMakeCurrent;  // makes that driver context current too; false if the driver refuses
     std::function<void()> onRelease;      // leaves the calling thread without that driver context
     std::string origin;  // what the context is and how glshim reached it (GLSHIM_LOG=info, GLSHIM_STATS)
+    const void* driverContext = nullptr;  // the program's driver context it serves (contextForDriver)
     // The thread it is current on (at most one: state::makeCurrentHandle), and a destruction
     // waiting for it to let go (state::destroyHandle); both guarded by the context registry's mutex.
     int currentThreads = 0;
@@ -46,7 +47,12 @@ void destroyHandle(GlshimContext* handle);
 GlshimContext* contextForDriver(const void* driverContext, const char* platform, const char* via, bool* foreign);
 // Remembers the backend glshim chose when it created driverContext (interposed OSMesa creation).
 void requestDriverBackend(const void* driverContext, GlshimBackend backend);
-void destroyContextForDriver(const void* driverContext);
+// The program destroys driverContext: glshim forgets it for new binds at once. Its state goes
+// with destroyHandle, so after the last release if it is current on another thread.
+// destroyDriver, if given, is the driver's own destruction, for a driver that does not itself
+// wait for other threads to release the context (OSMesa; EGL and GLX do, EGL 1.4 §3.7.1, GLX 1.4
+// §3.3.7): it runs when glshim's state goes, now or at that release.
+void destroyContextForDriver(const void* driverContext, void (*destroyDriver)(void*) = nullptr);
 
 // A new context with the given backend (null, capture, forward, core); nullptr if unavailable.
 GlshimContext* newContext(GlshimBackend backend);
