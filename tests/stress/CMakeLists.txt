@@ -16,10 +16,15 @@ target_compile_definitions(glshim_stress_fp_trap_tests PRIVATE GL_GLEXT_PROTOTYP
 target_link_libraries(glshim_stress_fp_trap_tests PRIVATE glshim glm::glm GTest::gtest GTest::gtest_main glshim_warnings)
 gtest_discover_tests(glshim_stress_fp_trap_tests TEST_PREFIX "fptraps." DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 
-# Two threads, each with its own context, lighting at once, with context switches (TSan's target).
-glshim_add_gtest(glshim_thread_tests threads_test.cpp)
+# Two threads, each with its own context, lighting at once, with context switches, and context
+# lifetime under misuse (issue 18.4) (TSan's target). The test that bounds the address space with
+# RLIMIT_AS is skipped under sanitizers, which reserve terabytes of it.
+glshim_add_gtest(glshim_thread_tests threads_test.cpp context_lifetime_test.cpp)
 find_package(Threads REQUIRED)
 target_link_libraries(glshim_thread_tests PRIVATE Threads::Threads)
+if(NOT GLSHIM_SANITIZE STREQUAL "")
+  target_compile_definitions(glshim_thread_tests PRIVATE GLSHIM_TEST_UNDER_SANITIZER)
+endif()
 
 # Resident-set bounds of lists and caches (issue 18.2): their own executable, so that nothing
 # else the process did counts; skipped under sanitizers, whose shadow memory is resident too.
