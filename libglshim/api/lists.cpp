@@ -292,7 +292,7 @@ void replayDriverList(Context& c, GLuint name) {
         // vertex attributes set so far go first, in order.
         flushPassthroughAttributes(c);
     } else {
-        const state::NonStopFloatingPoint nonStop;  // driverSync lights the raster position
+        const state::NonStopFloatingPoint nonStop;  // the sync may light (a raster position in the list)
         b->sync(state::driverSync(c));
     }
     b->callDriverList(name);
