@@ -6,35 +6,16 @@
 #include <GL/gl.h>
 #include <gtest/gtest.h>
 
-#include <sys/resource.h>
-#include <unistd.h>
-
 #include <cstddef>
 #include <cstdio>
 #include <set>
 #include <vector>
 
+#include "common/process_memory.hpp"
 #include "glshim/glshim.h"
 
 namespace glshim::test {
 namespace {
-
-constexpr std::size_t kMiB = std::size_t{1} << 20;
-
-std::size_t residentBytes() {
-    std::FILE* f = std::fopen("/proc/self/statm", "r");
-    if (!f) return 0;
-    unsigned long size = 0, resident = 0;
-    const int got = std::fscanf(f, "%lu %lu", &size, &resident);
-    std::fclose(f);
-    return got == 2 ? resident * static_cast<std::size_t>(sysconf(_SC_PAGESIZE)) : 0;
-}
-
-std::size_t peakResidentBytes() {
-    rusage u{};
-    getrusage(RUSAGE_SELF, &u);
-    return static_cast<std::size_t>(u.ru_maxrss) * 1024;
-}
 
 class MemoryBounds : public ::testing::Test {
 protected:

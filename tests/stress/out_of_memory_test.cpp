@@ -16,21 +16,11 @@
 #include <functional>
 #include <vector>
 
+#include "common/process_memory.hpp"
 #include "glshim/glshim.h"
 
 namespace glshim::test {
 namespace {
-
-constexpr std::size_t kMiB = std::size_t{1} << 20;
-
-std::size_t addressSpaceBytes() {
-    std::FILE* f = std::fopen("/proc/self/statm", "r");
-    if (!f) return 0;
-    unsigned long size = 0;
-    const int got = std::fscanf(f, "%lu", &size);
-    std::fclose(f);
-    return got == 1 ? size * static_cast<std::size_t>(sysconf(_SC_PAGESIZE)) : 0;
-}
 
 // The child's checks: each failure prints and makes the exit status non-zero.
 struct Child {
