@@ -2,6 +2,8 @@
 #include "api/arrays.hpp"
 
 #include <algorithm>
+#include <cstdint>
+#include <cstring>
 #include <new>
 #include <stdexcept>
 #include <vector>
@@ -306,8 +308,18 @@ constexpr std::size_t kIndexPart = std::size_t{1} << 18;
 
 // The indices `idx` (element values) as one primitive sequence of `mode`: each referenced vertex
 // is fetched and lit once, primitives follow the remapped indices; a list keeps it in that form.
-void drawElementRun(Context& c, GLenum mode, std::vector<std::uint32_t> idx, DrawSources& s, BufferMaps& maps) {
+// `baseVertex` is added to every index first (ARB_draw_elements_base_vertex, GL 3.2 §2.8.3).
+void drawElementRun(Context& c, GLenum mode, std::vector<std::uint32_t> idx, DrawSources& s, BufferMaps& maps,
+                    GLint baseVertex) {
     if (idx.empty()) return;
+    if (baseVertex != 0) {
+        const auto [lo, hi] = std::minmax_element(idx.begin(), idx.end());
+        // NOTE: glshim guard: an index that the base vertex takes below 0 or past 2^32 − 1 names
+        // no vertex (GL leaves it undefined); as an index past a buffer's end, nothing is drawn.
+        const std::int64_t first = std::int64_t{*lo} + baseVertex, last = std::int64_t{*hi} + baseVertex;
+        if (first < 0 || last > std::int64_t{UINT32_MAX}) return drawError(c, GL_INVALID_OPERATION);
+        for (std::uint32_t& i : idx) i = static_cast<std::uint32_t>(std::int64_t{i} + baseVertex);
+    }
     const std::uint32_t maxIndex = *std::max_element(idx.begin(), idx.end());
     if (maxIndex >= s.limit) return drawError(c, GL_INVALID_OPERATION);  // an index past a buffer's end
     geometry::SoaBatch batch;
@@ -347,8 +359,9 @@ void drawElementRun(Context& c, GLenum mode, std::vector<std::uint32_t> idx, Dra
                            idx.size(), false, extras.mask ? &extras : nullptr);
 }
 
-// DrawElements once its arguments are valid (count ≥ 0, mode and type valid).
-void drawElements(Context& c, GLenum mode, GLsizei count, GLenum type, const void* indices) {
+// DrawElements once its arguments are valid (count ≥ 0, mode and type valid); `baseVertex` as
+// DrawElementsBaseVertex adds it (after the restart comparison, GL 3.2 §2.8.3).
+void drawElements(Context& c, GLenum mode, GLsizei count, GLenum type, const void* indices, GLint baseVertex = 0) {
     freshArrays(c);
     if (count == 0 || !vertexArrayEnabled(c)) return recordEmptyDraw(c);
     const std::size_t n = static_cast<std::size_t>(count);
@@ -385,7 +398,7 @@ void drawElements(Context& c, GLenum mode, GLsizei count, GLenum type, const voi
         readIndices(type, indices, n, idx.data());
     }
     std::uint32_t restart = 0;
-    if (!restartIndex(c, type, &restart)) return drawElementRun(c, mode, std::move(idx), s, maps);
+    if (!restartIndex(c, type, &restart)) return drawElementRun(c, mode, std::move(idx), s, maps, baseVertex);
     // NOTE: the restart index ends one primitive sequence and starts the next; it is never a vertex
     // (a list keeps the sequences as the restart state of its compilation made them).
     for (std::size_t at = 0; at < n;) {
@@ -393,7 +406,7 @@ void drawElements(Context& c, GLenum mode, GLsizei count, GLenum type, const voi
         while (end < n && idx[end] != restart) ++end;
         drawElementRun(c, mode, std::vector<std::uint32_t>(idx.begin() + static_cast<std::ptrdiff_t>(at),
                                                            idx.begin() + static_cast<std::ptrdiff_t>(end)),
-                       s, maps);
+                       s, maps, baseVertex);
         at = end + 1;
     }
 }
@@ -538,6 +551,172 @@ void multiDrawElementsEntry(GLenum mode, const GLsizei* count, GLenum type, cons
     if (indexSize(type) == 0) return drawError(*c, GL_INVALID_ENUM);
     for (GLsizei i = 0; i < drawcount; ++i)
         guarded(*c, [&] { drawElements(*c, mode, count[i], type, indices[i]); });
+}
+
+// ---- Instanced, base-vertex and indirect draws (GL 3.1–4.3 in the compatibility profile) ----
+// NOTE: fixed-function vertex processing reads no instance: neither gl_InstanceID nor a generic
+// attribute's divisor reaches it, and the base instance only offsets instanced attributes. A lit
+// instanced draw is therefore its draw repeated once per instance, in instance order (GL 4.6
+// compatibility §10.4: DrawArraysInstanced is the loop of DrawArraysOneInstance over instances).
+
+// ARB_draw_instanced and ARB_draw_indirect: "INVALID_OPERATION is generated if [these commands
+// are] called during display list compilation"; nothing is compiled or executed.
+bool refusedWhileCompiling(Context& c) {
+    if (!compiling(c)) return false;
+    c.setError(GL_INVALID_OPERATION);
+    return true;
+}
+
+void drawArraysInstancedEntry(GLenum mode, GLint first, GLsizei count, GLsizei instances) {
+    const state::NonStopFloatingPoint nonStop;
+    Context* c = drawContext(mode);
+    if (!c || refusedWhileCompiling(*c)) return;
+    if (count < 0 || first < 0 || instances < 0) return drawError(*c, GL_INVALID_VALUE);
+    // A draw of no vertices draws nothing however many instances it has (and reads nothing).
+    const GLsizei repeats = count == 0 ? std::min<GLsizei>(instances, 1) : instances;
+    for (GLsizei i = 0; i < repeats; ++i) {
+        const GLenum before = c->error;
+        guarded(*c, [&] { drawArrays(*c, mode, first, count); });
+        if (c->error != before) return;  // every further instance would fail the same way
+    }
+}
+
+void drawElementsInstancedEntry(GLenum mode, GLsizei count, GLenum type, const void* indices, GLsizei instances,
+                                GLint baseVertex) {
+    const state::NonStopFloatingPoint nonStop;
+    Context* c = drawContext(mode);
+    if (!c || refusedWhileCompiling(*c)) return;
+    if (count < 0 || instances < 0) return drawError(*c, GL_INVALID_VALUE);
+    if (indexSize(type) == 0) return drawError(*c, GL_INVALID_ENUM);
+    const GLsizei repeats = count == 0 ? std::min<GLsizei>(instances, 1) : instances;
+    for (GLsizei i = 0; i < repeats; ++i) {
+        const GLenum before = c->error;
+        guarded(*c, [&] { drawElements(*c, mode, count, type, indices, baseVertex); });
+        if (c->error != before) return;
+    }
+}
+
+// DrawElementsBaseVertex, DrawRangeElementsBaseVertex, MultiDrawElementsBaseVertex: compiled
+// into lists as DrawElements is (the indices dereferenced at compilation, §5.4).
+void drawElementsBaseVertexEntry(GLenum mode, GLsizei count, GLenum type, const void* indices, GLint baseVertex) {
+    const state::NonStopFloatingPoint nonStop;
+    Context* c = drawContext(mode);
+    if (!c) return;
+    if (count < 0) return drawError(*c, GL_INVALID_VALUE);
+    if (indexSize(type) == 0) return drawError(*c, GL_INVALID_ENUM);
+    guarded(*c, [&] { drawElements(*c, mode, count, type, indices, baseVertex); });
+}
+
+void multiDrawElementsBaseVertexEntry(GLenum mode, const GLsizei* count, GLenum type, const void* const* indices,
+                                      GLsizei drawcount, const GLint* baseVertex) {
+    const state::NonStopFloatingPoint nonStop;
+    Context* c = drawContext(mode);
+    if (!c) return;
+    if (drawcount < 0 || (drawcount > 0 && (!count || !indices || !baseVertex))) return drawError(*c, GL_INVALID_VALUE);
+    for (GLsizei i = 0; i < drawcount; ++i)
+        if (count[i] < 0) return drawError(*c, GL_INVALID_VALUE);
+    if (indexSize(type) == 0) return drawError(*c, GL_INVALID_ENUM);
+    for (GLsizei i = 0; i < drawcount; ++i)
+        guarded(*c, [&] { drawElements(*c, mode, count[i], type, indices[i], baseVertex[i]); });
+}
+
+// `bytes` of an indirect draw's parameters: at offset `indirect` of the buffer bound to `binding`
+// (GL_DRAW_INDIRECT_BUFFER_BINDING, GL_PARAMETER_BUFFER_BINDING) of the driver, or, with none
+// bound and `clientAllowed` (the compatibility profile's indirect draws), from client memory
+// (ARB_draw_indirect). False with the error raised.
+bool readIndirect(Context& c, GLenum binding, const void* indirect, std::size_t bytes, void* out, bool clientAllowed) {
+    GLint name = 0;
+    if (c.backendImpl && c.backendImpl->forwards()) c.backendImpl->getIntegerv(binding, &name);
+    const std::uintptr_t offset = reinterpret_cast<std::uintptr_t>(indirect);
+    if (name == 0) {
+        if (!clientAllowed) return c.setError(GL_INVALID_OPERATION), false;
+        // NOTE: glshim guard: a NULL client pointer holds no parameters.
+        if (!indirect) return c.setError(GL_INVALID_VALUE), false;
+        std::memcpy(out, indirect, bytes);
+        return true;
+    }
+    // GL 4.3 §10.4: an offset that is not a multiple of sizeof(uint) is INVALID_VALUE, parameters
+    // past the buffer's end (or a mapped buffer) INVALID_OPERATION.
+    if (offset % 4 != 0) return c.setError(GL_INVALID_VALUE), false;
+    BufferMaps maps(c.backendImpl.get());
+    std::size_t size = 0;
+    bool busy = false;
+    const std::uint8_t* data = maps.map(static_cast<GLuint>(name), &size, &busy);
+    if (busy || !data || offset > size || size - offset < bytes) return c.setError(GL_INVALID_OPERATION), false;
+    std::memcpy(out, data + offset, bytes);
+    return true;
+}
+
+struct ArraysIndirectCommand {
+    GLuint count, instanceCount, first, baseInstance;
+};
+struct ElementsIndirectCommand {
+    GLuint count, instanceCount, firstIndex;
+    GLint baseVertex;
+    GLuint baseInstance;
+};
+
+// A parameter of an indirect command as the GLsizei/GLint the direct form takes; one that does
+// not fit names vertices past any array (INVALID_OPERATION, as an index past a buffer's end).
+bool fitsInt(GLuint v) { return v <= static_cast<GLuint>(INT32_MAX); }
+
+void drawArraysIndirectCommands(GLenum mode, const void* indirect, GLsizei drawcount, GLsizei stride) {
+    const state::NonStopFloatingPoint nonStop;
+    Context* c = drawContext(mode);
+    if (!c || refusedWhileCompiling(*c)) return;
+    if (drawcount < 0 || stride % 4 != 0) return c->setError(GL_INVALID_VALUE);
+    const std::uintptr_t step = stride == 0 ? sizeof(ArraysIndirectCommand) : static_cast<std::uintptr_t>(stride);
+    for (GLsizei i = 0; i < drawcount; ++i) {
+        ArraysIndirectCommand cmd{};
+        const void* at = reinterpret_cast<const void*>(reinterpret_cast<std::uintptr_t>(indirect) + step * static_cast<std::uintptr_t>(i));
+        if (!readIndirect(*c, GL_DRAW_INDIRECT_BUFFER_BINDING, at, sizeof cmd, &cmd, true)) return;
+        if (cmd.count == 0 || cmd.instanceCount == 0) continue;
+        if (!fitsInt(cmd.first) || !fitsInt(cmd.count) || !fitsInt(cmd.instanceCount))
+            return c->setError(GL_INVALID_OPERATION);
+        for (GLuint k = 0; k < cmd.instanceCount; ++k) {
+            const GLenum before = c->error;
+            guarded(*c, [&] { drawArrays(*c, mode, static_cast<GLint>(cmd.first), static_cast<GLsizei>(cmd.count)); });
+            if (c->error != before) return;
+        }
+    }
+}
+
+void drawElementsIndirectCommands(GLenum mode, GLenum type, const void* indirect, GLsizei drawcount, GLsizei stride) {
+    const state::NonStopFloatingPoint nonStop;
+    Context* c = drawContext(mode);
+    if (!c || refusedWhileCompiling(*c)) return;
+    if (indexSize(type) == 0) return c->setError(GL_INVALID_ENUM);
+    if (drawcount < 0 || stride % 4 != 0) return c->setError(GL_INVALID_VALUE);
+    // GL 4.3 §10.4: the indices of an indirect draw are always in the element array buffer.
+    if (elementArrayBuffer(*c) == 0) return c->setError(GL_INVALID_OPERATION);
+    const std::uintptr_t step = stride == 0 ? sizeof(ElementsIndirectCommand) : static_cast<std::uintptr_t>(stride);
+    for (GLsizei i = 0; i < drawcount; ++i) {
+        ElementsIndirectCommand cmd{};
+        const void* at = reinterpret_cast<const void*>(reinterpret_cast<std::uintptr_t>(indirect) + step * static_cast<std::uintptr_t>(i));
+        if (!readIndirect(*c, GL_DRAW_INDIRECT_BUFFER_BINDING, at, sizeof cmd, &cmd, true)) return;
+        if (cmd.count == 0 || cmd.instanceCount == 0) continue;
+        if (!fitsInt(cmd.count) || !fitsInt(cmd.instanceCount)) return c->setError(GL_INVALID_OPERATION);
+        const void* indices = reinterpret_cast<const void*>(static_cast<std::uintptr_t>(cmd.firstIndex) * indexSize(type));
+        for (GLuint k = 0; k < cmd.instanceCount; ++k) {
+            const GLenum before = c->error;
+            guarded(*c, [&] { drawElements(*c, mode, static_cast<GLsizei>(cmd.count), type, indices, cmd.baseVertex); });
+            if (c->error != before) return;
+        }
+    }
+}
+
+// ARB_indirect_parameters: the draw count is a GLsizei at offset `drawcountOffset` of the
+// parameter buffer, clamped to maxdrawcount.
+bool indirectDrawCount(GLenum mode, GLintptr drawcountOffset, GLsizei maxdrawcount, GLsizei* out) {
+    Context* c = drawContext(mode);
+    if (!c || refusedWhileCompiling(*c)) return false;
+    if (maxdrawcount < 0) return c->setError(GL_INVALID_VALUE), false;
+    GLsizei n = 0;
+    if (!readIndirect(*c, GL_PARAMETER_BUFFER_BINDING, reinterpret_cast<const void*>(drawcountOffset), sizeof n, &n,
+                      false))
+        return false;
+    *out = std::clamp<GLsizei>(n, 0, maxdrawcount);
+    return true;
 }
 
 }  // namespace
@@ -946,4 +1125,143 @@ GLSHIM_EXPORT void glMultiDrawElementsEXT(GLenum mode, const GLsizei* count, GLe
     GLSHIM_ENTRY(glMultiDrawElementsEXT, mode, count, type, indices, primcount);
     GLSHIM_PASS_DRAW(glMultiDrawElementsEXT, mode, count, type, indices, primcount);
     multiDrawElementsEntry(mode, count, type, indices, primcount);
+}
+
+// ---- Instanced, base-vertex and indirect draws --------------------------------------------
+// Each reaches the driver as issued where glshim does not light it; lit, it is the direct form
+// repeated per instance and per command (see drawArraysInstancedEntry).
+
+GLSHIM_EXPORT void glDrawArraysInstanced(GLenum mode, GLint first, GLsizei count, GLsizei instancecount) {
+    GLSHIM_ENTRY(glDrawArraysInstanced, mode, first, count, instancecount);
+    GLSHIM_PASS_DRAW(glDrawArraysInstanced, mode, first, count, instancecount);
+    drawArraysInstancedEntry(mode, first, count, instancecount);
+}
+GLSHIM_EXPORT void glDrawArraysInstancedARB(GLenum mode, GLint first, GLsizei count, GLsizei primcount) {
+    GLSHIM_ENTRY(glDrawArraysInstancedARB, mode, first, count, primcount);
+    GLSHIM_PASS_DRAW(glDrawArraysInstancedARB, mode, first, count, primcount);
+    drawArraysInstancedEntry(mode, first, count, primcount);
+}
+GLSHIM_EXPORT void glDrawArraysInstancedEXT(GLenum mode, GLint start, GLsizei count, GLsizei primcount) {
+    GLSHIM_ENTRY(glDrawArraysInstancedEXT, mode, start, count, primcount);
+    GLSHIM_PASS_DRAW(glDrawArraysInstancedEXT, mode, start, count, primcount);
+    drawArraysInstancedEntry(mode, start, count, primcount);
+}
+GLSHIM_EXPORT void glDrawArraysInstancedBaseInstance(GLenum mode, GLint first, GLsizei count, GLsizei instancecount,
+                                                     GLuint baseinstance) {
+    GLSHIM_ENTRY(glDrawArraysInstancedBaseInstance, mode, first, count, instancecount, baseinstance);
+    GLSHIM_PASS_DRAW(glDrawArraysInstancedBaseInstance, mode, first, count, instancecount, baseinstance);
+    drawArraysInstancedEntry(mode, first, count, instancecount);
+}
+
+GLSHIM_EXPORT void glDrawElementsInstanced(GLenum mode, GLsizei count, GLenum type, const void* indices,
+                                           GLsizei instancecount) {
+    GLSHIM_ENTRY(glDrawElementsInstanced, mode, count, type, indices, instancecount);
+    GLSHIM_PASS_DRAW(glDrawElementsInstanced, mode, count, type, indices, instancecount);
+    drawElementsInstancedEntry(mode, count, type, indices, instancecount, 0);
+}
+GLSHIM_EXPORT void glDrawElementsInstancedARB(GLenum mode, GLsizei count, GLenum type, const void* indices,
+                                              GLsizei primcount) {
+    GLSHIM_ENTRY(glDrawElementsInstancedARB, mode, count, type, indices, primcount);
+    GLSHIM_PASS_DRAW(glDrawElementsInstancedARB, mode, count, type, indices, primcount);
+    drawElementsInstancedEntry(mode, count, type, indices, primcount, 0);
+}
+GLSHIM_EXPORT void glDrawElementsInstancedEXT(GLenum mode, GLsizei count, GLenum type, const void* indices,
+                                              GLsizei primcount) {
+    GLSHIM_ENTRY(glDrawElementsInstancedEXT, mode, count, type, indices, primcount);
+    GLSHIM_PASS_DRAW(glDrawElementsInstancedEXT, mode, count, type, indices, primcount);
+    drawElementsInstancedEntry(mode, count, type, indices, primcount, 0);
+}
+GLSHIM_EXPORT void glDrawElementsInstancedBaseInstance(GLenum mode, GLsizei count, GLenum type, const void* indices,
+                                                       GLsizei instancecount, GLuint baseinstance) {
+    GLSHIM_ENTRY(glDrawElementsInstancedBaseInstance, mode, count, type, indices, instancecount, baseinstance);
+    GLSHIM_PASS_DRAW(glDrawElementsInstancedBaseInstance, mode, count, type, indices, instancecount, baseinstance);
+    drawElementsInstancedEntry(mode, count, type, indices, instancecount, 0);
+}
+GLSHIM_EXPORT void glDrawElementsInstancedBaseVertex(GLenum mode, GLsizei count, GLenum type, const void* indices,
+                                                     GLsizei instancecount, GLint basevertex) {
+    GLSHIM_ENTRY(glDrawElementsInstancedBaseVertex, mode, count, type, indices, instancecount, basevertex);
+    GLSHIM_PASS_DRAW(glDrawElementsInstancedBaseVertex, mode, count, type, indices, instancecount, basevertex);
+    drawElementsInstancedEntry(mode, count, type, indices, instancecount, basevertex);
+}
+GLSHIM_EXPORT void glDrawElementsInstancedBaseVertexBaseInstance(GLenum mode, GLsizei count, GLenum type,
+                                                                 const void* indices, GLsizei instancecount,
+                                                                 GLint basevertex, GLuint baseinstance) {
+    GLSHIM_ENTRY(glDrawElementsInstancedBaseVertexBaseInstance, mode, count, type, indices, instancecount, basevertex,
+                 baseinstance);
+    GLSHIM_PASS_DRAW(glDrawElementsInstancedBaseVertexBaseInstance, mode, count, type, indices, instancecount,
+                     basevertex, baseinstance);
+    drawElementsInstancedEntry(mode, count, type, indices, instancecount, basevertex);
+}
+
+GLSHIM_EXPORT void glDrawElementsBaseVertex(GLenum mode, GLsizei count, GLenum type, const void* indices,
+                                            GLint basevertex) {
+    GLSHIM_ENTRY(glDrawElementsBaseVertex, mode, count, type, indices, basevertex);
+    GLSHIM_PASS_DRAW(glDrawElementsBaseVertex, mode, count, type, indices, basevertex);
+    drawElementsBaseVertexEntry(mode, count, type, indices, basevertex);
+}
+GLSHIM_EXPORT void glDrawRangeElementsBaseVertex(GLenum mode, GLuint start, GLuint end, GLsizei count, GLenum type,
+                                                 const void* indices, GLint basevertex) {
+    GLSHIM_ENTRY(glDrawRangeElementsBaseVertex, mode, start, end, count, type, indices, basevertex);
+    GLSHIM_PASS_DRAW(glDrawRangeElementsBaseVertex, mode, start, end, count, type, indices, basevertex);
+    if (Context* c = ctx(); c && end < start && !c->insideBeginEnd && count >= 0)
+        return drawError(*c, GL_INVALID_VALUE);
+    // NOTE: [start, end] is only a promise; indices outside it are still drawn correctly.
+    drawElementsBaseVertexEntry(mode, count, type, indices, basevertex);
+}
+GLSHIM_EXPORT void glMultiDrawElementsBaseVertex(GLenum mode, const GLsizei* count, GLenum type,
+                                                 const void* const* indices, GLsizei drawcount,
+                                                 const GLint* basevertex) {
+    GLSHIM_ENTRY(glMultiDrawElementsBaseVertex, mode, count, type, indices, drawcount, basevertex);
+    GLSHIM_PASS_DRAW(glMultiDrawElementsBaseVertex, mode, count, type, indices, drawcount, basevertex);
+    multiDrawElementsBaseVertexEntry(mode, count, type, indices, drawcount, basevertex);
+}
+
+GLSHIM_EXPORT void glDrawArraysIndirect(GLenum mode, const void* indirect) {
+    GLSHIM_ENTRY(glDrawArraysIndirect, mode, indirect);
+    GLSHIM_PASS_DRAW(glDrawArraysIndirect, mode, indirect);
+    drawArraysIndirectCommands(mode, indirect, 1, 0);
+}
+GLSHIM_EXPORT void glDrawElementsIndirect(GLenum mode, GLenum type, const void* indirect) {
+    GLSHIM_ENTRY(glDrawElementsIndirect, mode, type, indirect);
+    GLSHIM_PASS_DRAW(glDrawElementsIndirect, mode, type, indirect);
+    drawElementsIndirectCommands(mode, type, indirect, 1, 0);
+}
+GLSHIM_EXPORT void glMultiDrawArraysIndirect(GLenum mode, const void* indirect, GLsizei drawcount, GLsizei stride) {
+    GLSHIM_ENTRY(glMultiDrawArraysIndirect, mode, indirect, drawcount, stride);
+    GLSHIM_PASS_DRAW(glMultiDrawArraysIndirect, mode, indirect, drawcount, stride);
+    drawArraysIndirectCommands(mode, indirect, drawcount, stride);
+}
+GLSHIM_EXPORT void glMultiDrawElementsIndirect(GLenum mode, GLenum type, const void* indirect, GLsizei drawcount,
+                                               GLsizei stride) {
+    GLSHIM_ENTRY(glMultiDrawElementsIndirect, mode, type, indirect, drawcount, stride);
+    GLSHIM_PASS_DRAW(glMultiDrawElementsIndirect, mode, type, indirect, drawcount, stride);
+    drawElementsIndirectCommands(mode, type, indirect, drawcount, stride);
+}
+GLSHIM_EXPORT void glMultiDrawArraysIndirectCount(GLenum mode, const void* indirect, GLintptr drawcount,
+                                                  GLsizei maxdrawcount, GLsizei stride) {
+    GLSHIM_ENTRY(glMultiDrawArraysIndirectCount, mode, indirect, drawcount, maxdrawcount, stride);
+    GLSHIM_PASS_DRAW(glMultiDrawArraysIndirectCount, mode, indirect, drawcount, maxdrawcount, stride);
+    if (GLsizei n = 0; indirectDrawCount(mode, drawcount, maxdrawcount, &n))
+        drawArraysIndirectCommands(mode, indirect, n, stride);
+}
+GLSHIM_EXPORT void glMultiDrawElementsIndirectCount(GLenum mode, GLenum type, const void* indirect, GLintptr drawcount,
+                                                    GLsizei maxdrawcount, GLsizei stride) {
+    GLSHIM_ENTRY(glMultiDrawElementsIndirectCount, mode, type, indirect, drawcount, maxdrawcount, stride);
+    GLSHIM_PASS_DRAW(glMultiDrawElementsIndirectCount, mode, type, indirect, drawcount, maxdrawcount, stride);
+    if (GLsizei n = 0; indirectDrawCount(mode, drawcount, maxdrawcount, &n))
+        drawElementsIndirectCommands(mode, type, indirect, n, stride);
+}
+GLSHIM_EXPORT void glMultiDrawArraysIndirectCountARB(GLenum mode, const void* indirect, GLintptr drawcount,
+                                                     GLsizei maxdrawcount, GLsizei stride) {
+    GLSHIM_ENTRY(glMultiDrawArraysIndirectCountARB, mode, indirect, drawcount, maxdrawcount, stride);
+    GLSHIM_PASS_DRAW(glMultiDrawArraysIndirectCountARB, mode, indirect, drawcount, maxdrawcount, stride);
+    if (GLsizei n = 0; indirectDrawCount(mode, drawcount, maxdrawcount, &n))
+        drawArraysIndirectCommands(mode, indirect, n, stride);
+}
+GLSHIM_EXPORT void glMultiDrawElementsIndirectCountARB(GLenum mode, GLenum type, const void* indirect,
+                                                       GLintptr drawcount, GLsizei maxdrawcount, GLsizei stride) {
+    GLSHIM_ENTRY(glMultiDrawElementsIndirectCountARB, mode, type, indirect, drawcount, maxdrawcount, stride);
+    GLSHIM_PASS_DRAW(glMultiDrawElementsIndirectCountARB, mode, type, indirect, drawcount, maxdrawcount, stride);
+    if (GLsizei n = 0; indirectDrawCount(mode, drawcount, maxdrawcount, &n))
+        drawElementsIndirectCommands(mode, type, indirect, n, stride);
 }
