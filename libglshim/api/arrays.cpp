@@ -194,6 +194,34 @@ void drawError(Context& c, GLenum err) {
 
 bool validMode(GLenum mode) { return mode <= GL_POLYGON; }
 
+bool adjacencyMode(GLenum mode) { return mode >= GL_LINES_ADJACENCY && mode <= GL_TRIANGLE_STRIP_ADJACENCY; }
+
+// The primitives an adjacency mode draws without a geometry shader (GL 3.2 compatibility §2.6.1:
+// "the adjacent vertices are ignored"): the base mode, and the sequence's main vertices `at(i)`
+// of i < n in the order that mode draws them. Lines: vertices 1 and 2 of each four; a line
+// strip: vertices 1 … n−2; triangles: 0, 2, 4 of each six; a triangle strip: the even vertices
+// 0 … 2(T+1) of its T = ⌊(n−4)/2⌋ triangles, whose strip order and provoking vertex (Table 2.12)
+// are those of GL_TRIANGLE_STRIP over them.
+template <typename At>
+GLenum mainVertices(GLenum mode, std::size_t n, At at, std::vector<std::uint32_t>& out) {
+    out.clear();
+    switch (mode) {
+        case GL_LINES_ADJACENCY:
+            for (std::size_t i = 0; i + 4 <= n; i += 4) out.insert(out.end(), {at(i + 1), at(i + 2)});
+            return GL_LINES;
+        case GL_LINE_STRIP_ADJACENCY:
+            for (std::size_t i = 1; n >= 4 && i + 1 < n; ++i) out.push_back(at(i));
+            return GL_LINE_STRIP;
+        case GL_TRIANGLES_ADJACENCY:
+            for (std::size_t i = 0; i + 6 <= n; i += 6) out.insert(out.end(), {at(i), at(i + 2), at(i + 4)});
+            return GL_TRIANGLES;
+        default:  // GL_TRIANGLE_STRIP_ADJACENCY
+            if (n >= 6)
+                for (std::size_t i = 0; i <= 2 * ((n - 4) / 2 + 1); i += 2) out.push_back(at(i));
+            return GL_TRIANGLE_STRIP;
+    }
+}
+
 bool vertexArrayEnabled(const Context& c) { return c.client.vertexArray.arrays[state::kVertexArray].enabled; }
 
 // Runs a draw body; running out of memory is GL_OUT_OF_MEMORY, never an exception through the C ABI.
@@ -211,6 +239,9 @@ void recordEmptyDraw(Context& c) {
     });
 }
 
+void drawElementRun(Context& c, GLenum mode, std::vector<std::uint32_t> idx, DrawSources& s, BufferMaps& maps,
+                    GLint baseVertex);
+
 void drawArrays(Context& c, GLenum mode, GLint first, GLsizei count) {
     // NOTE: without the vertex array no primitives are generated (§2.8), and nothing is read.
     freshArrays(c);
@@ -221,6 +252,13 @@ void drawArrays(Context& c, GLenum mode, GLint first, GLsizei count) {
     const std::uint64_t base = static_cast<std::uint64_t>(first);
     const std::size_t n = static_cast<std::size_t>(count);
     if (base + n - 1 >= s.limit) return drawError(c, GL_INVALID_OPERATION);  // past a buffer's end
+    if (adjacencyMode(mode)) {
+        // Drawn as the indexed draw of its main vertices (each lit once).
+        std::vector<std::uint32_t> idx;
+        const GLenum drawn = mainVertices(mode, n, [base](std::size_t i) { return static_cast<std::uint32_t>(base + i); }, idx);
+        if (idx.empty()) return recordEmptyDraw(c);
+        return drawElementRun(c, drawn, std::move(idx), s, maps, 0);
+    }
     if (compiling(c)) {
         // Dereferenced now; the list keeps the vertices (§5.4), and the attributes it carries.
         geometry::SoaBatch batch;
@@ -311,6 +349,11 @@ constexpr std::size_t kIndexPart = std::size_t{1} << 18;
 // `baseVertex` is added to every index first (ARB_draw_elements_base_vertex, GL 3.2 §2.8.3).
 void drawElementRun(Context& c, GLenum mode, std::vector<std::uint32_t> idx, DrawSources& s, BufferMaps& maps,
                     GLint baseVertex) {
+    if (adjacencyMode(mode)) {
+        std::vector<std::uint32_t> main;
+        mode = mainVertices(mode, idx.size(), [&idx](std::size_t i) { return idx[i]; }, main);
+        idx = std::move(main);
+    }
     if (idx.empty()) return;
     if (baseVertex != 0) {
         const auto [lo, hi] = std::minmax_element(idx.begin(), idx.end());
@@ -494,7 +537,7 @@ Context* drawContext(GLenum mode) {
         drawError(*c, GL_INVALID_OPERATION);
         return nullptr;
     }
-    if (!validMode(mode)) {
+    if (!validMode(mode) && !adjacencyMode(mode)) {
         drawError(*c, GL_INVALID_ENUM);
         return nullptr;
     }

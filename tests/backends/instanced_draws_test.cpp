@@ -324,6 +324,89 @@ TEST_P(InstancedDraws, InstancedAndIndirectDrawsAreRefusedWhileCompilingBaseVert
     glDeleteLists(list, 1);
 }
 
+// Adjacency modes without a geometry shader draw their main vertices only (GL 3.2 compatibility
+// §2.6.1: "the adjacent vertices are ignored"): each mode against its base mode of the spec's
+// main vertices, written out for these counts (incomplete trailing pieces dropped).
+struct Adjacency {
+    GLenum mode, base;
+    GLsizei n;
+    std::vector<GLuint> main;
+};
+const std::vector<Adjacency>& adjacencyCases() {
+    static const std::vector<Adjacency> cases = {
+        {GL_LINES_ADJACENCY, GL_LINES, 10, {1, 2, 5, 6}},
+        {GL_LINE_STRIP_ADJACENCY, GL_LINE_STRIP, 10, {1, 2, 3, 4, 5, 6, 7, 8}},
+        {GL_TRIANGLES_ADJACENCY, GL_TRIANGLES, 13, {0, 2, 4, 6, 8, 10}},
+        {GL_TRIANGLE_STRIP_ADJACENCY, GL_TRIANGLE_STRIP, 11, {0, 2, 4, 6, 8}},
+    };
+    return cases;
+}
+
+TEST_P(InstancedDraws, AdjacencyModesDrawTheirMainVerticesLit) {
+    for (const Adjacency& a : adjacencyCases()) {
+        SCOPED_TRACE(a.mode);
+        const auto want = picture(true, [&] {
+            glDrawElements(a.base, static_cast<GLsizei>(a.main.size()), GL_UNSIGNED_INT, a.main.data());
+        });
+        ASSERT_GT(lit(want), std::size_t{10});
+        EXPECT_EQ(picture(true, [&] { glDrawArrays(a.mode, 0, a.n); }), want);
+        std::vector<GLuint> all;
+        for (GLuint i = 0; i < static_cast<GLuint>(a.n); ++i) all.push_back(i);
+        EXPECT_EQ(picture(true, [&] { glDrawElements(a.mode, a.n, GL_UNSIGNED_INT, all.data()); }), want);
+        EXPECT_EQ(picture(true, [&] { glDrawArraysInstanced(a.mode, 0, a.n, 1); }), want);
+        EXPECT_NE(want, picture(false, [&] {
+                      glDrawElements(a.base, static_cast<GLsizei>(a.main.size()), GL_UNSIGNED_INT, a.main.data());
+                  }));
+        // Too few vertices for one primitive: nothing, and no error.
+        EXPECT_EQ(lit(picture(true, [&] { glDrawArrays(a.mode, 0, a.base == GL_TRIANGLES ? 5 : 3); })), 0u);
+    }
+}
+
+// The driver these tests run on (Mesa, unlit and without glshim) draws adjacency modes the same way:
+// the semantics glshim's lit draws follow.
+TEST(AdjacencyOnTheDriver, MesaDrawsTheMainVerticesOfEachMode) {
+    auto proc = [](const char* name) { return glshimDriverProcAddress(name); };
+    using CreateFn = void* (*)(GLenum, GLint, GLint, GLint, void*);
+    using MakeCurrentFn = GLboolean (*)(void*, void*, GLenum, GLsizei, GLsizei);
+    auto create = reinterpret_cast<CreateFn>(proc("OSMesaCreateContextExt"));
+    auto makeCurrent = reinterpret_cast<MakeCurrentFn>(proc("OSMesaMakeCurrent"));
+    auto destroy = reinterpret_cast<void (*)(void*)>(proc("OSMesaDestroyContext"));
+    auto clear = reinterpret_cast<void (*)(GLbitfield)>(proc("glClear"));
+    auto enableClientState = reinterpret_cast<void (*)(GLenum)>(proc("glEnableClientState"));
+    auto vertexPointer = reinterpret_cast<void (*)(GLint, GLenum, GLsizei, const void*)>(proc("glVertexPointer"));
+    auto drawArrays = reinterpret_cast<void (*)(GLenum, GLint, GLsizei)>(proc("glDrawArrays"));
+    auto drawElements = reinterpret_cast<void (*)(GLenum, GLsizei, GLenum, const void*)>(proc("glDrawElements"));
+    auto readPixels =
+        reinterpret_cast<void (*)(GLint, GLint, GLsizei, GLsizei, GLenum, GLenum, void*)>(proc("glReadPixels"));
+    auto getError = reinterpret_cast<GLenum (*)()>(proc("glGetError"));
+    ASSERT_TRUE(create && makeCurrent && destroy && clear && enableClientState && vertexPointer && drawArrays &&
+                drawElements && readPixels && getError);
+    glshimMakeCurrent(nullptr);
+    void* m = create(0x1908 /* OSMESA_RGBA */, 0, 0, 0, nullptr);
+    ASSERT_NE(m, nullptr);
+    std::vector<unsigned char> surface(4 * kSize * kSize);
+    ASSERT_TRUE(makeCurrent(m, surface.data(), GL_UNSIGNED_BYTE, kSize, kSize));
+    const Mesh mesh_ = mesh();
+    enableClientState(GL_VERTEX_ARRAY);
+    vertexPointer(3, GL_FLOAT, 0, mesh_.positions.data());
+    auto frame = [&](auto&& draw) {
+        clear(GL_COLOR_BUFFER_BIT);
+        draw();
+        std::vector<unsigned char> p(4 * kSize * kSize);
+        readPixels(0, 0, kSize, kSize, GL_RGBA, GL_UNSIGNED_BYTE, p.data());
+        return p;
+    };
+    for (const Adjacency& a : adjacencyCases()) {
+        SCOPED_TRACE(a.mode);
+        const auto want = frame([&] { drawElements(a.base, static_cast<GLsizei>(a.main.size()), GL_UNSIGNED_INT, a.main.data()); });
+        EXPECT_GT(lit(want), std::size_t{10});
+        EXPECT_EQ(frame([&] { drawArrays(a.mode, 0, a.n); }), want);
+        EXPECT_EQ(getError(), static_cast<GLenum>(GL_NO_ERROR));
+    }
+    makeCurrent(nullptr, nullptr, 0, 0, 0);
+    destroy(m);
+}
+
 INSTANTIATE_TEST_SUITE_P(Backends, InstancedDraws, ::testing::Values(GLSHIM_BACKEND_FORWARD, GLSHIM_BACKEND_CORE),
                          [](const ::testing::TestParamInfo<GlshimBackend>& p) {
                              return p.param == GLSHIM_BACKEND_FORWARD ? "Forward" : "Core";
