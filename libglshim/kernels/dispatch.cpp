@@ -11,6 +11,7 @@
 
 #if HWY_ONCE
 #include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <cstring>
 #include <thread>
@@ -150,7 +151,107 @@ bool ioOf(const VertexBatch& b, const LitColors& out, SoaIo& io) {
     return true;
 }
 
+// Whether every float of n at p (stride 1) is finite: the exponent bits of none are all ones.
+// Written as a max reduction so it vectorizes; the common case reads each input once more.
+bool allFinite(const float* p, std::size_t n) {
+    constexpr std::uint32_t kExponent = 0x7f800000u;
+    std::uint32_t worst[8] = {};
+    std::size_t i = 0;
+    for (; i + 8 <= n; i += 8)
+        for (std::size_t k = 0; k < 8; ++k) {
+            std::uint32_t b;
+            std::memcpy(&b, p + i + k, sizeof b);
+            worst[k] = std::max(worst[k], b & kExponent);
+        }
+    for (; i < n; ++i) {
+        std::uint32_t b;
+        std::memcpy(&b, p + i, sizeof b);
+        worst[0] = std::max(worst[0], b & kExponent);
+    }
+    return *std::max_element(worst, worst + 8) != kExponent;
+}
+
+// Whether C streams hold only finite values over [b, e): one contiguous range when packed.
+bool groupFinite(const FloatStream* g, std::size_t c, std::size_t b, std::size_t e) {
+    bool packed = false;
+    if (!groupLayout(g, c, packed)) {
+        for (std::size_t k = 0; k < c; ++k)
+            if (g[k].data)
+                for (std::size_t i = b; i < e; ++i)
+                    if (!std::isfinite(g[k][i])) return false;
+        return true;
+    }
+    if (packed) return allFinite(g[0].data + b * c, (e - b) * c);
+    for (std::size_t k = 0; k < c; ++k)
+        if (g[k].data && !allFinite(g[k].data + b, e - b)) return false;
+    return true;
+}
+
+bool vertexFinite(const VertexBatch& v, std::size_t i, bool color) {
+    for (int k = 0; k < 4; ++k)
+        if (v.position[k].data && !std::isfinite(v.position[k][i])) return false;
+    for (int k = 0; k < 3; ++k)
+        if (v.normal[k].data && !std::isfinite(v.normal[k][i])) return false;
+    if (color)
+        for (int k = 0; k < 4; ++k)
+            if (v.color[k].data && !std::isfinite(v.color[k][i])) return false;
+    return true;
+}
+
+// Vertex i alone, as a batch of one (its streams and outputs offset to it).
+VertexBatch oneVertex(const VertexBatch& v, std::size_t i) {
+    VertexBatch one = v;
+    one.count = 1;
+    auto at = [i](FloatStream& s) {
+        if (s.data) s.data += i * s.stride;
+    };
+    for (FloatStream& s : one.position) at(s);
+    for (FloatStream& s : one.normal) at(s);
+    for (FloatStream& s : one.color) at(s);
+    // Colors the lighting does not read may be left out of a batch (null streams): the
+    // reference then takes the current color, which it does not read either.
+    for (const FloatStream& s : one.color) one.hasColor = one.hasColor && s.data != nullptr;
+    return one;
+}
+LitColors oneOutput(const LitColors& o, std::size_t i) {
+    LitColors one = o;
+    for (OutStream* g : {one.frontPrimary, one.frontSecondary, one.backPrimary, one.backSecondary})
+        for (int k = 0; k < 4; ++k)
+            if (g[k].data) g[k].data += i * g[k].stride;
+    return one;
+}
+
 }  // namespace
+
+// Whether the lighting reads the batch's per-vertex colors: color material on a face it lights.
+// (A color it does not read decides nothing, finite or not.)
+bool PreparedLighting::colorRead(const VertexBatch& batch) const {
+    if (!batch.hasColor) return false;
+    const validate::LightingKey& key = exact_.key;
+    const int sides = key.twoSided ? 2 : 1;
+    for (int s = 0; s < sides; ++s)
+        if (key.colorMaterial[s] != static_cast<std::uint8_t>(validate::ColorMaterialMode::None)) return true;
+    return false;
+}
+
+// NOTE: a per-vertex input that is not finite (a position or normal component, a per-vertex
+// color) takes the reference evaluator for that vertex, so every path gives the one answer the
+// spec notes' §10 rules give (NaN clamps to 0, +Inf to 1), whatever the lanes would have made of it.
+void PreparedLighting::relightNonFinite(const VertexBatch& batch, const LitColors& out, std::size_t b,
+                                        std::size_t e) const {
+    bool finite = groupFinite(batch.position, 4, b, e) && groupFinite(batch.normal, 3, b, e);
+    if (finite && colorRead(batch)) finite = groupFinite(batch.color, 4, b, e);
+    if (finite) return;
+    ReferenceInputs in;
+    in.lighting = &lighting_;
+    in.normalizeEnabled = normalize_;
+    in.rescaleNormalEnabled = rescale_;
+    in.modelview = modelview_;
+    in.currentColor = currentColor_;
+    const bool color = colorRead(batch);
+    for (std::size_t i = b; i < e; ++i)
+        if (!vertexFinite(batch, i, color)) lightReference(in, oneVertex(batch, i), oneOutput(out, i));
+}
 
 void PreparedLighting::light(const VertexBatch& batch, const LitColors& out, unsigned threads) const {
     const auto fn = HWY_DYNAMIC_DISPATCH(LightSoa);
@@ -163,9 +264,13 @@ void PreparedLighting::light(const VertexBatch& batch, const LitColors& out, uns
         if (threads > 1 && n >= kParallelVertices) {
             // Split on multiples of 64 so every vertex goes through the same vector code as on
             // one thread: the results are identical.
-            ThreadPool::instance().parallelFor(n, threads, 64, [&](std::size_t b, std::size_t e) { fn(ex, fa, approximate, shape_, &io, b, e); });
+            ThreadPool::instance().parallelFor(n, threads, 64, [&](std::size_t b, std::size_t e) {
+                fn(ex, fa, approximate, shape_, &io, b, e);
+                relightNonFinite(batch, out, b, e);
+            });
         } else {
             fn(ex, fa, approximate, shape_, &io, 0, n);
+            relightNonFinite(batch, out, 0, n);
         }
         return;
     }
@@ -191,6 +296,7 @@ void PreparedLighting::light(const VertexBatch& batch, const LitColors& out, uns
             const OutStream& o = groups[s / 4][s % 4];
             for (std::size_t k = 0; k < m; ++k) o.set(base + k, io.out[s][k]);
         }
+        relightNonFinite(batch, out, base, base + m);
     }
 }
 

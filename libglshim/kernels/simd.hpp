@@ -44,6 +44,10 @@ public:
     KernelShape shape() const { return shape_; }
 
 private:
+    // The reference evaluator's colors for the vertices of [b, e) with a non-finite input.
+    bool colorRead(const VertexBatch& batch) const;
+    void relightNonFinite(const VertexBatch& batch, const LitColors& out, std::size_t b, std::size_t e) const;
+
     bool valid_ = false;
     bool cached_ = false;
     Precision precision_ = Precision::Exact;   // asked for

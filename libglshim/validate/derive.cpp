@@ -29,15 +29,24 @@ double cosCutoff(double degrees) {
 bool finite4(const glm::vec4& v) {
     return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z) && std::isfinite(v.w);
 }
-bool finiteMaterial(const state::Material& m) {
-    return finite4(m.ambient) && finite4(m.diffuse) && finite4(m.specular) && finite4(m.emission) &&
-           std::isfinite(m.shininess);
+// Only the stored values lighting reads decide the path (a non-finite one takes the reference):
+// not the material properties color material replaces per vertex (`tracked`), not a directional
+// light's attenuation, not the spot parameters of a light that is no spot.
+bool finiteMaterial(const state::Material& m, unsigned tracked) {
+    return ((tracked & state::kMatAmbient) || finite4(m.ambient)) &&
+           ((tracked & state::kMatDiffuse) || finite4(m.diffuse)) &&
+           ((tracked & state::kMatSpecular) || finite4(m.specular)) &&
+           ((tracked & state::kMatEmission) || finite4(m.emission)) && std::isfinite(m.shininess);
 }
 bool finiteLight(const state::Light& l) {
-    return finite4(l.ambient) && finite4(l.diffuse) && finite4(l.specular) && finite4(l.position) &&
-           std::isfinite(l.spotDirection.x) && std::isfinite(l.spotDirection.y) && std::isfinite(l.spotDirection.z) &&
-           std::isfinite(l.spotExponent) && std::isfinite(l.spotCutoff) && std::isfinite(l.constantAttenuation) &&
-           std::isfinite(l.linearAttenuation) && std::isfinite(l.quadraticAttenuation);
+    bool ok = finite4(l.ambient) && finite4(l.diffuse) && finite4(l.specular) && finite4(l.position);
+    if (ok && l.position.w != 0.0f)
+        ok = std::isfinite(l.constantAttenuation) && std::isfinite(l.linearAttenuation) &&
+             std::isfinite(l.quadraticAttenuation);
+    if (ok && l.spotCutoff != 180.0f)
+        ok = std::isfinite(l.spotDirection.x) && std::isfinite(l.spotDirection.y) && std::isfinite(l.spotDirection.z) &&
+             std::isfinite(l.spotExponent) && std::isfinite(l.spotCutoff);
+    return ok;
 }
 
 ColorMaterialMode modeOf(unsigned bits) {
@@ -101,13 +110,14 @@ bool deriveLighting(const kernels::ReferenceInputs& in, bool hasColor, bool fast
     const state::ColorMaterialMasks cm = state::colorMaterialMasks(g);
     state::Material mat[2] = {g.material[0], g.material[1]};
     unsigned track[2] = {cm.face[0], cm.face[1]};
+    const int usedSides = g.twoSide ? 2 : 1;  // one-sided lighting reads the front material only
     for (int s = 0; s < 2; ++s) {
         if (track[s] && !hasColor) {
-            if (!finite4(in.currentColor)) return false;
+            if (s < usedSides && !finite4(in.currentColor)) return false;
             state::applyMaterialColor(mat[s], track[s], in.currentColor);
             track[s] = 0;
         }
-        if (!finiteMaterial(mat[s])) return false;
+        if (s < usedSides && !finiteMaterial(mat[s], track[s])) return false;
         key.colorMaterial[s] = static_cast<std::uint8_t>(modeOf(track[s]));
     }
     if (!finite4(g.modelAmbient)) return false;
