@@ -315,9 +315,24 @@ void Assembler::push(const LitVertex& v) {
             }
             return;
         case GL_POLYGON:
-            // NOTE: the face (and the boundary edge flags) depend on the whole polygon, so its
-            // vertices are kept until glEnd.
-            pend_.push_back(v);
+            if (s_.twoSided) {
+                // NOTE: with two-sided lighting the face, which picks the colors, depends on the
+                // whole polygon: its vertices are kept until glEnd.
+                pend_.push_back(v);
+                return;
+            }
+            // One-sided, the face picks nothing (the driver culls each triangle, all of one
+            // orientation): the fan streams, one triangle behind, since only the last one has
+            // the closing edge v_{n−1} → v_0 as a boundary edge. pend_[0] is v_{i−2}.
+            if (i == 0) {
+                first_ = v;
+            } else if (i == 1) {
+                prev_ = v;
+            } else {
+                if (i >= 3) emitTriangle(pend_[0], prev_, first_, first_, true, pend_[0].edgeFlag, false, i == 3 && first_.edgeFlag);
+                pend_.assign(1, prev_);
+                prev_ = v;
+            }
             return;
         default: return;
     }
@@ -325,7 +340,10 @@ void Assembler::push(const LitVertex& v) {
 
 void Assembler::end() {
     if (s_.mode == GL_LINE_LOOP && count_ >= 2) emitLine(prev_, first_, first_);  // closing segment: vertex 1
-    if (s_.mode == GL_POLYGON && pend_.size() >= 3) {
+    if (s_.mode == GL_POLYGON && !s_.twoSided && count_ >= 3) {
+        // The streamed fan's last triangle (v_{n−2}, v_{n−1}, v_0), with its closing edge.
+        emitTriangle(pend_[0], prev_, first_, first_, true, pend_[0].edgeFlag, prev_.edgeFlag, count_ == 3 && first_.edgeFlag);
+    } else if (s_.mode == GL_POLYGON && pend_.size() >= 3) {
         const std::size_t n = pend_.size();
         std::vector<const LitVertex*> vs(n);
         for (std::size_t k = 0; k < n; ++k) vs[k] = &pend_[k];

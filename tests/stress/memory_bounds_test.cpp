@@ -6,6 +6,7 @@
 #include <GL/gl.h>
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstddef>
 #include <cstdio>
 #include <set>
@@ -187,6 +188,28 @@ TEST_F(LargeDraws, TenMillionIndicesDrawInBoundedParts) {
     std::printf("resident: before the draw %zu MiB, peak %zu MiB\n", before / kMiB, peak / kMiB);
     // glshim's copy of the indices (4 bytes each) and 192 MiB for the parts and the driver.
     EXPECT_LT(peak, before + kVertices * sizeof(GLuint) + 192 * kMiB);
+}
+
+// An immediate-mode GL_POLYGON of 4·10^6 vertices under one-sided lighting streams as its fan:
+// what it holds does not grow with the polygon. (Before: +483 MB and 2.65 s, every lit vertex
+// kept until glEnd; Mesa +81 MB, 0.58 s; now +77 MB, 0.58 s.)
+TEST_F(LargeDraws, AnImmediatePolygonStreamsUnderOneSidedLighting) {
+    constexpr int kVertices = 4000000;
+    const std::size_t before = residentBytes();
+    glBegin(GL_POLYGON);
+    for (int i = 0; i < kVertices; ++i) {
+        const double a = 6.283185307179586 * i / kVertices;
+        glNormal3f(0.0f, 0.0f, 1.0f);
+        glVertex2f(static_cast<float>(0.9 * std::cos(a)), static_cast<float>(0.9 * std::sin(a)));
+    }
+    glEnd();
+    glFinish();
+    ASSERT_EQ(glGetError(), static_cast<GLenum>(GL_NO_ERROR));
+    const std::size_t peak = peakResidentBytes();
+    std::printf("resident: before %zu MiB, peak %zu MiB\n", before / kMiB, peak / kMiB);
+    // One batch being lit and assembled, the driver's own vertex buffers: 128 MiB whatever the
+    // count (the polygon's lit vertices alone would be 700 MB).
+    EXPECT_LT(peak, before + 128 * kMiB);
 }
 
 }  // namespace
