@@ -151,44 +151,10 @@ bool ioOf(const VertexBatch& b, const LitColors& out, SoaIo& io) {
     return true;
 }
 
-// Whether every float of n at p (stride 1) is finite: the exponent bits of none are all ones.
-// Written as a max reduction so it vectorizes; the common case reads each input once more.
-bool allFinite(const float* p, std::size_t n) {
-    constexpr std::uint32_t kExponent = 0x7f800000u;
-    std::uint32_t worst[8] = {};
-    std::size_t i = 0;
-    for (; i + 8 <= n; i += 8)
-        for (std::size_t k = 0; k < 8; ++k) {
-            std::uint32_t b;
-            std::memcpy(&b, p + i + k, sizeof b);
-            worst[k] = std::max(worst[k], b & kExponent);
-        }
-    for (; i < n; ++i) {
-        std::uint32_t b;
-        std::memcpy(&b, p + i, sizeof b);
-        worst[0] = std::max(worst[0], b & kExponent);
-    }
-    return *std::max_element(worst, worst + 8) != kExponent;
-}
-
-// Whether C streams hold only finite values over [b, e): one contiguous range when packed.
-bool groupFinite(const FloatStream* g, std::size_t c, std::size_t b, std::size_t e) {
-    bool packed = false;
-    if (!groupLayout(g, c, packed)) {
-        for (std::size_t k = 0; k < c; ++k)
-            if (g[k].data)
-                for (std::size_t i = b; i < e; ++i)
-                    if (!std::isfinite(g[k][i])) return false;
-        return true;
-    }
-    if (packed) return allFinite(g[0].data + b * c, (e - b) * c);
-    for (std::size_t k = 0; k < c; ++k)
-        if (g[k].data && !allFinite(g[k].data + b, e - b)) return false;
-    return true;
-}
-
-bool vertexFinite(const VertexBatch& v, std::size_t i, bool color) {
-    for (int k = 0; k < 4; ++k)
+// Whether the inputs of vertex i the kernels read are finite (x, y, z only if `xyz`: a key that
+// needs neither the eye position nor a projective modelview reads w alone; colors if `color`).
+bool vertexFinite(const VertexBatch& v, std::size_t i, bool xyz, bool color) {
+    for (int k = xyz ? 0 : 3; k < 4; ++k)
         if (v.position[k].data && !std::isfinite(v.position[k][i])) return false;
     for (int k = 0; k < 3; ++k)
         if (v.normal[k].data && !std::isfinite(v.normal[k][i])) return false;
@@ -234,14 +200,12 @@ bool PreparedLighting::colorRead(const VertexBatch& batch) const {
     return false;
 }
 
-// NOTE: a per-vertex input that is not finite (a position or normal component, a per-vertex
-// color) takes the reference evaluator for that vertex, so every path gives the one answer the
-// spec notes' §10 rules give (NaN clamps to 0, +Inf to 1), whatever the lanes would have made of it.
+// NOTE: a per-vertex input the kernel read that is not finite (a position or normal component,
+// a color-material color) takes the reference evaluator for that vertex, so every path gives the
+// one answer the spec notes' §10 rules give (NaN clamps to 0, +Inf to 1), whatever the lanes would
+// have made of it. Inputs the key does not read decide nothing.
 void PreparedLighting::relightNonFinite(const VertexBatch& batch, const LitColors& out, std::size_t b,
                                         std::size_t e) const {
-    bool finite = groupFinite(batch.position, 4, b, e) && groupFinite(batch.normal, 3, b, e);
-    if (finite && colorRead(batch)) finite = groupFinite(batch.color, 4, b, e);
-    if (finite) return;
     ReferenceInputs in;
     in.lighting = &lighting_;
     in.normalizeEnabled = normalize_;
@@ -249,8 +213,9 @@ void PreparedLighting::relightNonFinite(const VertexBatch& batch, const LitColor
     in.modelview = modelview_;
     in.currentColor = currentColor_;
     const bool color = colorRead(batch);
+    const bool xyz = exact_.key.needEyePosition || !exact_.key.affineModelview;
     for (std::size_t i = b; i < e; ++i)
-        if (!vertexFinite(batch, i, color)) lightReference(in, oneVertex(batch, i), oneOutput(out, i));
+        if (!vertexFinite(batch, i, xyz, color)) lightReference(in, oneVertex(batch, i), oneOutput(out, i));
 }
 
 void PreparedLighting::light(const VertexBatch& batch, const LitColors& out, unsigned threads) const {
@@ -261,16 +226,16 @@ void PreparedLighting::light(const VertexBatch& batch, const LitColors& out, uns
     const bool approximate = effective_ == Precision::Fast;
     const std::size_t n = batch.count;
     if (SoaIo io; ioOf(batch, out, io)) {
+        // The kernels say whether a range read a non-finite input: only then is it looked at.
+        auto run = [&](std::size_t b, std::size_t e) {
+            if (fn(ex, fa, approximate, shape_, &io, b, e)) relightNonFinite(batch, out, b, e);
+        };
         if (threads > 1 && n >= kParallelVertices) {
             // Split on multiples of 64 so every vertex goes through the same vector code as on
             // one thread: the results are identical.
-            ThreadPool::instance().parallelFor(n, threads, 64, [&](std::size_t b, std::size_t e) {
-                fn(ex, fa, approximate, shape_, &io, b, e);
-                relightNonFinite(batch, out, b, e);
-            });
+            ThreadPool::instance().parallelFor(n, threads, 64, [&](std::size_t b, std::size_t e) { run(b, e); });
         } else {
-            fn(ex, fa, approximate, shape_, &io, 0, n);
-            relightNonFinite(batch, out, 0, n);
+            run(0, n);
         }
         return;
     }
@@ -290,13 +255,13 @@ void PreparedLighting::light(const VertexBatch& batch, const LitColors& out, uns
         const OutStream* groups[4] = {out.frontPrimary, out.frontSecondary, out.backPrimary, out.backSecondary};
         for (int s = 0; s < kOutStreams; ++s)
             io.out[s] = groups[s / 4][s % 4].data ? scratch.data() + static_cast<std::size_t>(kInStreams + s) * kBlock : nullptr;
-        fn(ex, fa, approximate, shape_, &io, 0, m);
+        const bool look = fn(ex, fa, approximate, shape_, &io, 0, m);
         for (int s = 0; s < kOutStreams; ++s) {
             if (!io.out[s]) continue;
             const OutStream& o = groups[s / 4][s % 4];
             for (std::size_t k = 0; k < m; ++k) o.set(base + k, io.out[s][k]);
         }
-        relightNonFinite(batch, out, base, base + m);
+        if (look) relightNonFinite(batch, out, base, base + m);
     }
 }
 

@@ -380,9 +380,11 @@ KernelPlan PlanKernel(const validate::DerivedLightingT<T>& g) {
 
 // Lights the N vertices at offset i of io.
 // approximate: GLSHIM_PRECISION=fast in float lanes (a run-time flag: it changes one product).
+// Returns a probe of the inputs it read: NaN in a lane iff one of them may be non-finite there (0·x
+// is NaN exactly for x = ±∞ or NaN; a sum that overflows to ∞ only asks for a closer look).
 template <class D, bool kCM, int kSides, Single kSingle>
-HWY_INLINE void LightVector(D d, const validate::DerivedLightingT<hn::TFromD<D>>& g, const KernelPlan& plan, bool approximate,
-                            const SoaIo& io, std::size_t i) {
+HWY_INLINE hn::Vec<D> LightVector(D d, const validate::DerivedLightingT<hn::TFromD<D>>& g, const KernelPlan& plan,
+                                  bool approximate, const SoaIo& io, std::size_t i) {
     using T = hn::TFromD<D>;
     using V = hn::Vec<D>;
     const validate::LightingKey& key = g.key;
@@ -403,6 +405,9 @@ HWY_INLINE void LightVector(D d, const validate::DerivedLightingT<hn::TFromD<D>>
     V nx = hn::MulAdd(bc(nm[2]), noz, hn::MulAdd(bc(nm[1]), noy, hn::Mul(bc(nm[0]), nox)));
     V ny = hn::MulAdd(bc(nm[5]), noz, hn::MulAdd(bc(nm[4]), noy, hn::Mul(bc(nm[3]), nox)));
     V nz = hn::MulAdd(bc(nm[8]), noz, hn::MulAdd(bc(nm[7]), noy, hn::Mul(bc(nm[6]), nox)));
+    // The probe of the inputs: a non-finite component of a vector makes every sum of products
+    // of it non-finite (±∞·c is ±∞ or, for c = 0, NaN), so one such sum stands for the vector.
+    V probe = nx;
     // Unit normals (or 0) make n·h a cosine of unit vectors: its powers cannot overflow.
     const bool unitNormals = key.normalMode == static_cast<std::uint8_t>(validate::NormalMode::Normalize);
     if (unitNormals) {
@@ -432,11 +437,13 @@ HWY_INLINE void LightVector(D d, const validate::DerivedLightingT<hn::TFromD<D>>
     V ew = key.affineModelview ? ow
                                : hn::MulAdd(bc(m[15]), ow, hn::MulAdd(bc(m[11]), oz, hn::MulAdd(bc(m[7]), oy, hn::Mul(bc(m[3]), ox))));
     const auto wZero = hn::Eq(ew, zero);
+    if (!key.needEyePosition) probe = hn::Add(probe, ew);  // every position component read
     V vx = zero, vy = zero, vz = zero, ex = zero, ey = zero, ez = zero;
     if (key.needEyePosition) {
         vx = hn::MulAdd(bc(m[12]), ow, hn::MulAdd(bc(m[8]), oz, hn::MulAdd(bc(m[4]), oy, hn::Mul(bc(m[0]), ox))));
         vy = hn::MulAdd(bc(m[13]), ow, hn::MulAdd(bc(m[9]), oz, hn::MulAdd(bc(m[5]), oy, hn::Mul(bc(m[1]), ox))));
         vz = hn::MulAdd(bc(m[14]), ow, hn::MulAdd(bc(m[10]), oz, hn::MulAdd(bc(m[6]), oy, hn::Mul(bc(m[2]), ox))));
+        probe = hn::Add(probe, hn::Add(vx, ew));  // x, y, z and w
         // Dehomogenize (x·(1/w)); where every eye w is 1 (the usual glVertex3), 1/w is exactly 1
         // and the product changes nothing, so the divider is skipped.
         if (HWY_UNLIKELY(!hn::AllTrue(d, hn::Eq(ew, one)))) {
@@ -467,6 +474,8 @@ HWY_INLINE void LightVector(D d, const validate::DerivedLightingT<hn::TFromD<D>>
             ca = LoadStream(d, io.in[kCa] + i);
         }
     }
+    if constexpr (kCM) probe = hn::Add(probe, hn::Add(hn::Add(cr, cg), hn::Add(cb, ca)));
+    probe = hn::Mul(probe, zero);
     using validate::ColorMaterialMode;
     auto tracks = [&key](int s, ColorMaterialMode a, ColorMaterialMode b) {
         const auto mode = static_cast<ColorMaterialMode>(key.colorMaterial[s]);
@@ -744,10 +753,12 @@ HWY_INLINE void LightVector(D d, const validate::DerivedLightingT<hn::TFromD<D>>
             if (secd[3]) StoreStream(d, one, secd[3] + i);
         }
     }
+    return probe;
 }
 
+// True if some input it read may be non-finite (LightVector's probe).
 template <class D, bool kCM, int kSides, Single kSingle>
-HWY_NOINLINE void LightRange(D d, const validate::DerivedLightingT<hn::TFromD<D>>& g, bool approximate, const SoaIo& io,
+HWY_NOINLINE bool LightRange(D d, const validate::DerivedLightingT<hn::TFromD<D>>& g, bool approximate, const SoaIo& io,
                              std::size_t begin, std::size_t end) {
     const std::size_t N = hn::Lanes(d);
     const KernelPlan plan = PlanKernel<hn::TFromD<D>, kCM>(g);
@@ -768,6 +779,7 @@ HWY_NOINLINE void LightRange(D d, const validate::DerivedLightingT<hn::TFromD<D>
     addPacked(io.packedNormal, kNx, 3);
     if constexpr (kCM) addPacked(io.packedColor, kCr, 4);
     std::size_t i = begin;
+    hn::Vec<D> probe = hn::Zero(d);
     for (; i + N <= end; i += N) {
         if (i + kAhead + N <= end) {
             for (int k = 0; k < nStreams; ++k) {
@@ -775,9 +787,9 @@ HWY_NOINLINE void LightRange(D d, const validate::DerivedLightingT<hn::TFromD<D>
                 for (std::size_t o = 0; o < N * bytesPerVertex[k]; o += 64) hwy::Prefetch(p + o);
             }
         }
-        LightVector<D, kCM, kSides, kSingle>(d, g, plan, approximate, io, i);
+        probe = hn::Add(probe, LightVector<D, kCM, kSides, kSingle>(d, g, plan, approximate, io, i));
     }
-    if (i == end) return;
+    if (i == end) return !hn::AllFalse(d, hn::IsNaN(probe));
     // The tail goes through the same code on a padded copy (architecture: principle 5).
     constexpr std::size_t kMax = 64;
     HWY_ALIGN float inBuf[kInStreams][kMax];
@@ -806,16 +818,17 @@ HWY_NOINLINE void LightRange(D d, const validate::DerivedLightingT<hn::TFromD<D>
         tail.in[s] = inBuf[s];
     }
     for (int s = 0; s < kOutStreams; ++s) tail.out[s] = output(s, i) ? outBuf[s] : nullptr;
-    LightVector<D, kCM, kSides, kSingle>(d, g, plan, approximate, tail, 0);
+    probe = hn::Add(probe, LightVector<D, kCM, kSides, kSingle>(d, g, plan, approximate, tail, 0));
     for (int s = 0; s < kOutStreams; ++s)
         if (tail.out[s])
             for (std::size_t k = 0; k < n; ++k) *output(s, i + k) = outBuf[s][k];
+    return !hn::AllFalse(d, hn::IsNaN(probe));
 }
 
 // Double lanes (the rarer keys float cannot keep within the exact bound) take the loop over
 // lights for one light too: half the code to compile, for the same results.
 template <class D, bool kCM>
-HWY_INLINE void LightRangeForShape(D d, const validate::DerivedLightingT<hn::TFromD<D>>& g, KernelShape shape, bool approximate,
+HWY_INLINE bool LightRangeForShape(D d, const validate::DerivedLightingT<hn::TFromD<D>>& g, KernelShape shape, bool approximate,
                                    const SoaIo& io, std::size_t begin, std::size_t end) {
     if constexpr (sizeof(hn::TFromD<D>) == 4) {
         if (shape == KernelShape::OneDirectional)
@@ -824,28 +837,24 @@ HWY_INLINE void LightRangeForShape(D d, const validate::DerivedLightingT<hn::TFr
             return LightRange<D, kCM, 1, Single::Positional>(d, g, approximate, io, begin, end);
     }
     if (shape == KernelShape::TwoSidedLights) return LightRange<D, kCM, 2, Single::Any>(d, g, approximate, io, begin, end);
-    LightRange<D, kCM, 1, Single::Any>(d, g, approximate, io, begin, end);
+    return LightRange<D, kCM, 1, Single::Any>(d, g, approximate, io, begin, end);
 }
 
 // The exported per-target entry: double lanes (exact), or float lanes, exact arithmetic or
 // (approximate) the fast approximations.
-HWY_NOINLINE void LightSoa(const validate::DerivedLighting* exact, const validate::DerivedLightingT<float>* fast,
+// Returns true if some input it read in [begin, end) may be non-finite (see LightVector).
+HWY_NOINLINE bool LightSoa(const validate::DerivedLighting* exact, const validate::DerivedLightingT<float>* fast,
                            bool approximate, KernelShape shape, const SoaIo* io, std::size_t begin, std::size_t end) {
     if (exact) {
         const hn::ScalableTag<double> d;
         const bool cm = exact->key.colorMaterial[0] != 0 || exact->key.colorMaterial[1] != 0;
-        if (cm)
-            LightRangeForShape<decltype(d), true>(d, *exact, shape, false, *io, begin, end);
-        else
-            LightRangeForShape<decltype(d), false>(d, *exact, shape, false, *io, begin, end);
-    } else {
-        const hn::ScalableTag<float> d;
-        const bool cm = fast->key.colorMaterial[0] != 0 || fast->key.colorMaterial[1] != 0;
-        if (cm)
-            LightRangeForShape<decltype(d), true>(d, *fast, shape, approximate, *io, begin, end);
-        else
-            LightRangeForShape<decltype(d), false>(d, *fast, shape, approximate, *io, begin, end);
+        if (cm) return LightRangeForShape<decltype(d), true>(d, *exact, shape, false, *io, begin, end);
+        return LightRangeForShape<decltype(d), false>(d, *exact, shape, false, *io, begin, end);
     }
+    const hn::ScalableTag<float> d;
+    const bool cm = fast->key.colorMaterial[0] != 0 || fast->key.colorMaterial[1] != 0;
+    if (cm) return LightRangeForShape<decltype(d), true>(d, *fast, shape, approximate, *io, begin, end);
+    return LightRangeForShape<decltype(d), false>(d, *fast, shape, approximate, *io, begin, end);
 }
 
 }  // namespace glshim::kernels::HWY_NAMESPACE
