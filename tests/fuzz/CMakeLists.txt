@@ -6,7 +6,9 @@
 add_executable(glshim_fuzz_replay gl_call_fuzzer.cpp replay_main.cpp)
 target_include_directories(glshim_fuzz_replay PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_compile_definitions(glshim_fuzz_replay PRIVATE GL_GLEXT_PROTOTYPES)
-target_link_libraries(glshim_fuzz_replay PRIVATE glshim glshim_warnings)
+# Threads: the OtherThread op moves the context to a second thread and back.
+find_package(Threads REQUIRED)
+target_link_libraries(glshim_fuzz_replay PRIVATE glshim glshim_warnings Threads::Threads)
 add_test(NAME fuzz_corpus_and_regressions
   COMMAND glshim_fuzz_replay ${CMAKE_CURRENT_SOURCE_DIR}/corpus ${CMAKE_CURRENT_SOURCE_DIR}/regressions)
 set_tests_properties(fuzz_corpus_and_regressions PROPERTIES TIMEOUT 600)
@@ -15,6 +17,6 @@ if(GLSHIM_SANITIZE STREQUAL "fuzzer")
   add_executable(glshim_gl_fuzzer gl_call_fuzzer.cpp)
   target_include_directories(glshim_gl_fuzzer PRIVATE ${PROJECT_SOURCE_DIR}/tests)
   target_compile_definitions(glshim_gl_fuzzer PRIVATE GL_GLEXT_PROTOTYPES)
-  target_link_libraries(glshim_gl_fuzzer PRIVATE glshim glshim_warnings)
+  target_link_libraries(glshim_gl_fuzzer PRIVATE glshim glshim_warnings Threads::Threads)
   target_link_options(glshim_gl_fuzzer PRIVATE -fsanitize=fuzzer)
 endif()

@@ -28,6 +28,7 @@ public:
     std::size_t remaining() const { return empty() ? 0 : static_cast<std::size_t>(end_ - p_); }
 
     std::uint8_t u8() { return empty() ? 0 : *p_++; }
+    std::uint8_t peek() const { return empty() ? 0 : *p_; }
     std::uint16_t u16() { return static_cast<std::uint16_t>(u8() | u8() << 8); }
     std::uint32_t u32() { return static_cast<std::uint32_t>(u16()) | static_cast<std::uint32_t>(u16()) << 16; }
     std::int32_t i32() {

@@ -11,6 +11,7 @@
 #include <cstring>
 #include <map>
 #include <set>
+#include <thread>
 #include <vector>
 
 #include "fuzz/fuzz_input.hpp"
@@ -83,7 +84,7 @@ const char* kOpNames[] = {
     "NewList", "EndList", "CallList", "CallLists", "DeleteLists", "GenLists", "ListBase", "IsList",
     "GenBuffer", "BindBuffer", "BufferData", "BufferSubData", "MapBuffer", "UnmapBuffer", "DeleteBuffer", "WriteMapped",
     "ArrayPointer", "ClientState", "PushClientAttrib", "PopClientAttrib", "DrawArrays", "DrawElements", "ArrayElement",
-    "LightVertices", "GetError", "Fill", "Precision", "NoContext", "Recreate"};
+    "LightVertices", "GetError", "Fill", "Precision", "NoContext", "Recreate", "OtherThread", "RedefineLoop"};
 static_assert(sizeof(kOpNames) / sizeof(kOpNames[0]) == static_cast<std::size_t>(OpKind::Count));
 
 // Frequent calls appear several times: the first byte of an op indexes this table.
@@ -105,6 +106,10 @@ constexpr OpKind kOpTable[] = {
     OpKind::ArrayElement, OpKind::ArrayElement, OpKind::LightVertices, OpKind::LightVertices, OpKind::GetError,
     OpKind::Fill, OpKind::Fill, OpKind::Precision, OpKind::NoContext, OpKind::Recreate};
 constexpr std::size_t kOpTableSize = sizeof(kOpTable) / sizeof(kOpTable[0]);
+// Ops added later are two bytes, 0xFF then kLaterOpsMark + k: every saved input (corpus,
+// regressions) decodes as it did when it was saved, unless it holds that pair.
+constexpr OpKind kLaterOps[] = {OpKind::OtherThread, OpKind::RedefineLoop};
+constexpr std::uint8_t kLaterOpsMark = 0xA5;
 
 constexpr GLenum kClientCaps[] = {GL_VERTEX_ARRAY, GL_NORMAL_ARRAY, GL_COLOR_ARRAY, GL_SECONDARY_COLOR_ARRAY,
                                   GL_TEXTURE_COORD_ARRAY, GL_EDGE_FLAG_ARRAY, GL_VERTEX_ARRAY, GL_LIGHTING};
@@ -170,7 +175,14 @@ private:
 
     Op decode(Input& in) {
         Op op;
-        op.kind = kOpTable[in.u8() % kOpTableSize];
+        const std::uint8_t which = in.u8();
+        const unsigned later = static_cast<unsigned>(in.peek() - kLaterOpsMark) & 0xFFu;
+        if (which == 0xFF && later < sizeof(kLaterOps) / sizeof(kLaterOps[0])) {
+            in.u8();
+            op.kind = kLaterOps[later];
+        } else {
+            op.kind = kOpTable[which % kOpTableSize];
+        }
         switch (op.kind) {
             case OpKind::Light:
                 op.form = in.u8() % 4;
@@ -383,6 +395,16 @@ private:
                 break;
             case OpKind::Precision: op.form = in.u8() & 1; break;
             case OpKind::NoContext: op.i[0] = in.u8() % 5; break;
+            case OpKind::OtherThread: op.i[0] = in.u8() % 6; break;
+            case OpKind::RedefineLoop:
+                // A list rebuilt and called again and again (a program's per-frame list): up to 128
+                // rounds of up to 6 vertices of one mode.
+                op.u[0] = listName(in);
+                op.i[0] = 1 + in.u8() % 128;
+                op.i[1] = in.u8() % 7;
+                op.e[0] = in.pick(kPrimitiveModes);
+                for (int k = 0; k < 4; ++k) op.f[k] = in.f();
+                break;
             default: break;
         }
         return op;
@@ -646,6 +668,65 @@ private:
                 if (!model_.inside) checkAll();
                 return;
             }
+            case OpKind::OtherThread: {
+                // The context moves to another thread for a few ops and comes back (issue 18.4:
+                // one thread at a time); its state goes with it, so the model is unchanged.
+                std::vector<Op> ops;
+                for (int k = 0; k < op.i[0]; ++k) {
+                    Op other = decode(in);
+                    if (other.kind == OpKind::OtherThread) continue;  // one hop at a time
+                    ops.push_back(std::move(other));
+                }
+                glshimMakeCurrent(nullptr);
+                std::thread worker([&] {
+                    if (glshimMakeCurrent(ctx_) != 1) fail("glshimMakeCurrent on another thread failed");
+                    for (Op& other : ops) step(other, in);
+                    glshimMakeCurrent(nullptr);
+                });
+                worker.join();
+                if (glshimMakeCurrent(ctx_) != 1) fail("glshimMakeCurrent back on the first thread failed");
+                if (!model_.inside) checkAll();
+                return;
+            }
+            case OpKind::RedefineLoop: {
+                // Compile, call, compile again: the model follows every call; the lit colors of
+                // each replay are checked.
+                for (std::int32_t round = 0; round < op.i[0]; ++round) {
+                    Op newList;
+                    newList.kind = OpKind::NewList;
+                    newList.u[0] = op.u[0];
+                    newList.e[0] = GL_COMPILE;
+                    step(newList, in);
+                    Op begin;
+                    begin.kind = OpKind::Begin;
+                    begin.e[0] = op.e[0];
+                    step(begin, in);
+                    for (std::int32_t v = 0; v < op.i[1]; ++v) {
+                        Op normal;
+                        normal.kind = OpKind::Normal;
+                        for (int k = 0; k < 3; ++k) normal.f[k] = op.f[k] + static_cast<float>(round % 5);
+                        step(normal, in);
+                        Op vertex;
+                        vertex.kind = OpKind::Vertex;
+                        vertex.form = 1;
+                        vertex.f[0] = static_cast<float>(v);
+                        vertex.f[1] = op.f[3];
+                        vertex.f[2] = static_cast<float>(round);
+                        step(vertex, in);
+                    }
+                    Op end;
+                    end.kind = OpKind::End;
+                    step(end, in);
+                    Op endList;
+                    endList.kind = OpKind::EndList;
+                    step(endList, in);
+                    Op call;
+                    call.kind = OpKind::CallList;
+                    call.u[0] = op.u[0];
+                    step(call, in);
+                }
+                return;
+            }
             case OpKind::Recreate:
                 // Destroyed in whatever state it is (inside Begin/End, compiling, mapped).
                 glshimDestroyContext(ctx_);
@@ -688,6 +769,7 @@ private:
 
     static bool isGlCall(OpKind k) {
         return k != OpKind::Fill && k != OpKind::Precision && k != OpKind::NoContext && k != OpKind::Recreate &&
+               k != OpKind::OtherThread && k != OpKind::RedefineLoop &&
                k != OpKind::WriteMapped && k != OpKind::LightVertices;
     }
 

@@ -35,7 +35,7 @@ enum class OpKind : std::uint8_t {
     NewList, EndList, CallList, CallLists, DeleteLists, GenLists, ListBase, IsList,
     GenBuffer, BindBuffer, BufferData, BufferSubData, MapBuffer, UnmapBuffer, DeleteBuffer, WriteMapped,
     ArrayPointer, ClientState, PushClientAttrib, PopClientAttrib, DrawArrays, DrawElements, ArrayElement,
-    LightVertices, GetError, Fill, Precision, NoContext, Recreate,
+    LightVertices, GetError, Fill, Precision, NoContext, Recreate, OtherThread, RedefineLoop,
     Count
 };
 
@@ -67,7 +67,7 @@ inline bool isCompiled(OpKind k) {
         case OpKind::WriteMapped: case OpKind::ArrayPointer: case OpKind::ClientState:
         case OpKind::PushClientAttrib: case OpKind::PopClientAttrib: case OpKind::LightVertices:
         case OpKind::GetError: case OpKind::Fill: case OpKind::Precision: case OpKind::NoContext:
-        case OpKind::Recreate:
+        case OpKind::Recreate: case OpKind::OtherThread: case OpKind::RedefineLoop:
             return false;
         default: return true;
     }
