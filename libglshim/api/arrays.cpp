@@ -380,23 +380,30 @@ void drawElementRun(Context& c, GLenum mode, std::vector<std::uint32_t> idx, Dra
     geometry::SoaBatch batch;
     std::vector<std::uint32_t> unique;
     if (!compiling(c) && idx.size() > kIndexPart) {
+        // NOTE: a large draw goes in parts of kIndexPart indices: each part's vertices are
+        // gathered and lit once (a vertex in two parts twice), so what the draw needs beside
+        // the program's arrays is bounded by the part, not by the draw. Carried attributes
+        // (texture units 1 …, fog coordinates) are fetched by serial when the assembly hands
+        // vertices on: the serials run over the parts' vertices in order (`serials`, 4 bytes each).
         ArrayExtras extras;
         extras.resolve(c, &maps, c.texgenUsed);
-        if (extras.mask == 0) {
-            // NOTE: a large draw goes in parts of kIndexPart indices: each part's vertices are
-            // gathered and lit once (a vertex in two parts twice), so what the draw needs beside
-            // the program's arrays is bounded by the part, not by the draw.
-            c.pipeline.begin(c, mode, false, nullptr);
-            std::vector<std::uint32_t> part;
-            for (std::size_t at = 0; at < idx.size(); at += kIndexPart) {
-                const std::size_t m = std::min(kIndexPart, idx.size() - at);
-                part.assign(idx.begin() + static_cast<std::ptrdiff_t>(at), idx.begin() + static_cast<std::ptrdiff_t>(at + m));
-                compactIndices(part, unique);
-                c.pipeline.pushIndexed(c, gatherColumns(c, s, unique.data(), 0, unique.size(), batch), part.data(), m);
+        std::vector<std::uint32_t> serials;
+        c.pipeline.begin(c, mode, false, extras.mask ? &extras : nullptr);
+        std::vector<std::uint32_t> part;
+        for (std::size_t at = 0; at < idx.size(); at += kIndexPart) {
+            const std::size_t m = std::min(kIndexPart, idx.size() - at);
+            part.assign(idx.begin() + static_cast<std::ptrdiff_t>(at), idx.begin() + static_cast<std::ptrdiff_t>(at + m));
+            compactIndices(part, unique);
+            geometry::SoaView v = gatherColumns(c, s, unique.data(), 0, unique.size(), batch);
+            if (extras.mask) {
+                v.serialBase = static_cast<std::uint32_t>(serials.size());
+                serials.insert(serials.end(), unique.begin(), unique.end());
+                extras.elements = serials.data();
             }
-            c.pipeline.end(c);
-            return;
+            c.pipeline.pushIndexed(c, v, part.data(), m);
         }
+        c.pipeline.end(c);
+        return;
     }
     compactIndices(idx, unique);
     if (compiling(c)) {

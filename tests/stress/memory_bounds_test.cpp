@@ -190,6 +190,38 @@ TEST_F(LargeDraws, TenMillionIndicesDrawInBoundedParts) {
     EXPECT_LT(peak, before + kVertices * sizeof(GLuint) + 192 * kMiB);
 }
 
+// The same with texture coordinates of unit 1, which glshim carries beside the lit colors: still
+// in parts, the carried coordinates fetched per part by serial.
+TEST_F(LargeDraws, TenMillionIndicesWithCarriedAttributesDrawInBoundedParts) {
+    constexpr std::size_t kVertices = 10000000;
+    std::vector<float> positions(3 * kVertices), normals(3 * kVertices), unit1(2 * kVertices);
+    std::vector<GLuint> indices(kVertices);
+    for (std::size_t i = 0; i < kVertices; ++i) {
+        positions[3 * i] = static_cast<float>(i % 3);
+        positions[3 * i + 1] = static_cast<float>(i % 5);
+        normals[3 * i + 2] = 1.0f;
+        unit1[2 * i] = static_cast<float>(i % 7);
+        indices[i] = static_cast<GLuint>(kVertices - 1 - i);
+    }
+    glEnableClientState(GL_VERTEX_ARRAY);
+    glEnableClientState(GL_NORMAL_ARRAY);
+    glVertexPointer(3, GL_FLOAT, 0, positions.data());
+    glNormalPointer(GL_FLOAT, 0, normals.data());
+    glClientActiveTexture(GL_TEXTURE1);
+    glEnableClientState(GL_TEXTURE_COORD_ARRAY);
+    glTexCoordPointer(2, GL_FLOAT, 0, unit1.data());
+    glClientActiveTexture(GL_TEXTURE0);
+    const std::size_t before = residentBytes();
+    glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(kVertices / 3 * 3), GL_UNSIGNED_INT, indices.data());
+    glFinish();
+    ASSERT_EQ(glGetError(), static_cast<GLenum>(GL_NO_ERROR));
+    const std::size_t peak = peakResidentBytes();
+    std::printf("resident: before the draw %zu MiB, peak %zu MiB\n", before / kMiB, peak / kMiB);
+    // glshim's copy of the indices and the parts' serials (4 bytes each), and 192 MiB for the
+    // parts and the driver.
+    EXPECT_LT(peak, before + 2 * kVertices * sizeof(GLuint) + 192 * kMiB);
+}
+
 // An immediate-mode GL_POLYGON of 4·10^6 vertices under one-sided lighting streams as its fan:
 // what it holds does not grow with the polygon. (Before: +483 MB and 2.65 s, every lit vertex
 // kept until glEnd; Mesa +81 MB, 0.58 s; now +77 MB, 0.58 s.)
