@@ -93,12 +93,21 @@ void genBuffers(GLsizei n, GLuint* buffers) {
     if (!c) return;
     if (n < 0 || (n > 0 && !buffers)) return c->setError(GL_INVALID_VALUE);
     state::ClientArrays& cl = c->client;
-    for (GLsizei i = 0; i < n; ++i) {
-        GLuint name = cl.nextName;
-        while (name == 0 || cl.buffers.count(name) || cl.reservedNames.count(name)) ++name;
-        cl.reservedNames.insert(name);
-        cl.nextName = name + 1;
-        buffers[i] = name;
+    const GLuint firstNext = cl.nextName;
+    GLsizei given = 0;
+    try {
+        for (; given < n; ++given) {
+            GLuint name = cl.nextName;
+            while (name == 0 || cl.buffers.count(name) || cl.reservedNames.count(name)) ++name;
+            cl.reservedNames.insert(name);
+            cl.nextName = name + 1;
+            buffers[given] = name;
+        }
+    } catch (const std::bad_alloc&) {
+        // Out of memory part way: none of this call's names stays reserved (the state as before).
+        for (GLsizei i = 0; i < given; ++i) cl.reservedNames.erase(buffers[i]);
+        cl.nextName = firstNext;
+        return c->setError(GL_OUT_OF_MEMORY);
     }
 }
 

@@ -122,6 +122,22 @@ TEST_F(OutOfMemory, CompilingCallListsOfIntMaxNamesIsGlOutOfMemory) {
     }));
 }
 
+// glGenBuffers of more names than glshim can reserve (its own buffer objects: the capture
+// backend): GL_OUT_OF_MEMORY, and none of the call's names stays reserved.
+TEST_F(OutOfMemory, GenBuffersPastTheCapIsGlOutOfMemoryAndReservesNothing) {
+    EXPECT_TRUE(inChild([](Child& t, GlshimContext*) {
+        constexpr GLsizei kNames = 1 << 24;  // 64 MiB of names; their reservations need far more
+        std::vector<GLuint> names(static_cast<std::size_t>(kNames));
+        t.expect(Child::cap(192 * kMiB), "setrlimit");
+        glGenBuffers(kNames, names.data());
+        t.expect(glGetError() == GL_OUT_OF_MEMORY, "glGenBuffers(2^24) under a 192 MiB cap: GL_OUT_OF_MEMORY");
+        Child::uncap();
+        GLuint one = 0;
+        glGenBuffers(1, &one);
+        t.expect(one == names[0], "the next name is the first the failed call had handed out");
+    }));
+}
+
 TEST_F(OutOfMemory, ReplayingALargeListPastTheCapKeepsTheContextWhole) {
     EXPECT_TRUE(inChild([](Child& t, GlshimContext*) {
         glNewList(1, GL_COMPILE);
@@ -143,6 +159,9 @@ TEST_F(OutOfMemory, ReplayingALargeListPastTheCapKeepsTheContextWhole) {
 
 TEST_F(OutOfMemory, AnImmediatePolygonPastTheCapIsGlOutOfMemory) {
     EXPECT_TRUE(inChild([](Child& t, GlshimContext*) {
+        // Two-sided: the polygon's face picks its colors, so glshim keeps its vertices until glEnd
+        // (one-sided it streams, and only the capture backend's record would grow).
+        glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, GL_TRUE);
         t.expect(Child::cap(64 * kMiB), "setrlimit");
         glBegin(GL_POLYGON);
         for (int i = 0; i < (4 << 20); ++i) glVertex2f(static_cast<float>(i % 3), static_cast<float>(i % 5));
