@@ -1327,3 +1327,20 @@ GLSHIM_EXPORT void glMultiDrawElementsIndirectCountARB(GLenum mode, GLenum type,
     if (GLsizei n = 0; indirectDrawCount(mode, drawcount, maxdrawcount, &n))
         drawElementsIndirectCommands(mode, type, indirect, n, stride);
 }
+
+// ---- The provoking vertex (GL 3.2 §2.19, ARB/EXT_provoking_vertex) -------------------------
+// The driver keeps the convention (through lists and attribute stacks too); glshim only notes
+// that the program set one, and asks the driver for it where its flat shading needs it.
+
+GLSHIM_EXPORT void glProvokingVertex(GLenum mode) {
+    GLSHIM_ENTRY(glProvokingVertex, mode);
+    if (Context* c = ctx()) c->provokingVertexUsed = true;
+    if (!fw::beforeCall(fw::kCoreProfile, "glProvokingVertex")) return;
+    GLSHIM_CALL_DRIVER(glProvokingVertex, mode);
+}
+GLSHIM_EXPORT void glProvokingVertexEXT(GLenum mode) {
+    GLSHIM_ENTRY(glProvokingVertexEXT, mode);
+    if (Context* c = ctx()) c->provokingVertexUsed = true;
+    if (!fw::beforeCall(0u, "glProvokingVertexEXT")) return;
+    GLSHIM_CALL_DRIVER(glProvokingVertexEXT, mode);
+}

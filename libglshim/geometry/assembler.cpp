@@ -237,7 +237,7 @@ void Assembler::push(const LitVertex& v) {
         case GL_POINTS: emitPoint(v); return;
         case GL_LINES:
             if (!pend_.empty()) {
-                emitLine(pend_[0], v, v);
+                emitLine(pend_[0], v, s_.provokingFirst ? pend_[0] : v);
                 pend_.clear();
             } else {
                 pend_.push_back(v);
@@ -246,14 +246,14 @@ void Assembler::push(const LitVertex& v) {
         case GL_LINE_LOOP:
         case GL_LINE_STRIP:
             if (i == 0) first_ = v;
-            else emitLine(prev_, v, v);
+            else emitLine(prev_, v, s_.provokingFirst ? prev_ : v);
             prev_ = v;
             return;
         case GL_TRIANGLES:
             pend_.push_back(v);
             if (pend_.size() == 3) {
                 const LitVertex* vs[3] = {&pend_[0], &pend_[1], &pend_[2]};
-                emitTriangle(pend_[0], pend_[1], pend_[2], pend_[2], isFront(vs, 3), pend_[0].edgeFlag,
+                emitTriangle(pend_[0], pend_[1], pend_[2], s_.provokingFirst ? pend_[0] : pend_[2], isFront(vs, 3), pend_[0].edgeFlag,
                              pend_[1].edgeFlag, pend_[2].edgeFlag);
                 pend_.clear();
             }
@@ -265,7 +265,8 @@ void Assembler::push(const LitVertex& v) {
                 const LitVertex& a = (triangles_ & 1u) ? pend_[1] : pend_[0];
                 const LitVertex& b = (triangles_ & 1u) ? pend_[0] : pend_[1];
                 const LitVertex* vs[3] = {&a, &b, &v};
-                emitTriangle(a, b, v, v, isFront(vs, 3), true, true, true);
+                // First-vertex convention: vertex i of the strip, the older of the two kept.
+                emitTriangle(a, b, v, s_.provokingFirst ? pend_[0] : v, isFront(vs, 3), true, true, true);
                 ++triangles_;
                 pend_[0] = pend_[1];
                 pend_[1] = v;
@@ -278,7 +279,8 @@ void Assembler::push(const LitVertex& v) {
                 first_ = v;
             } else if (i >= 2) {
                 const LitVertex* vs[3] = {&first_, &prev_, &v};
-                emitTriangle(first_, prev_, v, v, isFront(vs, 3), true, true, true);
+                // First-vertex convention: vertex i + 1, the first after the centre.
+                emitTriangle(first_, prev_, v, s_.provokingFirst ? prev_ : v, isFront(vs, 3), true, true, true);
             }
             prev_ = v;
             return;
@@ -289,7 +291,7 @@ void Assembler::push(const LitVertex& v) {
                 // decides how smooth colors interpolate (see AssemblyState::quadsAsInLists).
                 const LitVertex* vs[4] = {&pend_[0], &pend_[1], &pend_[2], &pend_[3]};
                 const bool front = isFront(vs, 4);
-                const LitVertex& p = pend_[3];
+                const LitVertex& p = s_.quadsFirst ? pend_[0] : pend_[3];
                 const bool e0 = pend_[0].edgeFlag, e1 = pend_[1].edgeFlag, e2 = pend_[2].edgeFlag, e3 = pend_[3].edgeFlag;
                 if (s_.quadsAsInLists) {
                     emitTriangle(pend_[0], pend_[1], pend_[3], p, front, e0, false, e3);
@@ -309,8 +311,9 @@ void Assembler::push(const LitVertex& v) {
                 const LitVertex &v0 = pend_[0], &v1 = pend_[1], &v2 = pend_[2], &v3 = pend_[3];
                 const LitVertex* vs[4] = {&v0, &v1, &v3, &v2};
                 const bool front = isFront(vs, 4);
-                emitTriangle(v0, v1, v3, v3, front, true, true, false);
-                emitTriangle(v0, v3, v2, v3, front, false, true, true);
+                const LitVertex& p = s_.quadsFirst ? v0 : v3;  // 2i − 1 first, 2i + 2 last
+                emitTriangle(v0, v1, v3, p, front, true, true, false);
+                emitTriangle(v0, v3, v2, p, front, false, true, true);
                 pend_.erase(pend_.begin(), pend_.begin() + 2);
             }
             return;
@@ -339,7 +342,8 @@ void Assembler::push(const LitVertex& v) {
 }
 
 void Assembler::end() {
-    if (s_.mode == GL_LINE_LOOP && count_ >= 2) emitLine(prev_, first_, first_);  // closing segment: vertex 1
+    // The closing segment (n, 1): vertex 1 last-vertex, vertex n first-vertex convention.
+    if (s_.mode == GL_LINE_LOOP && count_ >= 2) emitLine(prev_, first_, s_.provokingFirst ? prev_ : first_);
     if (s_.mode == GL_POLYGON && !s_.twoSided && count_ >= 3) {
         // The streamed fan's last triangle (v_{n−2}, v_{n−1}, v_0), with its closing edge.
         emitTriangle(pend_[0], prev_, first_, first_, true, pend_[0].edgeFlag, prev_.edgeFlag, count_ == 3 && first_.edgeFlag);

@@ -18,6 +18,10 @@ namespace glshim::geometry {
 struct AssemblyState {
     GLenum mode = GL_POINTS;
     bool flat = false;
+    // GL_FIRST_VERTEX_CONVENTION (GL 3.2 Table 2.15): flat colors from each primitive's first
+    // vertex; quadsFirst when quads follow it too (GL_QUADS_FOLLOW_PROVOKING_VERTEX_CONVENTION).
+    bool provokingFirst = false;
+    bool quadsFirst = false;
     bool twoSided = false;          // lighting on and LIGHT_MODEL_TWO_SIDE: faces matter
     bool separateSpecular = false;  // secondary colors carry meaning
     GLenum frontFace = GL_CCW;

@@ -102,6 +102,14 @@ AssemblyState Pipeline::assemblyState(const state::Context& c, GLenum mode, bool
     s.mode = mode;
     s.quadsAsInLists = fromList;
     s.flat = c.lighting.shadeModel == GL_FLAT;
+    if (s.flat && c.provokingVertexUsed && c.backendImpl && c.backendImpl->forwards()) {
+        // Asked of the driver, which keeps the convention through lists and attribute stacks.
+        GLint convention = 0, quads = 0;
+        if (c.backendImpl->getIntegerv(GL_PROVOKING_VERTEX, &convention))
+            s.provokingFirst = convention == GL_FIRST_VERTEX_CONVENTION;
+        if (s.provokingFirst && c.backendImpl->getIntegerv(GL_QUADS_FOLLOW_PROVOKING_VERTEX_CONVENTION, &quads))
+            s.quadsFirst = quads != 0;
+    }
     s.twoSided = c.lighting.lightingEnabled && c.lighting.twoSide;
     s.separateSpecular = c.lighting.lightingEnabled ? c.lighting.colorControl == GL_SEPARATE_SPECULAR_COLOR
                                                     : c.other.colorSumEnabled;

@@ -139,6 +139,9 @@ struct Context {
     bool texgenUsed = false;
     // Which primitive restart the program enabled once (asked of the driver at indexed draws).
     unsigned primitiveRestartUsed = 0;
+    // glProvokingVertex was called once (the convention is then asked of the driver where flat
+    // shading needs it; before, it is GL's default, the last vertex).
+    bool provokingVertexUsed = false;
 
     GLenum error = GL_NO_ERROR;
     bool insideBeginEnd = false;

@@ -54,6 +54,6 @@ endif()
 set_tests_properties(dropin_glx_xvfb dropin_sdl_like_glx_xvfb PROPERTIES RUN_SERIAL TRUE)
 
 glshim_add_gtest(glshim_backend_tests contexts_test.cpp direct_draw_test.cpp driver_state_test.cpp list_order_test.cpp
-  instanced_draws_test.cpp large_indexed_draw_test.cpp raster_pos_test.cpp
+  instanced_draws_test.cpp large_indexed_draw_test.cpp provoking_vertex_test.cpp raster_pos_test.cpp
   selection_test.cpp)
 target_link_libraries(glshim_backend_tests PRIVATE PNG::PNG ${CMAKE_DL_LIBS})
