@@ -621,6 +621,18 @@ void multiDrawElementsEntry(GLenum mode, const GLsizei* count, GLenum type, cons
 // instanced draw is therefore its draw repeated once per instance, in instance order (GL 4.6
 // compatibility §10.4: DrawArraysInstanced is the loop of DrawArraysOneInstance over instances).
 
+// Runs `draw` `instances` times, in instance order, stopping at the first error it raises
+// (every further instance would fail the same way). False when it stopped so.
+template <typename F>
+bool drawInstances(Context& c, std::uint64_t instances, F&& draw) {
+    for (std::uint64_t i = 0; i < instances; ++i) {
+        const GLenum before = c.error;
+        guarded(c, draw);
+        if (c.error != before) return false;
+    }
+    return true;
+}
+
 // ARB_draw_instanced and ARB_draw_indirect: "INVALID_OPERATION is generated if [these commands
 // are] called during display list compilation"; nothing is compiled or executed.
 bool refusedWhileCompiling(Context& c) {
@@ -636,11 +648,7 @@ void drawArraysInstancedEntry(GLenum mode, GLint first, GLsizei count, GLsizei i
     if (count < 0 || first < 0 || instances < 0) return drawError(*c, GL_INVALID_VALUE);
     // A draw of no vertices draws nothing however many instances it has (and reads nothing).
     const GLsizei repeats = count == 0 ? std::min<GLsizei>(instances, 1) : instances;
-    for (GLsizei i = 0; i < repeats; ++i) {
-        const GLenum before = c->error;
-        guarded(*c, [&] { drawArrays(*c, mode, first, count); });
-        if (c->error != before) return;  // every further instance would fail the same way
-    }
+    drawInstances(*c, static_cast<std::uint64_t>(repeats), [&] { drawArrays(*c, mode, first, count); });
 }
 
 void drawElementsInstancedEntry(GLenum mode, GLsizei count, GLenum type, const void* indices, GLsizei instances,
@@ -651,11 +659,7 @@ void drawElementsInstancedEntry(GLenum mode, GLsizei count, GLenum type, const v
     if (count < 0 || instances < 0) return drawError(*c, GL_INVALID_VALUE);
     if (indexSize(type) == 0) return drawError(*c, GL_INVALID_ENUM);
     const GLsizei repeats = count == 0 ? std::min<GLsizei>(instances, 1) : instances;
-    for (GLsizei i = 0; i < repeats; ++i) {
-        const GLenum before = c->error;
-        guarded(*c, [&] { drawElements(*c, mode, count, type, indices, baseVertex); });
-        if (c->error != before) return;
-    }
+    drawInstances(*c, static_cast<std::uint64_t>(repeats), [&] { drawElements(*c, mode, count, type, indices, baseVertex); });
 }
 
 // DrawElementsBaseVertex, DrawRangeElementsBaseVertex, MultiDrawElementsBaseVertex: compiled
@@ -682,30 +686,42 @@ void multiDrawElementsBaseVertexEntry(GLenum mode, const GLsizei* count, GLenum 
         guarded(*c, [&] { drawElements(*c, mode, count[i], type, indices[i], baseVertex[i]); });
 }
 
-// `bytes` of an indirect draw's parameters: at offset `indirect` of the buffer bound to `binding`
-// (GL_DRAW_INDIRECT_BUFFER_BINDING, GL_PARAMETER_BUFFER_BINDING) of the driver, or, with none
-// bound and `clientAllowed` (the compatibility profile's indirect draws), from client memory
-// (ARB_draw_indirect). False with the error raised.
-bool readIndirect(Context& c, GLenum binding, const void* indirect, std::size_t bytes, void* out, bool clientAllowed) {
+// `count` records of `bytes` each, `step` bytes apart from offset `indirect`, of an indirect
+// draw: in the driver's buffer bound to `binding` (GL_DRAW_INDIRECT_BUFFER_BINDING,
+// GL_PARAMETER_BUFFER_BINDING), mapped once for all of them and let go of before anything is
+// drawn, or, with none bound and `clientAllowed` (the compatibility profile's indirect draws,
+// ARB_draw_indirect), in client memory. Copied into `out` (count·bytes: no more than the buffer,
+// or the program's own array, holds unless the records overlap). False with the error raised.
+bool readIndirect(Context& c, GLenum binding, const void* indirect, std::size_t count, std::size_t bytes,
+                  std::uintptr_t step, std::vector<std::uint8_t>& out, bool clientAllowed) {
+    out.clear();
+    if (count == 0) return true;
     GLint name = 0;
     if (c.backendImpl && c.backendImpl->forwards()) c.backendImpl->getIntegerv(binding, &name);
     const std::uintptr_t offset = reinterpret_cast<std::uintptr_t>(indirect);
+    const std::uint8_t* src = static_cast<const std::uint8_t*>(indirect);
+    BufferMaps maps(c.backendImpl.get());
     if (name == 0) {
         if (!clientAllowed) return c.setError(GL_INVALID_OPERATION), false;
         // NOTE: glshim guard: a NULL client pointer holds no parameters.
         if (!indirect) return c.setError(GL_INVALID_VALUE), false;
-        std::memcpy(out, indirect, bytes);
-        return true;
+    } else {
+        // GL 4.3 §10.4: an offset that is not a multiple of sizeof(uint) is INVALID_VALUE,
+        // parameters past the buffer's end (or a mapped buffer) INVALID_OPERATION.
+        if (offset % 4 != 0) return c.setError(GL_INVALID_VALUE), false;
+        std::size_t size = 0;
+        bool busy = false;
+        const std::uint8_t* data = maps.map(static_cast<GLuint>(name), &size, &busy);
+        const std::uint64_t span = std::uint64_t{count - 1} * step + bytes;
+        if (busy || !data || offset > size || size - offset < span) return c.setError(GL_INVALID_OPERATION), false;
+        src = data + offset;
     }
-    // GL 4.3 §10.4: an offset that is not a multiple of sizeof(uint) is INVALID_VALUE, parameters
-    // past the buffer's end (or a mapped buffer) INVALID_OPERATION.
-    if (offset % 4 != 0) return c.setError(GL_INVALID_VALUE), false;
-    BufferMaps maps(c.backendImpl.get());
-    std::size_t size = 0;
-    bool busy = false;
-    const std::uint8_t* data = maps.map(static_cast<GLuint>(name), &size, &busy);
-    if (busy || !data || offset > size || size - offset < bytes) return c.setError(GL_INVALID_OPERATION), false;
-    std::memcpy(out, data + offset, bytes);
+    try {
+        out.resize(count * bytes);
+    } catch (const std::bad_alloc&) {
+        return c.setError(GL_OUT_OF_MEMORY), false;
+    }
+    for (std::size_t i = 0; i < count; ++i) std::memcpy(out.data() + i * bytes, src + i * step, bytes);
     return true;
 }
 
@@ -722,25 +738,34 @@ struct ElementsIndirectCommand {
 // not fit names vertices past any array (INVALID_OPERATION, as an index past a buffer's end).
 bool fitsInt(GLuint v) { return v <= static_cast<GLuint>(INT32_MAX); }
 
+// The commands of an indirect draw of `drawcount` records `stride` apart (0: packed), each drawn
+// by draw(cmd) as its direct form once per instance.
+template <typename Cmd, typename Draw>
+void drawIndirectCommands(Context& c, const void* indirect, GLsizei drawcount, GLsizei stride, Draw&& draw) {
+    if (drawcount < 0 || stride % 4 != 0) return c.setError(GL_INVALID_VALUE);
+    const std::uintptr_t step = stride == 0 ? sizeof(Cmd) : static_cast<std::uintptr_t>(stride);
+    std::vector<std::uint8_t> records;
+    if (!readIndirect(c, GL_DRAW_INDIRECT_BUFFER_BINDING, indirect, static_cast<std::size_t>(drawcount), sizeof(Cmd),
+                      step, records, true))
+        return;
+    for (GLsizei i = 0; i < drawcount; ++i) {
+        Cmd cmd{};
+        std::memcpy(&cmd, records.data() + static_cast<std::size_t>(i) * sizeof(Cmd), sizeof cmd);
+        if (cmd.count == 0 || cmd.instanceCount == 0) continue;
+        if (!fitsInt(cmd.count) || !fitsInt(cmd.instanceCount)) return c.setError(GL_INVALID_OPERATION);
+        if (!drawInstances(c, cmd.instanceCount, [&] { draw(cmd); })) return;
+    }
+}
+
 void drawArraysIndirectCommands(GLenum mode, const void* indirect, GLsizei drawcount, GLsizei stride) {
     const state::NonStopFloatingPoint nonStop;
     Context* c = drawContext(mode);
     if (!c || refusedWhileCompiling(*c)) return;
-    if (drawcount < 0 || stride % 4 != 0) return c->setError(GL_INVALID_VALUE);
-    const std::uintptr_t step = stride == 0 ? sizeof(ArraysIndirectCommand) : static_cast<std::uintptr_t>(stride);
-    for (GLsizei i = 0; i < drawcount; ++i) {
-        ArraysIndirectCommand cmd{};
-        const void* at = reinterpret_cast<const void*>(reinterpret_cast<std::uintptr_t>(indirect) + step * static_cast<std::uintptr_t>(i));
-        if (!readIndirect(*c, GL_DRAW_INDIRECT_BUFFER_BINDING, at, sizeof cmd, &cmd, true)) return;
-        if (cmd.count == 0 || cmd.instanceCount == 0) continue;
-        if (!fitsInt(cmd.first) || !fitsInt(cmd.count) || !fitsInt(cmd.instanceCount))
-            return c->setError(GL_INVALID_OPERATION);
-        for (GLuint k = 0; k < cmd.instanceCount; ++k) {
-            const GLenum before = c->error;
-            guarded(*c, [&] { drawArrays(*c, mode, static_cast<GLint>(cmd.first), static_cast<GLsizei>(cmd.count)); });
-            if (c->error != before) return;
-        }
-    }
+    drawIndirectCommands<ArraysIndirectCommand>(*c, indirect, drawcount, stride, [&](const ArraysIndirectCommand& cmd) {
+        // A first past INT32_MAX names vertices past any array.
+        if (!fitsInt(cmd.first)) return c->setError(GL_INVALID_OPERATION);
+        drawArrays(*c, mode, static_cast<GLint>(cmd.first), static_cast<GLsizei>(cmd.count));
+    });
 }
 
 void drawElementsIndirectCommands(GLenum mode, GLenum type, const void* indirect, GLsizei drawcount, GLsizei stride) {
@@ -748,23 +773,12 @@ void drawElementsIndirectCommands(GLenum mode, GLenum type, const void* indirect
     Context* c = drawContext(mode);
     if (!c || refusedWhileCompiling(*c)) return;
     if (indexSize(type) == 0) return c->setError(GL_INVALID_ENUM);
-    if (drawcount < 0 || stride % 4 != 0) return c->setError(GL_INVALID_VALUE);
     // GL 4.3 §10.4: the indices of an indirect draw are always in the element array buffer.
     if (elementArrayBuffer(*c) == 0) return c->setError(GL_INVALID_OPERATION);
-    const std::uintptr_t step = stride == 0 ? sizeof(ElementsIndirectCommand) : static_cast<std::uintptr_t>(stride);
-    for (GLsizei i = 0; i < drawcount; ++i) {
-        ElementsIndirectCommand cmd{};
-        const void* at = reinterpret_cast<const void*>(reinterpret_cast<std::uintptr_t>(indirect) + step * static_cast<std::uintptr_t>(i));
-        if (!readIndirect(*c, GL_DRAW_INDIRECT_BUFFER_BINDING, at, sizeof cmd, &cmd, true)) return;
-        if (cmd.count == 0 || cmd.instanceCount == 0) continue;
-        if (!fitsInt(cmd.count) || !fitsInt(cmd.instanceCount)) return c->setError(GL_INVALID_OPERATION);
+    drawIndirectCommands<ElementsIndirectCommand>(*c, indirect, drawcount, stride, [&](const ElementsIndirectCommand& cmd) {
         const void* indices = reinterpret_cast<const void*>(static_cast<std::uintptr_t>(cmd.firstIndex) * indexSize(type));
-        for (GLuint k = 0; k < cmd.instanceCount; ++k) {
-            const GLenum before = c->error;
-            guarded(*c, [&] { drawElements(*c, mode, static_cast<GLsizei>(cmd.count), type, indices, cmd.baseVertex); });
-            if (c->error != before) return;
-        }
-    }
+        drawElements(*c, mode, static_cast<GLsizei>(cmd.count), type, indices, cmd.baseVertex);
+    });
 }
 
 // ARB_indirect_parameters: the draw count is a GLsizei at offset `drawcountOffset` of the
@@ -773,10 +787,12 @@ bool indirectDrawCount(GLenum mode, GLintptr drawcountOffset, GLsizei maxdrawcou
     Context* c = drawContext(mode);
     if (!c || refusedWhileCompiling(*c)) return false;
     if (maxdrawcount < 0) return c->setError(GL_INVALID_VALUE), false;
-    GLsizei n = 0;
-    if (!readIndirect(*c, GL_PARAMETER_BUFFER_BINDING, reinterpret_cast<const void*>(drawcountOffset), sizeof n, &n,
-                      false))
+    std::vector<std::uint8_t> record;
+    if (!readIndirect(*c, GL_PARAMETER_BUFFER_BINDING, reinterpret_cast<const void*>(drawcountOffset), 1,
+                      sizeof(GLsizei), 0, record, false))
         return false;
+    GLsizei n = 0;
+    std::memcpy(&n, record.data(), sizeof n);
     *out = std::clamp<GLsizei>(n, 0, maxdrawcount);
     return true;
 }

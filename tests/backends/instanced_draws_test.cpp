@@ -279,6 +279,10 @@ TEST_P(InstancedDraws, ErrorsOfTheExtensionsAndGlshimsGuards) {
     EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_INVALID_OPERATION));
     glMultiDrawArraysIndirect(GL_TRIANGLES, nullptr, 1, 6);
     EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_INVALID_VALUE));
+    // The first of two commands fits in the 20 bytes, the second does not: the call is an error
+    // and draws nothing (all the commands are read before any is drawn).
+    glMultiDrawArraysIndirect(GL_TRIANGLES, nullptr, 2, 0);
+    EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_INVALID_OPERATION));
     glBindBuffer(GL_DRAW_INDIRECT_BUFFER, 0);
     glDeleteBuffers(1, &buffer);
     EXPECT_EQ(lit(pixels()), 0u) << "a failing draw drew";
