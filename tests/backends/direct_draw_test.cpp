@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "common/gl_contexts.hpp"
 #include "glshim/glshim.h"
 
 namespace {
@@ -75,17 +76,9 @@ void lightScene() {
     glMaterialf(GL_FRONT_AND_BACK, GL_SHININESS, 12.0f);
 }
 
-struct Context {
-    GlshimContext* c = nullptr;
-    explicit Context(GlshimBackend backend) {
-        GlshimContextDesc desc{backend, kSize, kSize};
-        c = glshimCreateContext(&desc);
-        if (c) glshimMakeCurrent(c);
-    }
-    ~Context() {
-        glshimMakeCurrent(nullptr);
-        if (c) glshimDestroyContext(c);
-    }
+// A current glshim context of kSize × kSize.
+struct Context : glshim::test::CurrentContext {
+    explicit Context(GlshimBackend backend) : CurrentContext(backend, kSize, kSize) {}
 };
 
 void setArrays(const Scene& s, bool texCoords, bool edges, const Inputs& in = {}) {

@@ -15,26 +15,15 @@
 #include <memory>
 #include <vector>
 
+#include "common/gl_contexts.hpp"
 #include "glshim/glshim.h"
 
 namespace {
 
 constexpr int kSize = 40;
 
-struct Context {
-    GlshimContext* c = nullptr;
-    explicit Context(GlshimBackend backend) {
-        GlshimContextDesc desc{backend, kSize, kSize};
-        c = glshimCreateContext(&desc);
-        if (c) glshimMakeCurrent(c);
-    }
-    ~Context() {
-        glshimMakeCurrent(nullptr);
-        if (c) glshimDestroyContext(c);
-    }
-    Context(const Context&) = delete;
-    Context& operator=(const Context&) = delete;
-};
+using glshim::test::CurrentContext;
+using glshim::test::driverProc;
 
 // 3·kTriangles vertices: triangles over the viewport whose normals differ from vertex to vertex,
 // followed by kPad vertices no index below reaches without a base vertex.
@@ -110,7 +99,7 @@ std::vector<GLuint> indices() {
 class InstancedDraws : public ::testing::TestWithParam<GlshimBackend> {
 protected:
     void SetUp() override {
-        ctx_ = std::make_unique<Context>(GetParam());
+        ctx_ = std::make_unique<CurrentContext>(GetParam(), kSize, kSize);
         ASSERT_NE(ctx_->c, nullptr);
         m_ = mesh();
     }
@@ -136,7 +125,7 @@ protected:
         EXPECT_NE(got, threeDraws(false)) << "the draw reached the driver unlit";
     }
 
-    std::unique_ptr<Context> ctx_;
+    std::unique_ptr<CurrentContext> ctx_;
     Mesh m_;
 };
 
@@ -369,27 +358,16 @@ TEST_P(InstancedDraws, AdjacencyModesDrawTheirMainVerticesLit) {
 // The driver these tests run on (Mesa, unlit and without glshim) draws adjacency modes the same way:
 // the semantics glshim's lit draws follow.
 TEST(AdjacencyOnTheDriver, MesaDrawsTheMainVerticesOfEachMode) {
-    auto proc = [](const char* name) { return glshimDriverProcAddress(name); };
-    using CreateFn = void* (*)(GLenum, GLint, GLint, GLint, void*);
-    using MakeCurrentFn = GLboolean (*)(void*, void*, GLenum, GLsizei, GLsizei);
-    auto create = reinterpret_cast<CreateFn>(proc("OSMesaCreateContextExt"));
-    auto makeCurrent = reinterpret_cast<MakeCurrentFn>(proc("OSMesaMakeCurrent"));
-    auto destroy = reinterpret_cast<void (*)(void*)>(proc("OSMesaDestroyContext"));
-    auto clear = reinterpret_cast<void (*)(GLbitfield)>(proc("glClear"));
-    auto enableClientState = reinterpret_cast<void (*)(GLenum)>(proc("glEnableClientState"));
-    auto vertexPointer = reinterpret_cast<void (*)(GLint, GLenum, GLsizei, const void*)>(proc("glVertexPointer"));
-    auto drawArrays = reinterpret_cast<void (*)(GLenum, GLint, GLsizei)>(proc("glDrawArrays"));
-    auto drawElements = reinterpret_cast<void (*)(GLenum, GLsizei, GLenum, const void*)>(proc("glDrawElements"));
-    auto readPixels =
-        reinterpret_cast<void (*)(GLint, GLint, GLsizei, GLsizei, GLenum, GLenum, void*)>(proc("glReadPixels"));
-    auto getError = reinterpret_cast<GLenum (*)()>(proc("glGetError"));
-    ASSERT_TRUE(create && makeCurrent && destroy && clear && enableClientState && vertexPointer && drawArrays &&
-                drawElements && readPixels && getError);
-    glshimMakeCurrent(nullptr);
-    void* m = create(0x1908 /* OSMESA_RGBA */, 0, 0, 0, nullptr);
-    ASSERT_NE(m, nullptr);
-    std::vector<unsigned char> surface(4 * kSize * kSize);
-    ASSERT_TRUE(makeCurrent(m, surface.data(), GL_UNSIGNED_BYTE, kSize, kSize));
+    const glshim::test::MesaContext mesa(kSize, kSize);
+    ASSERT_TRUE(mesa.ok());
+    auto clear = driverProc<void (*)(GLbitfield)>("glClear");
+    auto enableClientState = driverProc<void (*)(GLenum)>("glEnableClientState");
+    auto vertexPointer = driverProc<void (*)(GLint, GLenum, GLsizei, const void*)>("glVertexPointer");
+    auto drawArrays = driverProc<void (*)(GLenum, GLint, GLsizei)>("glDrawArrays");
+    auto drawElements = driverProc<void (*)(GLenum, GLsizei, GLenum, const void*)>("glDrawElements");
+    auto readPixels = driverProc<void (*)(GLint, GLint, GLsizei, GLsizei, GLenum, GLenum, void*)>("glReadPixels");
+    auto getError = driverProc<GLenum (*)()>("glGetError");
+    ASSERT_TRUE(clear && enableClientState && vertexPointer && drawArrays && drawElements && readPixels && getError);
     const Mesh mesh_ = mesh();
     enableClientState(GL_VERTEX_ARRAY);
     vertexPointer(3, GL_FLOAT, 0, mesh_.positions.data());
@@ -407,8 +385,6 @@ TEST(AdjacencyOnTheDriver, MesaDrawsTheMainVerticesOfEachMode) {
         EXPECT_EQ(frame([&] { drawArrays(a.mode, 0, a.n); }), want);
         EXPECT_EQ(getError(), static_cast<GLenum>(GL_NO_ERROR));
     }
-    makeCurrent(nullptr, nullptr, 0, 0, 0);
-    destroy(m);
 }
 
 INSTANTIATE_TEST_SUITE_P(Backends, InstancedDraws, ::testing::Values(GLSHIM_BACKEND_FORWARD, GLSHIM_BACKEND_CORE),

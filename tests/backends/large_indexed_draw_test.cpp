@@ -9,29 +9,15 @@
 #include <cstdint>
 #include <vector>
 
+#include "common/gl_contexts.hpp"
 #include "glshim/glshim.h"
 
 namespace {
 
 constexpr int kSize = 64;
 
-struct Context {
-    GlshimContext* c = nullptr;
-    Context() {
-        GlshimContextDesc desc{GLSHIM_BACKEND_FORWARD, kSize, kSize};
-        c = glshimCreateContext(&desc);
-        if (c) glshimMakeCurrent(c);
-    }
-    ~Context() {
-        glshimMakeCurrent(nullptr);
-        if (c) glshimDestroyContext(c);
-    }
-    Context(const Context&) = delete;
-    Context& operator=(const Context&) = delete;
-};
-
 TEST(LargeIndexedDraw, PartsKeepEachVertexsCarriedTextureCoordinates) {
-    Context ctx;
+    const glshim::test::CurrentContext ctx(GLSHIM_BACKEND_FORWARD, kSize, kSize);
     ASSERT_NE(ctx.c, nullptr);
     // One point per pixel centre; unit 1 samples a 2×1 texture (red | blue) at s = 0.25 or 0.75,
     // chosen per vertex, replacing the lit color.

@@ -11,6 +11,7 @@
 #include <cmath>
 #include <vector>
 
+#include "common/gl_contexts.hpp"
 #include "glshim/glshim.h"
 
 namespace {
@@ -103,10 +104,7 @@ std::vector<unsigned char> frame(const Gl& gl, GLenum mode, GLenum convention) {
     return p;
 }
 
-template <typename F>
-F proc(const char* name) {
-    return reinterpret_cast<F>(glshimDriverProcAddress(name));
-}
+using glshim::test::driverProc;
 
 constexpr GLenum kModes[] = {GL_LINES,          GL_LINE_STRIP,   GL_LINE_LOOP, GL_TRIANGLES, GL_TRIANGLE_STRIP,
                              GL_TRIANGLE_FAN,   GL_QUADS,        GL_QUAD_STRIP, GL_POLYGON};
@@ -116,29 +114,19 @@ TEST(ProvokingVertex, GlshimsLitFlatPrimitivesTakeTheConventionsVertexAsMesaDoes
     // Mesa's frames: a plain OSMesa context, no glshim context current, lighting off.
     std::vector<std::vector<unsigned char>> mesa;
     {
-        using CreateFn = void* (*)(GLenum, GLint, GLint, GLint, void*);
-        using MakeCurrentFn = GLboolean (*)(void*, void*, GLenum, GLsizei, GLsizei);
-        auto create = proc<CreateFn>("OSMesaCreateContextExt");
-        auto makeCurrent = proc<MakeCurrentFn>("OSMesaMakeCurrent");
-        auto destroy = proc<void (*)(void*)>("OSMesaDestroyContext");
-        ASSERT_TRUE(create && makeCurrent && destroy);
-        void* m = create(0x1908 /* OSMESA_RGBA */, 0, 0, 0, nullptr);
-        ASSERT_NE(m, nullptr);
-        std::vector<unsigned char> surface(4 * kSize * kSize);
-        ASSERT_TRUE(makeCurrent(m, surface.data(), GL_UNSIGNED_BYTE, kSize, kSize));
-        const Gl gl{proc<void (*)(GLenum)>("glBegin"),
-                    proc<void (*)()>("glEnd"),
-                    proc<void (*)(GLfloat, GLfloat, GLfloat)>("glColor3f"),
-                    proc<void (*)(GLfloat, GLfloat)>("glVertex2f"),
-                    proc<void (*)(GLenum)>("glShadeModel"),
-                    proc<void (*)(GLenum)>("glProvokingVertex"),
-                    proc<void (*)(GLbitfield)>("glClear"),
-                    proc<void (*)(GLint, GLint, GLsizei, GLsizei, GLenum, GLenum, void*)>("glReadPixels")};
+        const glshim::test::MesaContext context(kSize, kSize);
+        ASSERT_TRUE(context.ok());
+        const Gl gl{driverProc<void (*)(GLenum)>("glBegin"),
+                    driverProc<void (*)()>("glEnd"),
+                    driverProc<void (*)(GLfloat, GLfloat, GLfloat)>("glColor3f"),
+                    driverProc<void (*)(GLfloat, GLfloat)>("glVertex2f"),
+                    driverProc<void (*)(GLenum)>("glShadeModel"),
+                    driverProc<void (*)(GLenum)>("glProvokingVertex"),
+                    driverProc<void (*)(GLbitfield)>("glClear"),
+                    driverProc<void (*)(GLint, GLint, GLsizei, GLsizei, GLenum, GLenum, void*)>("glReadPixels")};
         ASSERT_TRUE(gl.begin && gl.provokingVertex && gl.readPixels);
         for (GLenum mode : kModes)
             for (GLenum convention : kConventions) mesa.push_back(frame(gl, mode, convention));
-        makeCurrent(nullptr, nullptr, 0, 0, 0);
-        destroy(m);
     }
 
     GlshimContextDesc desc{GLSHIM_BACKEND_FORWARD, kSize, kSize};

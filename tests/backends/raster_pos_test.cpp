@@ -5,13 +5,13 @@
 // the same state (a plain OSMesa context reached through glshimDriverProcAddress).
 #include <GL/gl.h>
 #include <GL/glext.h>
-#include <GL/osmesa.h>
 #include <gtest/gtest.h>
 
 #include <array>
 #include <cmath>
 #include <vector>
 
+#include "common/gl_contexts.hpp"
 #include "glshim/glshim.h"
 
 namespace {
@@ -89,26 +89,23 @@ Gl glshimGl() {
             &glLightModeli,  &glMaterialfv, &glMaterialf,    &glColor4fv,   &glNormal3f, &glRasterPos4f, &glGetFloatv};
 }
 
-template <typename F>
-F proc(const char* name) {
-    return reinterpret_cast<F>(glshimDriverProcAddress(name));
-}
+using glshim::test::driverProc;
 
 Gl mesaGl() {
-    return {proc<void (*)(GLenum)>("glEnable"),
-            proc<void (*)(GLenum)>("glMatrixMode"),
-            proc<void (*)()>("glLoadIdentity"),
-            proc<void (*)(GLfloat, GLfloat, GLfloat)>("glTranslatef"),
-            proc<void (*)(GLenum, GLenum, const GLfloat*)>("glLightfv"),
-            proc<void (*)(GLenum, GLenum, GLfloat)>("glLightf"),
-            proc<void (*)(GLenum, const GLfloat*)>("glLightModelfv"),
-            proc<void (*)(GLenum, GLint)>("glLightModeli"),
-            proc<void (*)(GLenum, GLenum, const GLfloat*)>("glMaterialfv"),
-            proc<void (*)(GLenum, GLenum, GLfloat)>("glMaterialf"),
-            proc<void (*)(const GLfloat*)>("glColor4fv"),
-            proc<void (*)(GLfloat, GLfloat, GLfloat)>("glNormal3f"),
-            proc<void (*)(GLfloat, GLfloat, GLfloat, GLfloat)>("glRasterPos4f"),
-            proc<void (*)(GLenum, GLfloat*)>("glGetFloatv")};
+    return {driverProc<void (*)(GLenum)>("glEnable"),
+            driverProc<void (*)(GLenum)>("glMatrixMode"),
+            driverProc<void (*)()>("glLoadIdentity"),
+            driverProc<void (*)(GLfloat, GLfloat, GLfloat)>("glTranslatef"),
+            driverProc<void (*)(GLenum, GLenum, const GLfloat*)>("glLightfv"),
+            driverProc<void (*)(GLenum, GLenum, GLfloat)>("glLightf"),
+            driverProc<void (*)(GLenum, const GLfloat*)>("glLightModelfv"),
+            driverProc<void (*)(GLenum, GLint)>("glLightModeli"),
+            driverProc<void (*)(GLenum, GLenum, const GLfloat*)>("glMaterialfv"),
+            driverProc<void (*)(GLenum, GLenum, GLfloat)>("glMaterialf"),
+            driverProc<void (*)(const GLfloat*)>("glColor4fv"),
+            driverProc<void (*)(GLfloat, GLfloat, GLfloat)>("glNormal3f"),
+            driverProc<void (*)(GLfloat, GLfloat, GLfloat, GLfloat)>("glRasterPos4f"),
+            driverProc<void (*)(GLenum, GLfloat*)>("glGetFloatv")};
 }
 
 // Sets the scene's state up through gl (identity projection, viewport the whole surface) and
@@ -157,49 +154,21 @@ Raster readRaster(const Gl& gl) {
 constexpr int kSize = 32;
 
 // A current forward context of kSize × kSize.
-struct ForwardContext {
-    GlshimContext* c = nullptr;
-    ForwardContext() {
-        GlshimContextDesc desc{GLSHIM_BACKEND_FORWARD, kSize, kSize};
-        c = glshimCreateContext(&desc);
-        if (c) glshimMakeCurrent(c);
-    }
-    ~ForwardContext() {
-        glshimMakeCurrent(nullptr);
-        if (c) glshimDestroyContext(c);
-    }
-    ForwardContext(const ForwardContext&) = delete;
-    ForwardContext& operator=(const ForwardContext&) = delete;
+struct ForwardContext : glshim::test::CurrentContext {
+    ForwardContext() : CurrentContext(GLSHIM_BACKEND_FORWARD, kSize, kSize) {}
 };
 
 // The scene lit by Mesa itself: a plain OSMesa context glshim does not serve, every call the
 // driver's own (no glshim context is current meanwhile).
 Raster mesaRaster(const Scene& s) {
-    auto create = proc<OSMesaContext (*)(GLenum, GLint, GLint, GLint, OSMesaContext)>("OSMesaCreateContextExt");
-    auto makeCurrent = proc<GLboolean (*)(OSMesaContext, void*, GLenum, GLsizei, GLsizei)>("OSMesaMakeCurrent");
-    auto destroy = proc<void (*)(OSMesaContext)>("OSMesaDestroyContext");
-    Raster r;
-    if (!create || !makeCurrent || !destroy) {
-        ADD_FAILURE() << "OSMesa's own entry points";
-        return r;
+    const glshim::test::MesaContext mesa(kSize, kSize);
+    if (!mesa.ok()) {
+        ADD_FAILURE() << "an OSMesa context of Mesa's own";
+        return {};
     }
-    glshimMakeCurrent(nullptr);
-    OSMesaContext m = create(OSMESA_RGBA, 16, 0, 0, nullptr);
-    if (!m) {
-        ADD_FAILURE() << "an OSMesa context";
-        return r;
-    }
-    std::vector<unsigned char> pixels(4 * kSize * kSize);
-    if (makeCurrent(m, pixels.data(), GL_UNSIGNED_BYTE, kSize, kSize)) {
-        const Gl gl = mesaGl();
-        apply(gl, s);
-        r = readRaster(gl);
-    } else {
-        ADD_FAILURE() << "OSMesaMakeCurrent";
-    }
-    makeCurrent(nullptr, nullptr, 0, 0, 0);
-    destroy(m);
-    return r;
+    const Gl gl = mesaGl();
+    apply(gl, s);
+    return readRaster(gl);
 }
 
 void expectNear(const Vec4& got, const Vec4& want, int n, const char* what) {

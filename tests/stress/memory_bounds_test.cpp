@@ -165,61 +165,52 @@ TEST_F(LargeDraws, ATenMillionVertexListPeaksNearItsDataAndGoesWithIt) {
     EXPECT_LT(after, before + 160 * kMiB) << "not given back after glDeleteLists";
 }
 
+// glDrawElements of 10^7 indices, each vertex once in reverse order, from client arrays of
+// positions and normals (and, with `unit1`, texture coordinates of unit 1, which glshim carries
+// beside the lit colors): the peak resident set during the draw, over what it was before.
+std::size_t tenMillionIndicesPeak(bool unit1) {
+    constexpr std::size_t kVertices = 10000000;
+    std::vector<float> positions(3 * kVertices), normals(3 * kVertices), texCoords(unit1 ? 2 * kVertices : 0);
+    std::vector<GLuint> indices(kVertices);
+    for (std::size_t i = 0; i < kVertices; ++i) {
+        positions[3 * i] = static_cast<float>(i % 3);
+        positions[3 * i + 1] = static_cast<float>(i % 5);
+        normals[3 * i + 2] = 1.0f;
+        if (unit1) texCoords[2 * i] = static_cast<float>(i % 7);
+        indices[i] = static_cast<GLuint>(kVertices - 1 - i);
+    }
+    glEnableClientState(GL_VERTEX_ARRAY);
+    glEnableClientState(GL_NORMAL_ARRAY);
+    glVertexPointer(3, GL_FLOAT, 0, positions.data());
+    glNormalPointer(GL_FLOAT, 0, normals.data());
+    if (unit1) {
+        glClientActiveTexture(GL_TEXTURE1);
+        glEnableClientState(GL_TEXTURE_COORD_ARRAY);
+        glTexCoordPointer(2, GL_FLOAT, 0, texCoords.data());
+        glClientActiveTexture(GL_TEXTURE0);
+    }
+    const std::size_t before = residentBytes();
+    glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(kVertices / 3 * 3), GL_UNSIGNED_INT, indices.data());
+    glFinish();
+    EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_NO_ERROR));
+    const std::size_t peak = peakResidentBytes();
+    std::printf("resident: before the draw %zu MiB, peak %zu MiB\n", before / kMiB, peak / kMiB);
+    return peak > before ? peak - before : 0;
+}
+constexpr std::size_t kTenMillion = 10000000;
+
 // glDrawElements of 10^7 indices goes in bounded parts. (Before: +958 MB; Mesa +87 MB.)
 TEST_F(LargeDraws, TenMillionIndicesDrawInBoundedParts) {
-    constexpr std::size_t kVertices = 10000000;
-    std::vector<float> positions(3 * kVertices), normals(3 * kVertices);
-    std::vector<GLuint> indices(kVertices);
-    for (std::size_t i = 0; i < kVertices; ++i) {
-        positions[3 * i] = static_cast<float>(i % 3);
-        positions[3 * i + 1] = static_cast<float>(i % 5);
-        normals[3 * i + 2] = 1.0f;
-        indices[i] = static_cast<GLuint>(kVertices - 1 - i);
-    }
-    glEnableClientState(GL_VERTEX_ARRAY);
-    glEnableClientState(GL_NORMAL_ARRAY);
-    glVertexPointer(3, GL_FLOAT, 0, positions.data());
-    glNormalPointer(GL_FLOAT, 0, normals.data());
-    const std::size_t before = residentBytes();
-    glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(kVertices / 3 * 3), GL_UNSIGNED_INT, indices.data());
-    glFinish();
-    ASSERT_EQ(glGetError(), static_cast<GLenum>(GL_NO_ERROR));
-    const std::size_t peak = peakResidentBytes();
-    std::printf("resident: before the draw %zu MiB, peak %zu MiB\n", before / kMiB, peak / kMiB);
     // glshim's copy of the indices (4 bytes each) and 192 MiB for the parts and the driver.
-    EXPECT_LT(peak, before + kVertices * sizeof(GLuint) + 192 * kMiB);
+    EXPECT_LT(tenMillionIndicesPeak(false), kTenMillion * sizeof(GLuint) + 192 * kMiB);
 }
 
-// The same with texture coordinates of unit 1, which glshim carries beside the lit colors: still
-// in parts, the carried coordinates fetched per part by serial.
+// The same with texture coordinates of unit 1: still in parts, the carried coordinates fetched
+// per part by serial. (Before: +1310 MiB.)
 TEST_F(LargeDraws, TenMillionIndicesWithCarriedAttributesDrawInBoundedParts) {
-    constexpr std::size_t kVertices = 10000000;
-    std::vector<float> positions(3 * kVertices), normals(3 * kVertices), unit1(2 * kVertices);
-    std::vector<GLuint> indices(kVertices);
-    for (std::size_t i = 0; i < kVertices; ++i) {
-        positions[3 * i] = static_cast<float>(i % 3);
-        positions[3 * i + 1] = static_cast<float>(i % 5);
-        normals[3 * i + 2] = 1.0f;
-        unit1[2 * i] = static_cast<float>(i % 7);
-        indices[i] = static_cast<GLuint>(kVertices - 1 - i);
-    }
-    glEnableClientState(GL_VERTEX_ARRAY);
-    glEnableClientState(GL_NORMAL_ARRAY);
-    glVertexPointer(3, GL_FLOAT, 0, positions.data());
-    glNormalPointer(GL_FLOAT, 0, normals.data());
-    glClientActiveTexture(GL_TEXTURE1);
-    glEnableClientState(GL_TEXTURE_COORD_ARRAY);
-    glTexCoordPointer(2, GL_FLOAT, 0, unit1.data());
-    glClientActiveTexture(GL_TEXTURE0);
-    const std::size_t before = residentBytes();
-    glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(kVertices / 3 * 3), GL_UNSIGNED_INT, indices.data());
-    glFinish();
-    ASSERT_EQ(glGetError(), static_cast<GLenum>(GL_NO_ERROR));
-    const std::size_t peak = peakResidentBytes();
-    std::printf("resident: before the draw %zu MiB, peak %zu MiB\n", before / kMiB, peak / kMiB);
     // glshim's copy of the indices and the parts' serials (4 bytes each), and 192 MiB for the
     // parts and the driver.
-    EXPECT_LT(peak, before + 2 * kVertices * sizeof(GLuint) + 192 * kMiB);
+    EXPECT_LT(tenMillionIndicesPeak(true), 2 * kTenMillion * sizeof(GLuint) + 192 * kMiB);
 }
 
 // An immediate-mode GL_POLYGON of 4·10^6 vertices under one-sided lighting streams as its fan:
