@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 
 
 namespace glshim::geometry {
@@ -53,12 +54,15 @@ void Assembler::begin(const AssemblyState& s, backends::Backend* backend) {
     pend_.clear();
     count_ = 0;
     triangles_ = 0;
+    polygonDecided_ = !s.twoSided;
+    polygonFront_ = true;
+    polygonArea_ = polygonMagnitude_ = 0.0;
+    polygonTerms_ = 0;
 }
 
 // Window-space signed area of the polygon (§2.14.1 / §3.5.1), after clipping if it reaches
-// behind the eye; front iff a > 0 under CCW (a < 0 under CW).
-bool Assembler::isFront(const LitVertex* const* vs, std::size_t n) const {
-    if (!s_.twoSided) return true;
+// behind the eye; > 0 is front (the sign is turned under CW).
+Assembler::Area Assembler::windowArea(const LitVertex* const* vs, std::size_t n) const {
     // Triangles and quads (nearly every call) stay on the stack; clipping and longer polygons
     // take vectors.
     constexpr std::size_t kSmall = 4;
@@ -80,7 +84,8 @@ bool Assembler::isFront(const LitVertex* const* vs, std::size_t n) const {
         clip = large.data();
         m = large.size();
     }
-    if (m < 3) return true;  // nothing of it is visible; the choice cannot be seen
+    Area area;
+    if (m < 3) return area;  // nothing of it is visible
     const double vx = s_.viewport[0], vy = s_.viewport[1], vw = s_.viewport[2], vh = s_.viewport[3];
     std::array<glm::dvec2, kSmall> winSmall;
     std::vector<glm::dvec2> winLarge;
@@ -91,17 +96,27 @@ bool Assembler::isFront(const LitVertex* const* vs, std::size_t n) const {
     }
     for (std::size_t i = 0; i < m; ++i) {
         const double w = clip[i].w;
-        if (!(w > 0.0)) return true;
+        if (!(w > 0.0)) return area;
         win[i] = {(clip[i].x / w + 1.0) * 0.5 * vw + vx, (clip[i].y / w + 1.0) * 0.5 * vh + vy};
     }
-    double a = 0.0;
+    double a = 0.0, magnitude = 0.0;
     for (std::size_t i = 0; i < m; ++i) {
         const glm::dvec2& p = win[i];
         const glm::dvec2& q = win[(i + 1) % m];
         a += p.x * q.y - q.x * p.y;
+        magnitude += std::abs(p.x * q.y) + std::abs(q.x * p.y);
     }
-    if (s_.frontFace == GL_CW) a = -a;
-    return a > 0.0;  // NOTE: zero-area polygons are back-facing in both modes
+    area.signedArea = s_.frontFace == GL_CW ? -a : a;
+    area.magnitude = magnitude;
+    area.seen = true;
+    return area;
+}
+
+bool Assembler::isFront(const LitVertex* const* vs, std::size_t n) const {
+    if (!s_.twoSided) return true;
+    const Area a = windowArea(vs, n);
+    if (!a.seen) return true;  // the choice cannot be seen
+    return a.signedArea > 0.0;  // NOTE: zero-area polygons are back-facing in both modes
 }
 
 void Assembler::emitVertex(const LitVertex& v, const LitVertex& provoking, bool front, bool edge) {
@@ -318,35 +333,64 @@ void Assembler::push(const LitVertex& v) {
             }
             return;
         case GL_POLYGON:
-            if (s_.twoSided) {
-                // NOTE: with two-sided lighting the face, which picks the colors, depends on the
-                // whole polygon: its vertices are kept until glEnd.
-                pend_.push_back(v);
-                return;
-            }
-            // One-sided, the face picks nothing (the driver culls each triangle, all of one
-            // orientation): the fan streams, one triangle behind, since only the last one has
-            // the closing edge v_{n−1} → v_0 as a boundary edge. pend_[0] is v_{i−2}.
-            if (i == 0) {
-                first_ = v;
-            } else if (i == 1) {
-                prev_ = v;
-            } else {
-                if (i >= 3) emitTriangle(pend_[0], prev_, first_, first_, true, pend_[0].edgeFlag, false, i == 3 && first_.edgeFlag);
-                pend_.assign(1, prev_);
-                prev_ = v;
-            }
+            if (polygonDecided_) return streamPolygon(v, i);
+            decidePolygon(v);
             return;
         default: return;
+    }
+}
+
+// Two-sided: the face is the sign of the whole polygon's area (§2.14.1). The polygon is
+// convex (§2.6.1; the spec defines nothing else), so every triangle of its fan (v_k, v_k+1,
+// v_0) has that sign or no area, and the fan's areas add up to the polygon's, clipped parts
+// too: once the fan so far has an area beyond its rounding error, its sign is the polygon's
+// and the rest streams. Until then (the first triangles, unless they have no area or are all
+// behind the eye) the vertices wait; a polygon that never decides is faced whole at glEnd.
+void Assembler::decidePolygon(const LitVertex& v) {
+    pend_.push_back(v);
+    const std::size_t n = pend_.size();
+    if (n < 3) return;
+    const LitVertex* vs[3] = {&pend_[n - 2], &pend_[n - 1], &pend_[0]};
+    const Area t = windowArea(vs, 3);
+    // A triangle with a non-finite coordinate says nothing about the others.
+    if (!t.seen || !std::isfinite(t.signedArea) || !std::isfinite(t.magnitude)) return;
+    polygonArea_ += t.signedArea;
+    polygonMagnitude_ += t.magnitude;
+    polygonTerms_ += 6;
+    // Recursive summation of the terms, each rounded too: within (terms + 2)·u of their
+    // magnitudes (u = 2^-53), and the window coordinates' own rounding as much again.
+    const double bound = 2.0 * static_cast<double>(polygonTerms_ + 2) * 0x1p-53 * polygonMagnitude_;
+    if (!(std::abs(polygonArea_) > bound)) return;
+    polygonDecided_ = true;
+    polygonFront_ = polygonArea_ > 0.0;
+    std::vector<LitVertex> held;
+    held.swap(pend_);
+    for (std::size_t k = 0; k < held.size(); ++k) streamPolygon(held[k], k);
+}
+
+// One-sided, the face picks nothing (the driver culls each triangle, all of one orientation).
+// The fan streams one triangle behind, since only the last one has the closing edge
+// v_{n−1} → v_0 as a boundary edge. pend_[0] is v_{i−2}.
+void Assembler::streamPolygon(const LitVertex& v, std::uint64_t i) {
+    if (i == 0) {
+        first_ = v;
+    } else if (i == 1) {
+        prev_ = v;
+    } else {
+        if (i >= 3)
+            emitTriangle(pend_[0], prev_, first_, first_, polygonFront_, pend_[0].edgeFlag, false, i == 3 && first_.edgeFlag);
+        pend_.assign(1, prev_);
+        prev_ = v;
     }
 }
 
 void Assembler::end() {
     // The closing segment (n, 1): vertex 1 last-vertex, vertex n first-vertex convention.
     if (s_.mode == GL_LINE_LOOP && count_ >= 2) emitLine(prev_, first_, s_.provokingFirst ? prev_ : first_);
-    if (s_.mode == GL_POLYGON && !s_.twoSided && count_ >= 3) {
+    if (s_.mode == GL_POLYGON && polygonDecided_ && count_ >= 3) {
         // The streamed fan's last triangle (v_{n−2}, v_{n−1}, v_0), with its closing edge.
-        emitTriangle(pend_[0], prev_, first_, first_, true, pend_[0].edgeFlag, prev_.edgeFlag, count_ == 3 && first_.edgeFlag);
+        emitTriangle(pend_[0], prev_, first_, first_, polygonFront_, pend_[0].edgeFlag, prev_.edgeFlag,
+                     count_ == 3 && first_.edgeFlag);
     } else if (s_.mode == GL_POLYGON && pend_.size() >= 3) {
         const std::size_t n = pend_.size();
         std::vector<const LitVertex*> vs(n);

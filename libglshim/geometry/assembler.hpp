@@ -55,7 +55,19 @@ public:
     std::uint64_t primitivesEmitted() const { return primitives_; }
 
 private:
+    // Window-space signed area of a polygon (§2.14.1, after near/far clipping; its sign already
+    // turned by glFrontFace), with the sum of the magnitudes of its terms, which bounds its
+    // rounding error; seen is false when nothing of it is in front of the eye.
+    struct Area {
+        double signedArea = 0.0, magnitude = 0.0;
+        bool seen = false;
+    };
+    Area windowArea(const LitVertex* const* vs, std::size_t n) const;
     bool isFront(const LitVertex* const* vs, std::size_t n) const;
+    // GL_POLYGON vertex i once its face is known (always, one-sided): the fan streams.
+    void streamPolygon(const LitVertex& v, std::uint64_t i);
+    // GL_POLYGON vertex under two-sided lighting while its face is not yet known.
+    void decidePolygon(const LitVertex& v);
     void emitPoint(const LitVertex& v);
     void emitLine(const LitVertex& a, const LitVertex& b, const LitVertex& provoking);
     // Triangles of one polygon (facing decided once for all of them, from `outline`).
@@ -78,6 +90,11 @@ private:
     std::uint64_t count_ = 0;      // vertices pushed since begin
     std::uint64_t triangles_ = 0;  // strip parity
     std::uint64_t primitives_ = 0;
+    // GL_POLYGON under two-sided lighting: the face, decided once the fan's area so far is
+    // beyond its rounding error (until then the vertices wait in pend_).
+    bool polygonDecided_ = true, polygonFront_ = true;
+    double polygonArea_ = 0.0, polygonMagnitude_ = 0.0;
+    std::uint64_t polygonTerms_ = 0;
 };
 
 }  // namespace glshim::geometry

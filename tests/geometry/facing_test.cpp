@@ -311,6 +311,70 @@ double eyeOrientation(const std::vector<Vec4>& poly) {
     return -glm::dot(nrm, p0);
 }
 
+// A long convex polygon takes its face from the whole polygon on every triangle, also when its
+// first vertices lie on one line (the first triangles of its fan have no area) or when it
+// starts with triangles that are entirely off the near plane's visible side. glshim streams
+// such a polygon once the fan so far has an area (its sign is the polygon's, §2.6.1: polygons
+// are convex); this checks the face each triangle gets against the whole polygon's.
+TEST_F(FaceSelectionTest, LongPolygonsTakeTheWholePolygonsFaceOnEveryTriangle) {
+    // Half a disc: 200 vertices along its straight edge, then 2000 around its arc, CCW.
+    Shape halfDisc;
+    for (int i = 0; i < 200; ++i) halfDisc.push_back(p2(-0.8f + 1.6f * static_cast<float>(i) / 200.0f, -0.1f));
+    for (int i = 0; i < 2000; ++i) {
+        const double a = 3.141592653589793 * i / 2000.0;
+        halfDisc.push_back(p2(static_cast<float>(0.8 * std::cos(a)), static_cast<float>(-0.1 + 0.8 * std::sin(a))));
+    }
+    for (GLenum ff : {GL_CCW, GL_CW}) {
+        glFrontFace(ff);
+        for (const Shape& shape : reversedToo({halfDisc})) {
+            const bool ccw = shape.front() == halfDisc.front();
+            glNormal3f(0, 0, 1);
+            glBegin(GL_POLYGON);
+            for (const Vec4& v : shape) glVertex4fv(v.data());
+            glEnd();
+            std::vector<int> s;
+            sides(&s);
+            ASSERT_EQ(s.size(), 3 * (shape.size() - 2));
+            const int want = (ff == GL_CCW) == ccw ? 1 : 0;
+            std::size_t wrong = 0;
+            for (int side : s) wrong += side != want;
+            EXPECT_EQ(wrong, 0u) << (ff == GL_CCW ? "CCW" : "CW") << (ccw ? " counter-clockwise" : " clockwise");
+        }
+    }
+}
+
+// The same through a perspective, the polygon a floor reaching behind the eye whose first fan
+// triangles lie wholly behind it.
+TEST_F(FaceSelectionTest, LongPolygonsReachingBehindTheEyeTakeTheVisiblePartsFace) {
+    glMatrixMode(GL_PROJECTION);
+    glFrustum(-1, 1, -1, 1, 1, 10);
+    glMatrixMode(GL_MODELVIEW);
+    // A disc in the plane y = −1, centred behind the eye; vertex 0 and its neighbours are behind.
+    Shape floorDisc;
+    for (int i = 0; i < 1000; ++i) {
+        const double a = 3.141592653589793 * (1.5 + 2.0 * i / 1000.0);
+        floorDisc.push_back({static_cast<float>(6.0 * std::cos(a)), -1.0f, static_cast<float>(3.0 - 6.0 * std::sin(a)), 1.0f});
+    }
+    for (GLenum ff : {GL_CCW, GL_CW}) {
+        glFrontFace(ff);
+        for (const Shape& shape : reversedToo({floorDisc})) {
+            glNormal3f(0, 0, 1);
+            glBegin(GL_POLYGON);
+            for (const Vec4& v : shape) glVertex4fv(v.data());
+            glEnd();
+            std::vector<int> s;
+            sides(&s);
+            ASSERT_EQ(s.size(), 3 * (shape.size() - 2));
+            const double o = eyeOrientation(shape);
+            ASSERT_NE(o, 0.0);
+            const int want = (ff == GL_CCW) == (o > 0) ? 1 : 0;
+            std::size_t wrong = 0;
+            for (int side : s) wrong += side != want;
+            EXPECT_EQ(wrong, 0u) << (ff == GL_CCW ? "CCW" : "CW") << (o > 0 ? " counter-clockwise" : " clockwise");
+        }
+    }
+}
+
 // A floor polygon that reaches behind the eye: projecting its vertices without clipping
 // reverses the one behind the eye and with it the orientation; the rasterizer faces the
 // visible (clipped) part.

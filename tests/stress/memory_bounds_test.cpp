@@ -213,11 +213,13 @@ TEST_F(LargeDraws, TenMillionIndicesWithCarriedAttributesDrawInBoundedParts) {
     EXPECT_LT(tenMillionIndicesPeak(true), 2 * kTenMillion * sizeof(GLuint) + 192 * kMiB);
 }
 
-// An immediate-mode GL_POLYGON of 4·10^6 vertices under one-sided lighting streams as its fan:
-// what it holds does not grow with the polygon. (Before: +483 MB and 2.65 s, every lit vertex
-// kept until glEnd; Mesa +81 MB, 0.58 s; now +77 MB, 0.58 s.)
-TEST_F(LargeDraws, AnImmediatePolygonStreamsUnderOneSidedLighting) {
+// An immediate-mode GL_POLYGON of 4·10^6 vertices streams as its fan: what it holds does not
+// grow with the polygon. One-sided (before: +483 MB and 2.65 s, every lit vertex kept until
+// glEnd; Mesa +81 MB, 0.58 s; now +77 MB, 0.58 s) and two-sided, where the face that picks the
+// colors is known after the first triangles (before: every lit vertex kept until glEnd).
+std::size_t polygonPeak(bool twoSided) {
     constexpr int kVertices = 4000000;
+    glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, twoSided ? GL_TRUE : GL_FALSE);
     const std::size_t before = residentBytes();
     glBegin(GL_POLYGON);
     for (int i = 0; i < kVertices; ++i) {
@@ -227,13 +229,16 @@ TEST_F(LargeDraws, AnImmediatePolygonStreamsUnderOneSidedLighting) {
     }
     glEnd();
     glFinish();
-    ASSERT_EQ(glGetError(), static_cast<GLenum>(GL_NO_ERROR));
+    EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_NO_ERROR));
     const std::size_t peak = peakResidentBytes();
     std::printf("resident: before %zu MiB, peak %zu MiB\n", before / kMiB, peak / kMiB);
-    // One batch being lit and assembled, the driver's own vertex buffers: 128 MiB whatever the
-    // count (the polygon's lit vertices alone would be 700 MB).
-    EXPECT_LT(peak, before + 128 * kMiB);
+    return peak > before ? peak - before : 0;
 }
+
+// One batch being lit and assembled, the driver's own vertex buffers: 128 MiB whatever the
+// count (the polygon's lit vertices alone would be 700 MB).
+TEST_F(LargeDraws, AnImmediatePolygonStreamsUnderOneSidedLighting) { EXPECT_LT(polygonPeak(false), 128 * kMiB); }
+TEST_F(LargeDraws, AnImmediatePolygonStreamsUnderTwoSidedLighting) { EXPECT_LT(polygonPeak(true), 128 * kMiB); }
 
 }  // namespace
 }  // namespace glshim::test

@@ -159,12 +159,13 @@ TEST_F(OutOfMemory, ReplayingALargeListPastTheCapKeepsTheContextWhole) {
 
 TEST_F(OutOfMemory, AnImmediatePolygonPastTheCapIsGlOutOfMemory) {
     EXPECT_TRUE(inChild([](Child& t, GlshimContext*) {
-        // Two-sided: the polygon's face picks its colors, so glshim keeps its vertices until glEnd
-        // (one-sided it streams, and only the capture backend's record would grow).
+        // Two-sided, on one line: the polygon has no area, its face is not known before glEnd,
+        // so glshim keeps its vertices until then (with an area it streams, and only the
+        // capture backend's record would grow).
         glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, GL_TRUE);
         t.expect(Child::cap(64 * kMiB), "setrlimit");
         glBegin(GL_POLYGON);
-        for (int i = 0; i < (4 << 20); ++i) glVertex2f(static_cast<float>(i % 3), static_cast<float>(i % 5));
+        for (int i = 0; i < (4 << 20); ++i) glVertex2f(static_cast<float>(i % 3), static_cast<float>(2 * (i % 3)));
         glEnd();
         t.expect(glGetError() == GL_OUT_OF_MEMORY, "a 4M-vertex polygon under a 64 MiB cap: GL_OUT_OF_MEMORY");
     }));
