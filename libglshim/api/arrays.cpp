@@ -16,6 +16,18 @@
 #include "backends/forward/passthrough.hpp"
 
 namespace glshim::api {
+
+// Adjacency modes exist from GL 3.2 on: over a driver of that version. glshim's own GL (the
+// capture and null backends) is GL 2.1, where they are GL_INVALID_ENUM.
+bool adjacencyAllowed(Context& c) {
+    if (!c.backendImpl || !c.backendImpl->forwards()) return false;
+    static constinit forward::Proc<const GLubyte* (*)(GLenum)> getString("glGetString");
+    const auto gs = getString.get();
+    const char* v = gs ? reinterpret_cast<const char*>(gs(GL_VERSION)) : nullptr;
+    int major = 0, minor = 0;
+    return v && std::sscanf(v, "%d.%d", &major, &minor) == 2 && (major > 3 || (major == 3 && minor >= 2));
+}
+
 namespace {
 
 using state::ArrayState;
@@ -196,17 +208,6 @@ void drawError(Context& c, GLenum err) {
 bool validMode(GLenum mode) { return mode <= GL_POLYGON; }
 
 bool adjacencyMode(GLenum mode) { return mode >= GL_LINES_ADJACENCY && mode <= GL_TRIANGLE_STRIP_ADJACENCY; }
-
-// Adjacency modes exist from GL 3.2 on: over a driver of that version. glshim's own GL (the
-// capture and null backends) is GL 2.1, where they are GL_INVALID_ENUM.
-bool adjacencyAllowed(Context& c) {
-    if (!c.backendImpl || !c.backendImpl->forwards()) return false;
-    static constinit forward::Proc<const GLubyte* (*)(GLenum)> getString("glGetString");
-    const auto gs = getString.get();
-    const char* v = gs ? reinterpret_cast<const char*>(gs(GL_VERSION)) : nullptr;
-    int major = 0, minor = 0;
-    return v && std::sscanf(v, "%d.%d", &major, &minor) == 2 && (major > 3 || (major == 3 && minor >= 2));
-}
 
 // The primitives an adjacency mode draws without a geometry shader (GL 3.2 compatibility §2.6.1:
 // "the adjacent vertices are ignored"): the base mode, and the sequence's main vertices `at(i)`

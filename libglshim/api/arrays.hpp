@@ -21,4 +21,8 @@ bool queryClientArrays(const Context& c, GLenum pname, double* out, int* count);
 // PIXEL_UNPACK_BUFFER), or nullptr for another target; buffers.cpp.
 GLuint* bufferBinding(Context& c, GLenum target);
 
+// Whether the GL 3.2 adjacency modes are draw modes here: over a GL ≥ 3.2 driver (glshim's
+// own GL, the capture and null backends, is GL 2.1).
+bool adjacencyAllowed(Context& c);
+
 }  // namespace glshim::api

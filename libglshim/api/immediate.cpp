@@ -1,5 +1,6 @@
 // Immediate mode: glBegin / glEnd and glVertex*, GL 2.1 §2.6 (Begin/End), §2.7 (vertex specification).
 #include "api/common.hpp"
+#include "api/arrays.hpp"
 #include "api/lists.hpp"
 #include "api/array_fetch.hpp"
 #include "api/passthrough.hpp"
@@ -166,7 +167,8 @@ GLSHIM_EXPORT void glBegin(GLenum mode) {
     const bool adjacency = mode >= GL_LINES_ADJACENCY && mode <= GL_TRIANGLE_STRIP_ADJACENCY;
     if (mode > GL_POLYGON && !adjacency) return c->setError(GL_INVALID_ENUM);
     if (passThrough(*c)) return beginPassthrough(*c, mode);
-    if (adjacency) return c->setError(GL_INVALID_ENUM);
+    // Lit, an adjacency mode draws its main vertices in the base mode (Assembler).
+    if (adjacency && !adjacencyAllowed(*c)) return c->setError(GL_INVALID_ENUM);
     c->insideBeginEnd = true;
     c->beginMode = mode;
     if (!withoutThrowing(*c, [&] { c->pipeline.beginImmediate(*c, mode, false, c->texgenUsed); })) {

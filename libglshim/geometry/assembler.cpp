@@ -32,19 +32,37 @@ std::vector<glm::dvec4> clipNearFar(std::vector<glm::dvec4> poly) {
 
 }  // namespace
 
+namespace {
+
+// The mode an adjacency mode draws without a geometry shader; 0 for the others.
+GLenum adjacencyBase(GLenum mode) {
+    switch (mode) {
+        case GL_LINES_ADJACENCY: return GL_LINES;
+        case GL_LINE_STRIP_ADJACENCY: return GL_LINE_STRIP;
+        case GL_TRIANGLES_ADJACENCY: return GL_TRIANGLES;
+        case GL_TRIANGLE_STRIP_ADJACENCY: return GL_TRIANGLE_STRIP;
+        default: return 0;
+    }
+}
+
+}  // namespace
+
 void Assembler::begin(const AssemblyState& s, backends::Backend* backend) {
     s_ = s;
+    adjacency_ = adjacencyBase(s.mode) != 0 ? s.mode : 0;
+    adjacentCount_ = 0;
+    if (adjacency_) s_.mode = adjacencyBase(s.mode);
     backend_ = backend;
     mvp_ = glm::dmat4(s.projection) * glm::dmat4(s.modelview);
     out_.clear();  // the arrays keep their storage from draw to draw
     out_.reserve(kFlushVertices + 8);  // a batch ends by kFlushVertices + 2 (the last triangle)
-    out_.sourceMode = s.mode;
+    out_.sourceMode = s_.mode;
     out_.extras = s.extras;
     out_.flat = s.flat;
     out_.separateSpecular = s.separateSpecular;
     out_.modelview = s.modelview;
     out_.projection = s.projection;
-    switch (s.mode) {
+    switch (s_.mode) {
         case GL_POINTS: out_.primitive = GL_POINTS; break;
         case GL_LINES:
         case GL_LINE_STRIP:
@@ -247,6 +265,44 @@ void Assembler::emitTriangle(const LitVertex& a, const LitVertex& b, const LitVe
 }
 
 void Assembler::push(const LitVertex& v) {
+    if (adjacency_) return pushAdjacent(v);
+    pushMain(v);
+}
+
+// GL 3.2 compatibility §2.6.1: without a geometry shader the adjacent vertices are ignored. The
+// main vertices, in the order their base mode draws them (api/arrays.cpp:mainVertices says the
+// same for arrays), each passed on once its primitive is complete: lines, vertices 1 and 2 of
+// each four; a line strip, vertices 1 … n−2; triangles, 0, 2 and 4 of each six; a triangle
+// strip, the even vertices, each once the odd one after it arrives (the last even vertex of an
+// odd count belongs to no triangle). Their provoking vertices (Table 2.15) are then the base
+// mode's.
+void Assembler::pushAdjacent(const LitVertex& v) {
+    const std::uint64_t j = adjacentCount_++;
+    switch (adjacency_) {
+        case GL_LINES_ADJACENCY:
+            if (j % 4 == 1 || j % 4 == 2) heldMain_[j % 4 - 1] = v;
+            if (j % 4 == 3) {
+                pushMain(heldMain_[0]);
+                pushMain(heldMain_[1]);
+            }
+            return;
+        case GL_LINE_STRIP_ADJACENCY:
+            if (j >= 2) pushMain(heldMain_[0]);
+            heldMain_[0] = v;
+            return;
+        case GL_TRIANGLES_ADJACENCY:
+            if (j % 2 == 0) heldMain_[j % 6 / 2] = v;
+            if (j % 6 == 5)
+                for (const LitVertex& m : heldMain_) pushMain(m);
+            return;
+        default:  // GL_TRIANGLE_STRIP_ADJACENCY
+            if (j % 2 == 0) heldMain_[0] = v;
+            else pushMain(heldMain_[0]);
+            return;
+    }
+}
+
+void Assembler::pushMain(const LitVertex& v) {
     const std::uint64_t i = count_++;
     switch (s_.mode) {
         case GL_POINTS: emitPoint(v); return;

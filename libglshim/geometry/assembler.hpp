@@ -16,7 +16,7 @@ namespace glshim::geometry {
 
 // What assembly needs to know about the draw; constant between glBegin and glEnd.
 struct AssemblyState {
-    GLenum mode = GL_POINTS;
+    GLenum mode = GL_POINTS;  // GL 3.2's adjacency modes too (over a GL 3.2 driver)
     bool flat = false;
     // GL_FIRST_VERTEX_CONVENTION (GL 3.2 Table 2.15): flat colors from each primitive's first
     // vertex; quadsFirst when quads follow it too (GL_QUADS_FOLLOW_PROVOKING_VERTEX_CONVENTION).
@@ -55,6 +55,10 @@ public:
     std::uint64_t primitivesEmitted() const { return primitives_; }
 
 private:
+    // A vertex of the base mode's sequence.
+    void pushMain(const LitVertex& v);
+    // A vertex of an adjacency mode's sequence: its main vertices go on in the base mode.
+    void pushAdjacent(const LitVertex& v);
     // Window-space signed area of a polygon (§2.14.1, after near/far clipping; its sign already
     // turned by glFrontFace), with the sum of the magnitudes of its terms, which bounds its
     // rounding error; seen is false when nothing of it is in front of the eye.
@@ -90,6 +94,11 @@ private:
     std::uint64_t count_ = 0;      // vertices pushed since begin
     std::uint64_t triangles_ = 0;  // strip parity
     std::uint64_t primitives_ = 0;
+    // GL 3.2 adjacency modes (s_.mode is then their base mode): the main vertices held until
+    // their primitive is complete.
+    GLenum adjacency_ = 0;
+    std::uint64_t adjacentCount_ = 0;
+    std::array<LitVertex, 3> heldMain_{};
     // GL_POLYGON under two-sided lighting: the face, decided once the fan's area so far is
     // beyond its rounding error (until then the vertices wait in pend_).
     bool polygonDecided_ = true, polygonFront_ = true;

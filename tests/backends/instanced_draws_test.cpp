@@ -355,6 +355,46 @@ TEST_P(InstancedDraws, AdjacencyModesDrawTheirMainVerticesLit) {
     }
 }
 
+// The same in immediate mode, between glBegin and glEnd and from a display list, smooth and
+// flat under both provoking-vertex conventions (the main vertices' provoking vertex is the base
+// mode's, GL 3.2 Table 2.15).
+TEST_P(InstancedDraws, ImmediateAdjacencyModesDrawTheirMainVerticesLit) {
+    auto immediate = [this](GLenum mode, GLsizei n, const GLuint* only) {
+        glBegin(mode);
+        for (GLsizei k = 0; k < n; ++k) {
+            const GLuint i = only ? only[k] : static_cast<GLuint>(k);
+            glNormal3fv(&m_.normals[3 * i]);
+            glVertex3fv(&m_.positions[3 * i]);
+        }
+        glEnd();
+    };
+    for (const bool flat : {false, true})
+        for (const GLenum convention : {GL_LAST_VERTEX_CONVENTION, GL_FIRST_VERTEX_CONVENTION}) {
+            if (!flat && convention == GL_FIRST_VERTEX_CONVENTION) continue;
+            glShadeModel(flat ? GL_FLAT : GL_SMOOTH);
+            glProvokingVertex(convention);
+            ASSERT_EQ(glGetError(), static_cast<GLenum>(GL_NO_ERROR));
+            for (const Adjacency& a : adjacencyCases()) {
+                SCOPED_TRACE(::testing::Message() << a.mode << (flat ? " flat" : " smooth") << " convention " << convention);
+                const auto want = picture(true, [&] { immediate(a.base, static_cast<GLsizei>(a.main.size()), a.main.data()); });
+                ASSERT_GT(lit(want), std::size_t{10});
+                EXPECT_EQ(picture(true, [&] { immediate(a.mode, a.n, nullptr); }), want);
+                EXPECT_EQ(picture(true, [&] { glDrawArrays(a.mode, 0, a.n); }), want);
+                const GLuint list = glGenLists(1);
+                glNewList(list, GL_COMPILE);
+                immediate(a.mode, a.n, nullptr);
+                glEndList();
+                EXPECT_EQ(picture(true, [&] { glCallList(list); }), want);
+                glDeleteLists(list, 1);
+                EXPECT_NE(want, picture(false, [&] { immediate(a.base, static_cast<GLsizei>(a.main.size()), a.main.data()); }));
+                // Too few vertices for one primitive: nothing, and no error.
+                EXPECT_EQ(lit(picture(true, [&] { immediate(a.mode, a.base == GL_TRIANGLES ? 5 : 3, nullptr); })), 0u);
+            }
+        }
+    glShadeModel(GL_SMOOTH);
+    glProvokingVertex(GL_LAST_VERTEX_CONVENTION);
+}
+
 // The driver these tests run on (Mesa, unlit and without glshim) draws adjacency modes the same way:
 // the semantics glshim's lit draws follow.
 TEST(AdjacencyOnTheDriver, MesaDrawsTheMainVerticesOfEachMode) {

@@ -46,6 +46,16 @@ GLint queryInt(GLenum pname, GLint fallback) {
     return v;
 }
 
+// GL_QUADS_FOLLOW_PROVOKING_VERTEX_CONVENTION is compatibility state a core driver does not have
+// (GL_INVALID_ENUM there): quads are glshim's own on this backend, and follow the convention, as
+// Mesa's do.
+template <typename T>
+bool quadsFollow(GLenum pname, T* out) {
+    if (pname != GL_QUADS_FOLLOW_PROVOKING_VERTEX_CONVENTION) return false;
+    *out = static_cast<T>(GL_TRUE);
+    return true;
+}
+
 // Rounds up to a multiple of the vertex stride, so a batch starts at a whole vertex index.
 std::size_t alignToStride(std::size_t bytes) { return (bytes + kStride - 1) / kStride * kStride; }
 
@@ -242,21 +252,25 @@ bool CoreBackend::isEnabledCap(GLenum cap, GLboolean* out) {
 }
 
 bool CoreBackend::getBooleanv(GLenum pname, GLboolean* out) {
+    if (quadsFollow(pname, out)) return true;
     auto* f = coreDriver().getBooleanv.get();
     if (f) f(pname, out);
     return f != nullptr;
 }
 bool CoreBackend::getIntegerv(GLenum pname, GLint* out) {
+    if (quadsFollow(pname, out)) return true;
     auto* f = coreDriver().getIntegerv.get();
     if (f) f(pname, out);
     return f != nullptr;
 }
 bool CoreBackend::getFloatv(GLenum pname, GLfloat* out) {
+    if (quadsFollow(pname, out)) return true;
     auto* f = coreDriver().getFloatv.get();
     if (f) f(pname, out);
     return f != nullptr;
 }
 bool CoreBackend::getDoublev(GLenum pname, GLdouble* out) {
+    if (quadsFollow(pname, out)) return true;
     auto* f = coreDriver().getDoublev.get();
     if (f) f(pname, out);
     return f != nullptr;
