@@ -5,7 +5,9 @@
 #include <cstdint>
 #include <cstdio>
 #include <cstring>
+#include <limits>
 #include <new>
+#include <optional>
 #include <stdexcept>
 #include <vector>
 
@@ -14,6 +16,7 @@
 #include "api/passthrough.hpp"
 #include "backends/forward/forwarding.hpp"
 #include "backends/forward/passthrough.hpp"
+#include "state/log.hpp"
 
 namespace glshim::api {
 
@@ -663,6 +666,85 @@ void drawElementsInstancedEntry(GLenum mode, GLsizei count, GLenum type, const v
     drawInstances(*c, static_cast<std::uint64_t>(repeats), [&] { drawElements(*c, mode, count, type, indices, baseVertex); });
 }
 
+// The vertex count glDrawTransformFeedback* draws (GL 4.0 §2.17.3: that of the last capture into
+// the object `id`, on `stream`) is the driver's alone: glshim asks it with the driver's own draw
+// of them as points, discarded before rasterization and counted by a GL_PRIMITIVES_GENERATED
+// query (one point per vertex). Nothing when it cannot be asked that way: the program has such a
+// query of its own active, or transform feedback is active (the counting draw would be
+// captured), or the driver lacks the commands; the draw then goes to the driver as issued.
+std::optional<std::uint64_t> capturedVertices(GLuint id, GLuint stream) {
+    using namespace forward;
+    static constinit Proc<void (*)(GLenum, GLenum, GLint*)> getQueryiv("glGetQueryiv");
+    static constinit Proc<void (*)(GLsizei, GLuint*)> genQueries("glGenQueries");
+    static constinit Proc<void (*)(GLsizei, const GLuint*)> deleteQueries("glDeleteQueries");
+    static constinit Proc<void (*)(GLenum, GLuint)> beginQuery("glBeginQuery");
+    static constinit Proc<void (*)(GLenum)> endQuery("glEndQuery");
+    static constinit Proc<void (*)(GLuint, GLenum, GLuint64*)> getQueryObjectui64v("glGetQueryObjectui64v");
+    static constinit Proc<void (*)(GLenum, GLboolean*)> getBooleanv("glGetBooleanv");
+    static constinit Proc<GLboolean (*)(GLenum)> isEnabled("glIsEnabled");
+    static constinit Proc<void (*)(GLenum)> enable("glEnable");
+    static constinit Proc<void (*)(GLenum)> disable("glDisable");
+    static constinit Proc<void (*)(GLenum, GLuint)> drawTransformFeedback("glDrawTransformFeedback");
+    static constinit Proc<void (*)(GLenum, GLuint, GLuint)> drawTransformFeedbackStream("glDrawTransformFeedbackStream");
+    auto* draw = drawTransformFeedback.get();
+    auto* drawStream = drawTransformFeedbackStream.get();
+    if (!getQueryiv.get() || !genQueries.get() || !deleteQueries.get() || !beginQuery.get() || !endQuery.get() ||
+        !getQueryObjectui64v.get() || !getBooleanv.get() || !isEnabled.get() || !enable.get() || !disable.get() ||
+        !draw || (stream != 0 && !drawStream))
+        return std::nullopt;
+    GLint active = 0;
+    getQueryiv.get()(GL_PRIMITIVES_GENERATED, GL_CURRENT_QUERY, &active);
+    GLboolean capturing = GL_FALSE;
+    getBooleanv.get()(GL_TRANSFORM_FEEDBACK_ACTIVE, &capturing);
+    if (active != 0 || capturing) return std::nullopt;
+    GLuint query = 0;
+    genQueries.get()(1, &query);
+    if (query == 0) return std::nullopt;
+    const bool discarding = isEnabled.get()(GL_RASTERIZER_DISCARD) != GL_FALSE;
+    if (!discarding) enable.get()(GL_RASTERIZER_DISCARD);
+    beginQuery.get()(GL_PRIMITIVES_GENERATED, query);
+    // A bad id or an object never ended is the driver's error here, as issued; it draws nothing.
+    if (stream == 0) draw(GL_POINTS, id);
+    else drawStream(GL_POINTS, id, stream);
+    endQuery.get()(GL_PRIMITIVES_GENERATED);
+    if (!discarding) disable.get()(GL_RASTERIZER_DISCARD);
+    GLuint64 points = 0;
+    getQueryObjectui64v.get()(query, GL_QUERY_RESULT, &points);
+    deleteQueries.get()(1, &query);
+    return points;
+}
+
+// glDrawTransformFeedback{,Stream}{,Instanced}: lit, glDrawArraysInstanced(mode, 0, count,
+// instances) of the count captured (the arrays bound now are read, as the driver reads them).
+// Returns false where glshim does not draw it: the caller sends it to the driver as issued.
+bool drawTransformFeedbackEntry(GLenum mode, GLuint id, GLuint stream, GLsizei instances) {
+    const state::NonStopFloatingPoint nonStop;
+    Context* c = ctx();
+    // Recorded by the driver into its lists (glshim's own lists and invalid modes are its too).
+    if (!c || compiling(*c) || c->insideBeginEnd || !c->backendImpl || !c->backendImpl->forwards() ||
+        (!validMode(mode) && !(adjacencyMode(mode) && adjacencyAllowed(*c))))
+        return false;
+    if (instances < 0) {
+        drawError(*c, GL_INVALID_VALUE);
+        return true;
+    }
+    syncForPassThrough(*c);  // the driver's arrays and buffers are the program's for the count
+    const std::optional<std::uint64_t> count = capturedVertices(id, stream);
+    if (!count) {
+        glshim::state::warnOnce("glDrawTransformFeedback: the captured vertex count cannot be asked of the driver now "
+                        "(a GL_PRIMITIVES_GENERATED query or transform feedback active); drawn by the driver, unlit");
+        return false;
+    }
+    if (*count == 0) return true;
+    if (*count > static_cast<std::uint64_t>(std::numeric_limits<GLsizei>::max())) {
+        drawError(*c, GL_OUT_OF_MEMORY);
+        return true;
+    }
+    const GLsizei n = static_cast<GLsizei>(*count);
+    drawInstances(*c, static_cast<std::uint64_t>(instances), [&] { drawArrays(*c, mode, 0, n); });
+    return true;
+}
+
 // DrawElementsBaseVertex, DrawRangeElementsBaseVertex, MultiDrawElementsBaseVertex: compiled
 // into lists as DrawElements is (the indices dereferenced at compilation, §5.4).
 void drawElementsBaseVertexEntry(GLenum mode, GLsizei count, GLenum type, const void* indices, GLint baseVertex) {
@@ -1230,6 +1312,37 @@ GLSHIM_EXPORT void glDrawArraysInstancedBaseInstance(GLenum mode, GLint first, G
     GLSHIM_ENTRY(glDrawArraysInstancedBaseInstance, mode, first, count, instancecount, baseinstance);
     GLSHIM_PASS_DRAW(glDrawArraysInstancedBaseInstance, mode, first, count, instancecount, baseinstance);
     drawArraysInstancedEntry(mode, first, count, instancecount);
+}
+
+// GL 4.0 / ARB_transform_feedback2 and 3: the count is that of the last capture (see
+// drawTransformFeedbackEntry).
+#define GLSHIM_TRANSFORM_FEEDBACK_DRAW(name, stream, instances, ...)                              \
+    do {                                                                                            \
+        if (drawTransformFeedbackEntry(mode, id, stream, instances)) return;                        \
+        if (!fw::beforeCall(fw::kCoreProfile, #name)) return;                                       \
+        if (Context* pc_ = ctx()) syncForPassThrough(*pc_);                                         \
+        GLSHIM_CALL_DRIVER(name, __VA_ARGS__);                                                      \
+    } while (0)
+GLSHIM_EXPORT void glDrawTransformFeedback(GLenum mode, GLuint id) {
+    GLSHIM_ENTRY(glDrawTransformFeedback, mode, id);
+    GLSHIM_PASS_DRAW(glDrawTransformFeedback, mode, id);
+    GLSHIM_TRANSFORM_FEEDBACK_DRAW(glDrawTransformFeedback, 0u, 1, mode, id);
+}
+GLSHIM_EXPORT void glDrawTransformFeedbackStream(GLenum mode, GLuint id, GLuint stream) {
+    GLSHIM_ENTRY(glDrawTransformFeedbackStream, mode, id, stream);
+    GLSHIM_PASS_DRAW(glDrawTransformFeedbackStream, mode, id, stream);
+    GLSHIM_TRANSFORM_FEEDBACK_DRAW(glDrawTransformFeedbackStream, stream, 1, mode, id, stream);
+}
+GLSHIM_EXPORT void glDrawTransformFeedbackInstanced(GLenum mode, GLuint id, GLsizei instancecount) {
+    GLSHIM_ENTRY(glDrawTransformFeedbackInstanced, mode, id, instancecount);
+    GLSHIM_PASS_DRAW(glDrawTransformFeedbackInstanced, mode, id, instancecount);
+    GLSHIM_TRANSFORM_FEEDBACK_DRAW(glDrawTransformFeedbackInstanced, 0u, instancecount, mode, id, instancecount);
+}
+GLSHIM_EXPORT void glDrawTransformFeedbackStreamInstanced(GLenum mode, GLuint id, GLuint stream, GLsizei instancecount) {
+    GLSHIM_ENTRY(glDrawTransformFeedbackStreamInstanced, mode, id, stream, instancecount);
+    GLSHIM_PASS_DRAW(glDrawTransformFeedbackStreamInstanced, mode, id, stream, instancecount);
+    GLSHIM_TRANSFORM_FEEDBACK_DRAW(glDrawTransformFeedbackStreamInstanced, stream, instancecount, mode, id, stream,
+                                   instancecount);
 }
 
 GLSHIM_EXPORT void glDrawElementsInstanced(GLenum mode, GLsizei count, GLenum type, const void* indices,

@@ -395,6 +395,135 @@ TEST_P(InstancedDraws, ImmediateAdjacencyModesDrawTheirMainVerticesLit) {
     glProvokingVertex(GL_LAST_VERTEX_CONVENTION);
 }
 
+// glDrawTransformFeedback* with lighting on: the vertices of the last capture, drawn lit as
+// glDrawArrays(mode, 0, captured) of the arrays bound (GL 4.0 §2.17.3), on the forward backend
+// over Mesa's compatibility profile. The capture is the driver's (a pass-through program writes
+// the mesh's positions into a buffer), then the buffer is the vertex array of the lit draw.
+class TransformFeedbackDraws : public ::testing::Test {
+protected:
+    void SetUp() override {
+        ctx_ = std::make_unique<CurrentContext>(GLSHIM_BACKEND_FORWARD, kSize, kSize);
+        ASSERT_NE(ctx_->c, nullptr);
+        m_ = mesh();
+        const GLuint vs = glCreateShader(GL_VERTEX_SHADER);
+        const char* src = "#version 120\nvoid main() { gl_Position = gl_Vertex; }\n";
+        glShaderSource(vs, 1, &src, nullptr);
+        glCompileShader(vs);
+        program_ = glCreateProgram();
+        glAttachShader(program_, vs);
+        const char* varying = "gl_Position";
+        glTransformFeedbackVaryings(program_, 1, &varying, GL_INTERLEAVED_ATTRIBS);
+        glLinkProgram(program_);
+        glDeleteShader(vs);
+        GLint linked = 0;
+        glGetProgramiv(program_, GL_LINK_STATUS, &linked);
+        ASSERT_EQ(linked, GL_TRUE);
+        glGenBuffers(1, &buffer_);
+        glBindBuffer(GL_TRANSFORM_FEEDBACK_BUFFER, buffer_);
+        // Every mesh vertex to begin with, so that vertices past a capture draw something too.
+        std::vector<GLfloat> all;
+        for (std::size_t i = 0; i < m_.positions.size(); i += 3)
+            all.insert(all.end(), {m_.positions[i], m_.positions[i + 1], m_.positions[i + 2], 1.0f});
+        glBufferData(GL_TRANSFORM_FEEDBACK_BUFFER, static_cast<GLsizeiptr>(all.size() * sizeof(GLfloat)), all.data(),
+                     GL_STATIC_DRAW);
+        glGenTransformFeedbacks(1, &feedback_);
+        ASSERT_EQ(glGetError(), static_cast<GLenum>(GL_NO_ERROR));
+    }
+    void TearDown() override {
+        glDeleteTransformFeedbacks(1, &feedback_);
+        glDeleteBuffers(1, &buffer_);
+        glDeleteProgram(program_);
+        ctx_.reset();
+    }
+    // The first `vertices` of the mesh, captured into buffer_ through feedback_.
+    void capture(GLsizei vertices) {
+        setUp(m_, false);
+        glUseProgram(program_);
+        glBindTransformFeedback(GL_TRANSFORM_FEEDBACK, feedback_);
+        glBindBufferBase(GL_TRANSFORM_FEEDBACK_BUFFER, 0, buffer_);
+        glEnable(GL_RASTERIZER_DISCARD);
+        glBeginTransformFeedback(GL_POINTS);
+        glDrawArrays(GL_POINTS, 0, vertices);
+        glEndTransformFeedback();
+        glDisable(GL_RASTERIZER_DISCARD);
+        glBindTransformFeedback(GL_TRANSFORM_FEEDBACK, 0);
+        glUseProgram(0);
+        ASSERT_EQ(glGetError(), static_cast<GLenum>(GL_NO_ERROR));
+    }
+    // `draw` in the lit (or unlit) scene with buffer_ as the vertex array (4 floats a vertex).
+    template <typename F>
+    std::vector<unsigned char> picture(bool lighting, F&& draw) {
+        setUp(m_, lighting);
+        glBindBuffer(GL_ARRAY_BUFFER, buffer_);
+        glVertexPointer(4, GL_FLOAT, 0, nullptr);
+        glBindBuffer(GL_ARRAY_BUFFER, 0);
+        draw();
+        EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_NO_ERROR));
+        return pixels();
+    }
+
+    std::unique_ptr<CurrentContext> ctx_;
+    Mesh m_;
+    GLuint program_ = 0, buffer_ = 0, feedback_ = 0;
+};
+
+TEST_F(TransformFeedbackDraws, DrawTheCapturedVerticesLit) {
+    // 30 of the mesh's vertices captured: ten triangles, the last two of the twelve not.
+    constexpr GLsizei kCaptured = 30;
+    capture(kCaptured);
+    const auto want = picture(true, [] { glDrawArrays(GL_TRIANGLES, 0, kCaptured); });
+    ASSERT_GT(lit(want), std::size_t{50});
+    EXPECT_NE(want, picture(true, [] { glDrawArrays(GL_TRIANGLES, 0, 3 * kTriangles); })) << "the count must matter";
+    EXPECT_NE(want, picture(false, [] { glDrawArrays(GL_TRIANGLES, 0, kCaptured); }));
+    EXPECT_EQ(picture(true, [this] { glDrawTransformFeedback(GL_TRIANGLES, feedback_); }), want);
+    EXPECT_EQ(picture(true, [this] { glDrawTransformFeedbackStream(GL_TRIANGLES, feedback_, 0); }), want);
+    const auto three = picture(true, [] {
+        for (int k = 0; k < 3; ++k) glDrawArrays(GL_TRIANGLES, 0, kCaptured);
+    });
+    EXPECT_EQ(picture(true, [this] { glDrawTransformFeedbackInstanced(GL_TRIANGLES, feedback_, 3); }), three);
+    EXPECT_EQ(picture(true, [this] { glDrawTransformFeedbackStreamInstanced(GL_TRIANGLES, feedback_, 0, 3); }), three);
+    // The same count in another mode: the strip of those vertices.
+    EXPECT_EQ(picture(true, [this] { glDrawTransformFeedback(GL_TRIANGLE_STRIP, feedback_); }),
+              picture(true, [] { glDrawArrays(GL_TRIANGLE_STRIP, 0, kCaptured); }));
+    // Under the program's own GL_PRIMITIVES_GENERATED query glshim cannot count (the driver
+    // draws, unlit, as issued); the query counts the draw's ten triangles, nothing of glshim's.
+    GLuint query = 0;
+    glGenQueries(1, &query);
+    picture(true, [&] {
+        glBeginQuery(GL_PRIMITIVES_GENERATED, query);
+        glDrawTransformFeedback(GL_TRIANGLES, feedback_);
+        glEndQuery(GL_PRIMITIVES_GENERATED);
+    });
+    GLuint primitives = 0;
+    glGetQueryObjectuiv(query, GL_QUERY_RESULT, &primitives);
+    EXPECT_EQ(primitives, static_cast<GLuint>(kCaptured / 3));
+    glDeleteQueries(1, &query);
+}
+
+TEST_F(TransformFeedbackDraws, ErrorsAreTheDrivers) {
+    capture(30);
+    // A name that is no transform feedback object: GL_INVALID_VALUE, nothing drawn.
+    setUp(m_, true);
+    glDrawTransformFeedback(GL_TRIANGLES, feedback_ + 100);
+    EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_INVALID_VALUE));
+    EXPECT_EQ(lit(pixels()), 0u);
+    // A bad mode: GL_INVALID_ENUM.
+    glDrawTransformFeedback(GL_QUAD_STRIP + 100, feedback_);
+    EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_INVALID_ENUM));
+    // A negative instance count: GL_INVALID_VALUE.
+    glDrawTransformFeedbackInstanced(GL_TRIANGLES, feedback_, -1);
+    EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_INVALID_VALUE));
+    EXPECT_EQ(lit(pixels()), 0u);
+    // An object that never captured (never ended a capture): GL_INVALID_OPERATION.
+    GLuint fresh = 0;
+    glGenTransformFeedbacks(1, &fresh);
+    glBindTransformFeedback(GL_TRANSFORM_FEEDBACK, fresh);
+    glBindTransformFeedback(GL_TRANSFORM_FEEDBACK, 0);
+    glDrawTransformFeedback(GL_TRIANGLES, fresh);
+    EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_INVALID_OPERATION));
+    glDeleteTransformFeedbacks(1, &fresh);
+}
+
 // The driver these tests run on (Mesa, unlit and without glshim) draws adjacency modes the same way:
 // the semantics glshim's lit draws follow.
 TEST(AdjacencyOnTheDriver, MesaDrawsTheMainVerticesOfEachMode) {
