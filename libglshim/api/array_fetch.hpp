@@ -135,4 +135,8 @@ std::uint32_t readIndices(GLenum type, const void* src, std::size_t count, std::
 // draw can fetch and light each referenced vertex once.
 void compactIndices(std::vector<std::uint32_t>& indices, std::vector<std::uint32_t>& unique);
 
+// Indices per part of a large indexed draw, live (drawElementRun) or from a list: each part's
+// vertices are gathered and lit once, so what the draw needs beside its data is bounded.
+inline constexpr std::size_t kIndexPart = std::size_t{1} << 18;
+
 }  // namespace glshim::api

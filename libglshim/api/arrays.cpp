@@ -277,12 +277,13 @@ void drawArrays(Context& c, GLenum mode, GLint first, GLsizei count) {
     }
     if (compiling(c)) {
         // Dereferenced now; the list keeps the vertices (§5.4), and the attributes it carries.
-        geometry::SoaBatch batch;
-        gatherVertices(c, s, nullptr, base, n, batch);
         state::CarriedColumns carried;
         captureCarried(c, &maps, base, nullptr, n, carried);
+        const bool recorded = recordGeometry(
+            c, mode, n, [&](std::size_t at, std::size_t m, geometry::SoaBatch& out) { gatherVertices(c, s, nullptr, base + at, m, out); },
+            s.attribs, std::move(carried));
         maps.release();
-        if (recordGeometry(c, mode, batch, s.attribs, std::move(carried))) return;
+        if (recorded) return;
         resolveSources(c, s, &maps);  // GL_COMPILE_AND_EXECUTE: drawn as outside a list
     }
     // Columns of the enabled arrays only, reused from draw to draw (bounded: one chunk).
@@ -357,8 +358,33 @@ bool restartIndex(Context& c, GLenum type, std::uint32_t* index) {
     return false;
 }
 
-// Indices per part of a large indexed draw (drawElementRun).
-constexpr std::size_t kIndexPart = std::size_t{1} << 18;
+// Indices `idx` (element values) drawn in parts of kIndexPart: each part's vertices are
+// gathered and lit once (a vertex in two parts twice), so what the draw needs beside the
+// program's arrays is bounded by the part, not by the draw. Carried attributes (texture units
+// 1 …, fog coordinates) are fetched by serial when the assembly hands vertices on: the serials
+// run over the parts' vertices in order (`serials`, 4 bytes each).
+void drawElementParts(Context& c, GLenum mode, const std::vector<std::uint32_t>& idx, DrawSources& s, BufferMaps& maps) {
+    geometry::SoaBatch batch;
+    std::vector<std::uint32_t> unique;
+    ArrayExtras extras;
+    extras.resolve(c, &maps, c.texgenUsed);
+    std::vector<std::uint32_t> serials;
+    c.pipeline.begin(c, mode, false, extras.mask ? &extras : nullptr);
+    std::vector<std::uint32_t> part;
+    for (std::size_t at = 0; at < idx.size(); at += kIndexPart) {
+        const std::size_t m = std::min(kIndexPart, idx.size() - at);
+        part.assign(idx.begin() + static_cast<std::ptrdiff_t>(at), idx.begin() + static_cast<std::ptrdiff_t>(at + m));
+        compactIndices(part, unique);
+        geometry::SoaView v = gatherColumns(c, s, unique.data(), 0, unique.size(), batch);
+        if (extras.mask) {
+            v.serialBase = static_cast<std::uint32_t>(serials.size());
+            serials.insert(serials.end(), unique.begin(), unique.end());
+            extras.elements = serials.data();
+        }
+        c.pipeline.pushIndexed(c, v, part.data(), m);
+    }
+    c.pipeline.end(c);
+}
 
 // The indices `idx` (element values) as one primitive sequence of `mode`: each referenced vertex
 // is fetched and lit once, primitives follow the remapped indices; a list keeps it in that form.
@@ -381,42 +407,24 @@ void drawElementRun(Context& c, GLenum mode, std::vector<std::uint32_t> idx, Dra
     }
     const std::uint32_t maxIndex = *std::max_element(idx.begin(), idx.end());
     if (maxIndex >= s.limit) return drawError(c, GL_INVALID_OPERATION);  // an index past a buffer's end
+    if (!compiling(c) && idx.size() > kIndexPart) return drawElementParts(c, mode, idx, s, maps);
     geometry::SoaBatch batch;
     std::vector<std::uint32_t> unique;
-    if (!compiling(c) && idx.size() > kIndexPart) {
-        // NOTE: a large draw goes in parts of kIndexPart indices: each part's vertices are
-        // gathered and lit once (a vertex in two parts twice), so what the draw needs beside
-        // the program's arrays is bounded by the part, not by the draw. Carried attributes
-        // (texture units 1 …, fog coordinates) are fetched by serial when the assembly hands
-        // vertices on: the serials run over the parts' vertices in order (`serials`, 4 bytes each).
-        ArrayExtras extras;
-        extras.resolve(c, &maps, c.texgenUsed);
-        std::vector<std::uint32_t> serials;
-        c.pipeline.begin(c, mode, false, extras.mask ? &extras : nullptr);
-        std::vector<std::uint32_t> part;
-        for (std::size_t at = 0; at < idx.size(); at += kIndexPart) {
-            const std::size_t m = std::min(kIndexPart, idx.size() - at);
-            part.assign(idx.begin() + static_cast<std::ptrdiff_t>(at), idx.begin() + static_cast<std::ptrdiff_t>(at + m));
-            compactIndices(part, unique);
-            geometry::SoaView v = gatherColumns(c, s, unique.data(), 0, unique.size(), batch);
-            if (extras.mask) {
-                v.serialBase = static_cast<std::uint32_t>(serials.size());
-                serials.insert(serials.end(), unique.begin(), unique.end());
-                extras.elements = serials.data();
-            }
-            c.pipeline.pushIndexed(c, v, part.data(), m);
-        }
-        c.pipeline.end(c);
-        return;
-    }
     compactIndices(idx, unique);
     if (compiling(c)) {
-        gatherVertices(c, s, unique.data(), 0, unique.size(), batch);
         state::CarriedColumns carried;
         captureCarried(c, &maps, 0, unique.data(), unique.size(), carried);
         // A list keeps the draw in the same form, so its replays light each vertex once too.
-        if (recordIndexedGeometry(c, mode, batch, idx, s.attribs, std::move(carried))) return;
-        batch.clear();  // GL_COMPILE_AND_EXECUTE: drawn as outside a list
+        if (recordIndexedGeometry(
+                c, mode, unique.size(),
+                [&](std::size_t at, std::size_t m, geometry::SoaBatch& out) { gatherVertices(c, s, unique.data() + at, 0, m, out); },
+                idx, s.attribs, std::move(carried)))
+            return;
+        // GL_COMPILE_AND_EXECUTE: drawn as outside a list
+        if (idx.size() > kIndexPart) {
+            for (std::uint32_t& i : idx) i = unique[i];  // the element values again
+            return drawElementParts(c, mode, idx, s, maps);
+        }
     }
     ArrayExtras extras;
     extras.elements = unique.data();

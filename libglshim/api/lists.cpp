@@ -7,6 +7,7 @@
 #include <malloc.h>
 #include <new>
 
+#include "api/array_fetch.hpp"
 #include "api/passthrough.hpp"
 #include "backends/backend.hpp"
 #include "backends/forward/passthrough.hpp"
@@ -44,10 +45,14 @@ public:
         : parts_(&vertices), carried_(carried) {
         mask = carried.mask | (normals ? kAttrNormal : 0u);
     }
+    // Serial s names vertex elements[s] of the block (null: vertex s).
+    const std::uint32_t* elements = nullptr;
+
     void fetch(unsigned bit, const std::uint32_t* serials, std::size_t n, float* out) const override {
+        auto vertexOf = [this](std::uint32_t s) { return elements ? std::size_t{elements[s]} : std::size_t{s}; };
         if (bit == kAttrNormal) {
             for (std::size_t i = 0; i < n; ++i) {
-                const std::size_t s = serials[i];
+                const std::size_t s = vertexOf(serials[i]);
                 const glm::vec3 nv = single_ ? single_->at(s).normal : parts_->at(s).normal;
                 out[4 * i] = nv.x;
                 out[4 * i + 1] = nv.y;
@@ -60,7 +65,7 @@ public:
         if (slot < 0) return;
         const std::vector<glm::vec4>& v = carried_.slot[static_cast<std::size_t>(slot)];
         for (std::size_t i = 0; i < n; ++i)
-            for (int k = 0; k < 4; ++k) out[4 * i + static_cast<std::size_t>(k)] = v[serials[i]][k];
+            for (int k = 0; k < 4; ++k) out[4 * i + static_cast<std::size_t>(k)] = v[vertexOf(serials[i])][k];
     }
 
 private:
@@ -352,7 +357,7 @@ bool recordCommand(Context& c, std::function<void(Context&)> replay) {
     return lists.compilingMode == GL_COMPILE;
 }
 
-bool recordGeometry(Context& c, GLenum mode, const geometry::SoaBatch& vertices, unsigned explicitAttribs,
+bool recordGeometry(Context& c, GLenum mode, std::size_t count, const GatherPart& gather, unsigned explicitAttribs,
                     state::CarriedColumns carried) {
     auto& lists = L(c);
     if (!compiling(c)) return false;
@@ -363,10 +368,13 @@ bool recordGeometry(Context& c, GLenum mode, const geometry::SoaBatch& vertices,
     }
     auto block = std::make_shared<GeometryBlock>();
     block->mode = mode;
-    for (std::size_t at = 0; at < vertices.size(); at += geometry::FrozenParts::kPart)
-        block->vertices.append(geometry::FrozenBatch(vertices, explicitAttribs, at,
-                                                     std::min(geometry::FrozenParts::kPart, vertices.size() - at)));
-    block->explicitAttribs.assign(vertices.size(), static_cast<std::uint8_t>(explicitAttribs));
+    geometry::SoaBatch part;
+    for (std::size_t at = 0; at < count; at += geometry::FrozenParts::kPart) {
+        const std::size_t m = std::min(geometry::FrozenParts::kPart, count - at);
+        gather(at, m, part);
+        block->vertices.append(geometry::FrozenBatch(part, explicitAttribs, 0, m));
+    }
+    block->explicitAttribs.assign(count, static_cast<std::uint8_t>(explicitAttribs));
     if (carried.mask) block->carriedColumns = std::make_shared<const state::CarriedColumns>(std::move(carried));
     lists.compiling->blockIds.push_back(block->id);
     lists.compiling->vertices += block->vertices.size();
@@ -378,7 +386,7 @@ bool recordGeometry(Context& c, GLenum mode, const geometry::SoaBatch& vertices,
     return lists.compilingMode == GL_COMPILE;
 }
 
-bool recordIndexedGeometry(Context& c, GLenum mode, const geometry::SoaBatch& unique,
+bool recordIndexedGeometry(Context& c, GLenum mode, std::size_t unique, const GatherPart& gather,
                            const std::vector<std::uint32_t>& indices, unsigned explicitAttribs,
                            state::CarriedColumns carried) {
     auto& lists = L(c);
@@ -392,8 +400,17 @@ bool recordIndexedGeometry(Context& c, GLenum mode, const geometry::SoaBatch& un
         unsigned attribs;
         state::CarriedColumns carried;
     };
-    auto rec = std::make_shared<const Indexed>(Indexed{mode, geometry::FrozenBatch(unique, explicitAttribs), indices, explicitAttribs, std::move(carried)});
-    lists.compiling->vertices += unique.size() + indices.size();
+    geometry::FrozenBatch vertices(unique, explicitAttribs);
+    {
+        geometry::SoaBatch gathered;
+        for (std::size_t at = 0; at < unique; at += geometry::FrozenParts::kPart) {
+            const std::size_t m = std::min(geometry::FrozenParts::kPart, unique - at);
+            gather(at, m, gathered);
+            vertices.fill(gathered, at);
+        }
+    }
+    auto rec = std::make_shared<const Indexed>(Indexed{mode, std::move(vertices), indices, explicitAttribs, std::move(carried)});
+    lists.compiling->vertices += unique + indices.size();
     lists.compiling->commands.push_back([rec](Context& cc) {
         if (cc.insideBeginEnd) return cc.setError(GL_INVALID_OPERATION);
         if (rec->indices.empty()) return;
@@ -423,9 +440,33 @@ bool recordIndexedGeometry(Context& c, GLenum mode, const geometry::SoaBatch& un
             batch.edge = nullptr;
             batch.edgeValue = cc.current.edgeFlag;
         }
-        const BlockExtras extras(rec->unique, rec->carried, cc.texgenUsed && (rec->attribs & kAttrNormal));
-        cc.pipeline.drawIndexed(cc, rec->mode, batch, rec->indices.data(), rec->indices.size(),
-                                true, extras.mask ? &extras : nullptr);
+        BlockExtras extras(rec->unique, rec->carried, cc.texgenUsed && (rec->attribs & kAttrNormal));
+        if (rec->indices.size() <= kIndexPart) {
+            cc.pipeline.drawIndexed(cc, rec->mode, batch, rec->indices.data(), rec->indices.size(), true,
+                                    extras.mask ? &extras : nullptr);
+        } else {
+            // A large draw goes in parts of kIndexPart indices, as outside a list (drawElementRun):
+            // each part's vertices gathered from the list's and lit once, so the replay needs
+            // the part beside the list. Carried attributes are fetched by serial when the
+            // assembly hands vertices on: serials run over the parts' vertices (4 bytes each).
+            std::vector<std::uint32_t> part, referenced, serials;
+            geometry::SoaBatch scratch;
+            cc.pipeline.begin(cc, rec->mode, true, extras.mask ? &extras : nullptr);
+            for (std::size_t at = 0; at < rec->indices.size(); at += kIndexPart) {
+                const std::size_t m = std::min(kIndexPart, rec->indices.size() - at);
+                const auto from = rec->indices.begin() + static_cast<std::ptrdiff_t>(at);
+                part.assign(from, from + static_cast<std::ptrdiff_t>(m));
+                compactIndices(part, referenced);
+                geometry::SoaView v = geometry::gatherView(batch, referenced.data(), referenced.size(), scratch);
+                if (extras.mask) {
+                    v.serialBase = static_cast<std::uint32_t>(serials.size());
+                    serials.insert(serials.end(), referenced.begin(), referenced.end());
+                    extras.elements = serials.data();
+                }
+                cc.pipeline.pushIndexed(cc, v, part.data(), m);
+            }
+            cc.pipeline.end(cc);
+        }
         // As the recorded sequence of array elements would leave them (the last vertex's values).
         applyAttribs(cc, rec->unique.at(rec->indices.back()), rec->attribs);
     });

@@ -23,16 +23,21 @@ using geometry::unitTexCoordBit;
 // when no list is being compiled.
 bool recordCommand(Context& c, std::function<void(Context&)> replay);
 
-// While a list is being compiled, records a whole primitive sequence in batch form (a draw call
-// with its arrays dereferenced now). `explicitAttribs` says which attributes come from the
-// vertices; the rest are the current values at execution. Returns as recordCommand does.
-// `carried`: the attributes the draw took from arrays glshim does not light (kept per vertex).
-bool recordGeometry(Context& c, GLenum mode, const geometry::SoaBatch& vertices, unsigned explicitAttribs,
+// Gives vertices [first, first + n) of a draw being recorded into `out` (replacing what it held).
+using GatherPart = std::function<void(std::size_t first, std::size_t n, geometry::SoaBatch& out)>;
+
+// While a list is being compiled, records a whole primitive sequence of `count` vertices in
+// batch form (a draw call with its arrays dereferenced now), gathered part by part so that
+// recording holds one part beside the list's compact copy. `explicitAttribs` says which
+// attributes come from the vertices; the rest are the current values at execution. Returns as
+// recordCommand does. `carried`: the attributes the draw took from arrays glshim does not light
+// (kept per vertex).
+bool recordGeometry(Context& c, GLenum mode, std::size_t count, const GatherPart& gather, unsigned explicitAttribs,
                     state::CarriedColumns carried = {});
 
-// As recordGeometry for an indexed draw: `unique` holds each referenced vertex once and
-// `indices` the primitive sequence into it, so a replay lights each vertex once too.
-bool recordIndexedGeometry(Context& c, GLenum mode, const geometry::SoaBatch& unique,
+// As recordGeometry for an indexed draw: `unique` vertices, each referenced vertex once, and
+// `indices` the primitive sequence into them, so a replay lights each vertex once too.
+bool recordIndexedGeometry(Context& c, GLenum mode, std::size_t unique, const GatherPart& gather,
                            const std::vector<std::uint32_t>& indices, unsigned explicitAttribs,
                            state::CarriedColumns carried = {});
 

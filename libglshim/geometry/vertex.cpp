@@ -105,19 +105,26 @@ const std::vector<float>& soaColumn(const SoaBatch& b, int c) {
 }
 }  // namespace
 
-FrozenBatch::FrozenBatch(const SoaBatch& b, unsigned used, std::size_t first, std::size_t n)
-    : n_(n), used_(used & kAllVertexAttribs) {
+FrozenBatch::FrozenBatch(std::size_t n, unsigned used) : n_(n), used_(used & kAllVertexAttribs) {
     int kept = 0;
     for (int c = 0; c < kColumns; ++c) {
         const unsigned g = frozenGroup(c);
         offset_[static_cast<std::size_t>(c)] = (g == 0 || (used_ & g)) ? kept++ : -1;
     }
     data_.resize(static_cast<std::size_t>(kept) * n_);
+    if (used_ & kAttrEdgeFlag) edge_.resize(n_);
+}
+
+FrozenBatch::FrozenBatch(const SoaBatch& b, unsigned used, std::size_t first, std::size_t n) : FrozenBatch(n, used) {
+    copy(b, first, 0, n);
+}
+
+void FrozenBatch::copy(const SoaBatch& b, std::size_t first, std::size_t at, std::size_t n) {
+    if (n == 0) return;
     for (int c = 0; c < kColumns; ++c)
-        if (const std::int32_t o = offset_[static_cast<std::size_t>(c)]; o >= 0 && n_ > 0)
-            std::copy_n(soaColumn(b, c).data() + first, n_, data_.data() + static_cast<std::size_t>(o) * n_);
-    if (used_ & kAttrEdgeFlag)
-        edge_.assign(b.edge.begin() + static_cast<std::ptrdiff_t>(first), b.edge.begin() + static_cast<std::ptrdiff_t>(first + n_));
+        if (const std::int32_t o = offset_[static_cast<std::size_t>(c)]; o >= 0)
+            std::copy_n(soaColumn(b, c).data() + first, n, data_.data() + static_cast<std::size_t>(o) * n_ + at);
+    if (used_ & kAttrEdgeFlag) std::copy_n(b.edge.data() + first, n, edge_.data() + at);
 }
 
 VertexIn FrozenBatch::at(std::size_t i) const {
@@ -166,6 +173,46 @@ SoaView SoaView::range(std::size_t first, std::size_t n) const {
     v.secondaryColor = secondaryColor.offset(first);
     v.texCoord = texCoord.offset(first);
     if (edge) v.edge = edge + first;
+    return v;
+}
+
+namespace {
+template <int N>
+Columns<N> gatherColumns(const Columns<N>& src, const std::uint32_t* idx, std::size_t n,
+                         std::vector<float>* const (&dst)[N]) {
+    if (src.shared()) return src;
+    Columns<N> out;
+    for (int k = 0; k < N; ++k) {
+        std::vector<float>& d = *dst[k];
+        d.resize(n);
+        const float* col = src.col[k];
+        for (std::size_t i = 0; i < n; ++i) d[i] = col[std::size_t{idx[i]} * src.stride];
+        out.col[k] = d.data();
+    }
+    return out;
+}
+}  // namespace
+
+SoaView gatherView(const SoaView& src, const std::uint32_t* idx, std::size_t n, SoaBatch& b) {
+    SoaView v;
+    v.count = n;
+    if (n == 0) return v;
+    std::vector<float>* const position[4] = {&b.px, &b.py, &b.pz, &b.pw};
+    std::vector<float>* const normal[3] = {&b.nx, &b.ny, &b.nz};
+    std::vector<float>* const color[4] = {&b.cr, &b.cg, &b.cb, &b.ca};
+    std::vector<float>* const secondary[4] = {&b.sr, &b.sg, &b.sb, &b.sa};
+    std::vector<float>* const texCoord[4] = {&b.ts, &b.tt, &b.tr, &b.tq};
+    v.position = gatherColumns(src.position, idx, n, position);
+    v.normal = gatherColumns(src.normal, idx, n, normal);
+    v.color = gatherColumns(src.color, idx, n, color);
+    v.secondaryColor = gatherColumns(src.secondaryColor, idx, n, secondary);
+    v.texCoord = gatherColumns(src.texCoord, idx, n, texCoord);
+    v.edgeValue = src.edgeValue;
+    if (src.edge) {
+        b.edge.resize(n);
+        for (std::size_t i = 0; i < n; ++i) b.edge[i] = src.edge[idx[i]];
+        v.edge = b.edge.data();
+    }
     return v;
 }
 

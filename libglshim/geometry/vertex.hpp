@@ -71,6 +71,10 @@ public:
     FrozenBatch(const SoaBatch& b, unsigned used) : FrozenBatch(b, used, 0, b.size()) {}
     // Vertices [first, first + n) of b. Throws std::bad_alloc.
     FrozenBatch(const SoaBatch& b, unsigned used, std::size_t first, std::size_t n);
+    // n vertices of the groups `used`, to be given part by part with fill(). Throws std::bad_alloc.
+    FrozenBatch(std::size_t n, unsigned used);
+    // Vertices [0, part.size()) of `part` as vertices [at, at + part.size()).
+    void fill(const SoaBatch& part, std::size_t at) { copy(part, 0, at, part.size()); }
     std::size_t size() const { return n_; }
     unsigned used() const { return used_; }
     VertexIn at(std::size_t i) const;
@@ -84,6 +88,7 @@ public:
     const std::uint8_t* edge() const { return edge_.empty() ? nullptr : edge_.data(); }
 
 private:
+    void copy(const SoaBatch& b, std::size_t first, std::size_t at, std::size_t n);
     std::size_t n_ = 0;
     unsigned used_ = 0;
     std::vector<float> data_;
@@ -152,6 +157,10 @@ struct SoaView {
     SoaView range(std::size_t first, std::size_t n) const;
     VertexIn at(std::size_t i) const;
 };
+
+// Vertices src[idx[i]] for i < n as a view of their own, their columns copied into `scratch` (a
+// shared value stays shared; serialBase 0). Throws std::bad_alloc.
+SoaView gatherView(const SoaView& src, const std::uint32_t* idx, std::size_t n, SoaBatch& scratch);
 
 // Vertices [0, n) of `a` as n packed 4-float vectors at `out` (a shared value is repeated).
 void writeVec4s(float* out, const Columns<4>& a, std::size_t n);

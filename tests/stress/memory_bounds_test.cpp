@@ -213,6 +213,53 @@ TEST_F(LargeDraws, TenMillionIndicesWithCarriedAttributesDrawInBoundedParts) {
     EXPECT_LT(tenMillionIndicesPeak(true), 2 * kTenMillion * sizeof(GLuint) + 192 * kMiB);
 }
 
+// A draw of 10^7 vertices from client arrays compiled into a list (its vertices dereferenced
+// then, §5.4), replayed and deleted: recording holds a part beside the list's compact copy, the
+// replay goes in parts, and the memory comes back. Indexed: glDrawElements of 10^7 indices, each
+// vertex once, in reverse order (before: peak +1279 MiB, +942 MiB kept after glDeleteLists, the
+// whole vertex set gathered in 19 columns while recording and lit at once on replay, into
+// scratch kept afterwards); otherwise glDrawArrays (before: peak +1011 MiB, gathered whole).
+void compiledDrawBounds(bool indexed) {
+    std::vector<float> positions(3 * kTenMillion), normals(3 * kTenMillion);
+    std::vector<GLuint> indices(indexed ? kTenMillion : 0);
+    for (std::size_t i = 0; i < kTenMillion; ++i) {
+        positions[3 * i] = static_cast<float>(i % 3);
+        positions[3 * i + 1] = static_cast<float>(i % 5);
+        normals[3 * i + 2] = 1.0f;
+        if (indexed) indices[i] = static_cast<GLuint>(kTenMillion - 1 - i);
+    }
+    glEnableClientState(GL_VERTEX_ARRAY);
+    glEnableClientState(GL_NORMAL_ARRAY);
+    glVertexPointer(3, GL_FLOAT, 0, positions.data());
+    glNormalPointer(GL_FLOAT, 0, normals.data());
+    const std::size_t before = residentBytes();
+    const GLsizei count = static_cast<GLsizei>(kTenMillion / 3 * 3);
+    glNewList(1, GL_COMPILE);
+    if (indexed)
+        glDrawElements(GL_TRIANGLES, count, GL_UNSIGNED_INT, indices.data());
+    else
+        glDrawArrays(GL_TRIANGLES, 0, count);
+    glEndList();
+    const std::size_t compiled = residentBytes();
+    glCallList(1);
+    glFinish();
+    ASSERT_EQ(glGetError(), static_cast<GLenum>(GL_NO_ERROR));
+    const std::size_t peak = peakResidentBytes();
+    glDeleteLists(1, 1);
+    const std::size_t after = residentBytes();
+    std::printf("resident: before %zu MiB, compiled %zu MiB, peak %zu MiB, after glDeleteLists %zu MiB\n",
+                before / kMiB, compiled / kMiB, peak / kMiB, after / kMiB);
+    // The data: a position and a normal (7 floats as the list keeps them) per vertex, and an
+    // index each when indexed: 280 or 320 MB. Beside it: a part being gathered or replayed and
+    // the driver's own buffers, 256 MiB.
+    const std::size_t data = kTenMillion * (7 * sizeof(float) + (indexed ? sizeof(GLuint) : 0));
+    EXPECT_LT(peak, before + data + 256 * kMiB);
+    EXPECT_LT(after, before + 160 * kMiB) << "not given back after glDeleteLists";
+}
+
+TEST_F(LargeDraws, ACompiledTenMillionIndexDrawPeaksNearItsDataAndGoesWithIt) { compiledDrawBounds(true); }
+TEST_F(LargeDraws, ACompiledTenMillionVertexDrawPeaksNearItsDataAndGoesWithIt) { compiledDrawBounds(false); }
+
 // An immediate-mode GL_POLYGON of 4·10^6 vertices streams as its fan: what it holds does not
 // grow with the polygon. One-sided (before: +483 MB and 2.65 s, every lit vertex kept until
 // glEnd; Mesa +81 MB, 0.58 s; now +77 MB, 0.58 s) and two-sided, where the face that picks the
