@@ -33,10 +33,14 @@ namespace mesa = glshim::test::mesa;
 
 constexpr double kTolerance = 2e-3;
 constexpr int kVertices = 16;
-// Rendered readback: two oracle processes (one per core) with half the scenes each.
+// Rendered readback: 5000 scenes in oracle processes of 125 scenes, two at a time (one per core).
+// NOTE: Mesa's time per scene grows with the number of scenes one process has drawn
+// (seeds 2000-2399: 52 s in one process, 8 s in four of 100), so short processes keep the
+// whole run linear in the number of scenes.
 constexpr std::uint32_t kRenderFirstSeed = 0;
-constexpr std::uint32_t kRenderScenesPerJob = 2500;
-constexpr int kRenderJobs = 2;
+constexpr std::uint32_t kRenderScenesPerJob = 125;
+constexpr int kRenderJobs = 40;
+constexpr std::size_t kRenderProcesses = 2;
 // Feedback readback is about 10x slower per new lighting state in Mesa: a smaller, separate set.
 constexpr std::uint32_t kFeedbackFirstSeed = 1000000;
 constexpr std::uint32_t kFeedbackScenes = 60;
@@ -240,7 +244,7 @@ TEST(MesaCompare, RandomScenesMatchMesaRendered) {
         jobs.push_back(oracleArgs(kRenderFirstSeed + static_cast<std::uint32_t>(j) * kRenderScenesPerJob,
                                   kRenderScenesPerJob, false, files.back()));
     }
-    const std::vector<int> statuses = mesa::runOraclesInParallel(jobs);
+    const std::vector<int> statuses = mesa::runOracles(jobs, kRenderProcesses);
     Stats st;
     for (std::size_t j = 0; j < files.size(); ++j) {
         compareFile(files[j], statuses[j], false, st);

@@ -55,6 +55,20 @@ inline std::vector<int> runOraclesInParallel(const std::vector<std::vector<std::
     return statuses;
 }
 
+// Runs the jobs with at most `width` processes at a time (in order: job k starts once job
+// k - width has ended); the statuses in the jobs' order.
+inline std::vector<int> runOracles(const std::vector<std::vector<std::string>>& jobs, std::size_t width) {
+    std::vector<pid_t> pids(jobs.size(), -1);
+    std::vector<int> statuses(jobs.size(), -1);
+    for (std::size_t k = 0; k < jobs.size(); ++k) {
+        if (k >= width) statuses[k - width] = waitOracle(pids[k - width]);
+        pids[k] = spawnOracle(jobs[k]);
+    }
+    for (std::size_t k = jobs.size() > width ? jobs.size() - width : 0; k < jobs.size(); ++k)
+        statuses[k] = waitOracle(pids[k]);
+    return statuses;
+}
+
 // A directory of its own under $TMPDIR (or /tmp) for the results files, removed at destruction.
 class ScratchDir {
 public:
