@@ -48,32 +48,6 @@ std::int64_t compiledTargets() { return hwy::SupportedTargets() & HWY_TARGETS; }
 
 void forceTargets(std::int64_t targets) { hwy::SetSupportedTargetsForTest(targets); }
 
-namespace {
-
-// Exact mode in float lanes (true sqrt and division, Highway's float log/exp): which keys.
-// A power x^e carries the float error δ ≈ 1e-7 of its base as e·δ: up to kMaxFloatExponent the
-// worst stays well inside the exact bound (1e-5); higher powers take double lanes.
-constexpr double kMaxFloatExponent = 32.0;
-bool floatExactKey(const validate::DerivedLighting& g) {
-    const validate::LightingKey& key = g.key;
-    bool specular = false;
-    for (int l = 0; l < key.lightCount; ++l) {
-        const validate::LightKey& lk = key.lights[l];
-        specular = specular || lk.specularActive;
-        // Float turns 1/denormal into ∞ where double does not (the fast criterion of derive.cpp).
-        if (!lk.attenuationTrivial && !(g.lights[l].k0 >= 1e-30)) return false;
-        if (lk.kind == static_cast<std::uint8_t>(validate::LightKind::Spot) && !lk.spotExponentZero &&
-            !(g.lights[l].spotExponent <= kMaxFloatExponent))
-            return false;
-    }
-    const int sides = key.twoSided ? 2 : 1;
-    for (int s = 0; s < sides; ++s)
-        if (specular && !(g.shininess[s] <= kMaxFloatExponent)) return false;
-    return true;
-}
-
-}  // namespace
-
 KernelShape kernelShape(const validate::LightingKey& key) {
     if (key.twoSided) return KernelShape::TwoSidedLights;
     if (key.lightCount != 1) return KernelShape::OneSidedLights;
@@ -82,40 +56,9 @@ KernelShape kernelShape(const validate::LightingKey& key) {
 }
 
 bool PreparedLighting::prepare(const ReferenceInputs& in, bool hasColor, Precision p) {
-    const bool usesColor = in.lighting->colorMaterialEnabled && !hasColor;
-    if (cached_ && p == precision_ && hasColor == hasColor_ && *in.lighting == lighting_ &&
-        in.normalizeEnabled == normalize_ && in.rescaleNormalEnabled == rescale_ && in.modelview == modelview_ &&
-        (!usesColor || in.currentColor == currentColor_))
-        return valid_;
-    cached_ = true;
-    precision_ = p;
-    hasColor_ = hasColor;
-    lighting_ = *in.lighting;
-    normalize_ = in.normalizeEnabled;
-    rescale_ = in.rescaleNormalEnabled;
-    modelview_ = in.modelview;
-    currentColor_ = in.currentColor;
-    valid_ = validate::deriveLighting(in, hasColor, p == Precision::Fast, exact_);
-    floatLanes_ = false;
-    effective_ = Precision::Exact;
-    if (valid_) {
-        // An infinite attenuation turns float underflow (x^e → 0 where double keeps a tiny value)
-        // into a saturated color: those keys take double lanes in either mode.
-        // Without GL_NORMALIZE a normal of any length can push the terms far outside [0,1],
-        // where float cancellation between large terms breaks the bounds: double lanes as well.
-        bool saturating = exact_.key.normalMode != static_cast<std::uint8_t>(validate::NormalMode::Normalize);
-        for (int l = 0; l < exact_.key.lightCount; ++l) saturating = saturating || exact_.key.lights[l].attenuationMayBeInfinite;
-        if (saturating) {
-            if (p == Precision::Fast) valid_ = validate::deriveLighting(in, hasColor, false, exact_);
-        } else {
-            fast_ = validate::toFloat(exact_);
-            effective_ = p;
-            floatLanes_ = p == Precision::Exact && floatExactKey(exact_);
-        }
-    }
-    shape_ = kernelShape(exact_.key);
-    keyHash_ = valid_ ? (exact_.key.hash() | 1u) : 0;
-    return valid_;
+    const bool ok = cache_.prepare(in, hasColor, p);
+    shape_ = kernelShape(cache_.key());
+    return ok;
 }
 
 namespace {
@@ -193,7 +136,7 @@ LitColors oneOutput(const LitColors& o, std::size_t i) {
 // (A color it does not read decides nothing, finite or not.)
 bool PreparedLighting::colorRead(const VertexBatch& batch) const {
     if (!batch.hasColor) return false;
-    const validate::LightingKey& key = exact_.key;
+    const validate::LightingKey& key = cache_.key();
     const int sides = key.twoSided ? 2 : 1;
     for (int s = 0; s < sides; ++s)
         if (key.colorMaterial[s] != static_cast<std::uint8_t>(validate::ColorMaterialMode::None)) return true;
@@ -206,24 +149,20 @@ bool PreparedLighting::colorRead(const VertexBatch& batch) const {
 // have made of it. Inputs the key does not read decide nothing.
 void PreparedLighting::relightNonFinite(const VertexBatch& batch, const LitColors& out, std::size_t b,
                                         std::size_t e) const {
-    ReferenceInputs in;
-    in.lighting = &lighting_;
-    in.normalizeEnabled = normalize_;
-    in.rescaleNormalEnabled = rescale_;
-    in.modelview = modelview_;
-    in.currentColor = currentColor_;
+    const ReferenceInputs in = cache_.inputs();
     const bool color = colorRead(batch);
-    const bool xyz = exact_.key.needEyePosition || !exact_.key.affineModelview;
+    const validate::LightingKey& key = cache_.key();
+    const bool xyz = key.needEyePosition || !key.affineModelview;
     for (std::size_t i = b; i < e; ++i)
         if (!vertexFinite(batch, i, xyz, color)) lightReference(in, oneVertex(batch, i), oneOutput(out, i));
 }
 
 void PreparedLighting::light(const VertexBatch& batch, const LitColors& out, unsigned threads) const {
     const auto fn = HWY_DYNAMIC_DISPATCH(LightSoa);
-    const bool inFloat = effective_ == Precision::Fast || floatLanes_;
-    const validate::DerivedLighting* ex = inFloat ? nullptr : &exact_;
-    const validate::DerivedLightingT<float>* fa = inFloat ? &fast_ : nullptr;
-    const bool approximate = effective_ == Precision::Fast;
+    const bool approximate = cache_.effectivePrecision() == Precision::Fast;
+    const bool inFloat = approximate || cache_.floatLanes();
+    const validate::DerivedLighting* ex = inFloat ? nullptr : &cache_.derived();
+    const validate::DerivedLightingT<float>* fa = inFloat ? &cache_.derivedFloat() : nullptr;
     const std::size_t n = batch.count;
     if (SoaIo io; ioOf(batch, out, io)) {
         // The kernels say whether a range read a non-finite input: only then is it looked at.

@@ -4,6 +4,8 @@
 
 #include <cmath>
 
+#include "validate/lighting_math.hpp"
+
 namespace glshim::kernels {
 
 namespace {
@@ -12,14 +14,9 @@ using glm::dmat4;
 using glm::dvec3;
 using glm::dvec4;
 
-// unit(x), with the zero vector (and anything non-finite in length) kept as it is.
-dvec3 unit(const dvec3& v) {
-    // NOTE: scale by the largest component first so |v|² cannot overflow or underflow.
-    const double m = std::fmax(std::fabs(v.x), std::fmax(std::fabs(v.y), std::fabs(v.z)));
-    if (!(m > 0.0) || !std::isfinite(m)) return m == 0.0 ? dvec3(0.0) : v;
-    const dvec3 s = v / m;
-    return s / std::sqrt(glm::dot(s, s));
-}
+using validate::cosCutoff;
+using validate::powSpec;
+using validate::unit;
 
 double length(const dvec3& v) {
     const double m = std::fmax(std::fabs(v.x), std::fmax(std::fabs(v.y), std::fabs(v.z)));
@@ -29,12 +26,6 @@ double length(const dvec3& v) {
 }
 
 double dotPlus(const dvec3& a, const dvec3& b) { return std::fmax(glm::dot(a, b), 0.0); }
-
-// x^e for x ≥ 0 with 0^0 = 1 (§2.1.1).
-double powSpec(double x, double e) {
-    if (e == 0.0) return 1.0;
-    return std::pow(x, e);
-}
 
 // a·x with 0·∞ = 0: the attenuation-saturation rule of §10, used for every product of the
 // equation that may meet an infinity (att, an overflowed power, an infinite color).
@@ -56,13 +47,6 @@ void store(const OutStream* out, std::size_t i, const dvec3& c, double alpha) {
     out[1].set(i, clamp01(c.y));
     out[2].set(i, clamp01(c.z));
     out[3].set(i, clamp01(alpha));
-}
-
-// cos(cutoff) in double, exact at 90 and 0 (§10).
-double cosCutoff(double degrees) {
-    if (degrees == 90.0) return 0.0;
-    if (degrees == 0.0) return 1.0;
-    return std::cos(degrees * (3.14159265358979323846 / 180.0));
 }
 
 struct Side {
@@ -173,21 +157,9 @@ void lightReference(const ReferenceInputs& in, const VertexBatch& batch, const L
     const dmat4 M(in.modelview);
 
     // Normals go through the inverse transpose (§2.11.3); a singular M uses the identity (§10).
-    dmat4 inv(1.0);
-    const double det = glm::determinant(M);
-    if (det != 0.0 && std::isfinite(det)) {
-        inv = glm::inverse(M);
-        bool finite = true;
-        for (int c = 0; c < 4; ++c)
-            for (int r = 0; r < 4; ++r) finite = finite && std::isfinite(inv[c][r]);
-        if (!finite) inv = dmat4(1.0);
-    }
-    // RESCALE_NORMAL factor from the third row of M⁻¹ (column-major inv[col][row]).
-    double rescale = 1.0;
-    if (in.rescaleNormalEnabled) {
-        const double s = inv[0][2] * inv[0][2] + inv[1][2] * inv[1][2] + inv[2][2] * inv[2][2];
-        if (s > 0.0 && std::isfinite(s)) rescale = 1.0 / std::sqrt(s);
-    }
+    const validate::NormalTransform nt = validate::normalTransform(M, in.rescaleNormalEnabled);
+    const dmat4& inv = nt.inverse;
+    const double rescale = nt.rescale;
 
     const state::ColorMaterialMasks cm = state::colorMaterialMasks(g);
 

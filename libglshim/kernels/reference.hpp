@@ -5,19 +5,12 @@
 
 #include <glm/glm.hpp>
 
-#include "state/lighting_state.hpp"
+#include "validate/lighting_inputs.hpp"
 
 namespace glshim::kernels {
 
-// Everything the lighting equation reads besides the per-vertex inputs.
-struct ReferenceInputs {
-    const state::LightingGroup* lighting = nullptr;
-    bool normalizeEnabled = false;
-    bool rescaleNormalEnabled = false;
-    glm::mat4 modelview{1.0f};
-    glm::vec4 currentColor{1.0f};              // used when a batch has no colors
-    glm::vec4 currentSecondaryColor{0, 0, 0, 1};  // the unlit secondary color
-};
+// The reference reads what validate derives from (validate/lighting_inputs.hpp).
+using ReferenceInputs = validate::LightingInputs;
 
 // One float component of a vertex stream: element i is data[i * stride].
 struct FloatStream {

@@ -7,10 +7,11 @@
 #include "kernels/reference.hpp"
 #include "kernels/soa_io.hpp"
 #include "validate/derived_lighting.hpp"
+#include "validate/lighting_cache.hpp"
 
 namespace glshim::kernels {
 
-enum class Precision { Exact, Fast };
+using Precision = validate::Precision;
 
 // GLSHIM_PRECISION: "exact" (default) or "fast". Read on every call (cheap; tests switch it).
 Precision precisionFromEnvironment();
@@ -25,21 +26,19 @@ std::int64_t compiledTargets();
 // Restricts dispatch to the given Highway target bits (tests); 0 restores the default.
 void forceTargets(std::int64_t targets);
 
-// Derived lighting for one draw, cached across batches with the same inputs.
+// Derived lighting for one draw (validate's cache) and the kernel code its key takes.
 class PreparedLighting {
 public:
     // Derives (or reuses) the kernel inputs. False: the state needs the scalar reference.
     bool prepare(const ReferenceInputs& in, bool hasColor, Precision p);
     // Lights with the prepared kernel; any strides (unit strides are read in place).
     void light(const VertexBatch& batch, const LitColors& out, unsigned threads = 1) const;
-    std::uint64_t keyHash() const { return keyHash_; }
-    const validate::LightingKey& key() const { return exact_.key; }
-    const validate::DerivedLighting& derived() const { return exact_; }
-    bool valid() const { return valid_; }
-    Precision effectivePrecision() const { return effective_; }
-    // Exact mode in float lanes (twice the lanes of double): keys whose worst error float
-    // arithmetic keeps within the exact bound (dispatch.cpp says which).
-    bool floatLanes() const { return floatLanes_; }
+    std::uint64_t keyHash() const { return cache_.keyHash(); }
+    const validate::LightingKey& key() const { return cache_.key(); }
+    const validate::DerivedLighting& derived() const { return cache_.derived(); }
+    bool valid() const { return cache_.valid(); }
+    Precision effectivePrecision() const { return cache_.effectivePrecision(); }
+    bool floatLanes() const { return cache_.floatLanes(); }
     // The compiled code the key takes (one light has its own path).
     KernelShape shape() const { return shape_; }
 
@@ -48,20 +47,8 @@ private:
     bool colorRead(const VertexBatch& batch) const;
     void relightNonFinite(const VertexBatch& batch, const LitColors& out, std::size_t b, std::size_t e) const;
 
-    bool valid_ = false;
-    bool cached_ = false;
-    Precision precision_ = Precision::Exact;   // asked for
-    Precision effective_ = Precision::Exact;   // used (fast falls back to exact for some keys)
-    bool hasColor_ = false;
-    state::LightingGroup lighting_{};
-    bool normalize_ = false, rescale_ = false;
-    glm::mat4 modelview_{1.0f};
-    glm::vec4 currentColor_{1.0f};
-    validate::DerivedLighting exact_{};
-    validate::DerivedLightingT<float> fast_{};
-    bool floatLanes_ = false;
+    validate::LightingCache cache_;
     KernelShape shape_ = KernelShape::OneSidedLights;
-    std::uint64_t keyHash_ = 0;
 };
 
 KernelShape kernelShape(const validate::LightingKey& key);

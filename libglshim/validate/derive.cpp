@@ -2,6 +2,7 @@
 #include <cmath>
 
 #include "validate/derived_lighting.hpp"
+#include "validate/lighting_math.hpp"
 
 namespace glshim::validate {
 
@@ -9,22 +10,6 @@ namespace {
 
 using glm::dvec3;
 using glm::dvec4;
-
-// The same unit() as the reference: zero stays zero, scaled against overflow.
-dvec3 unit(const dvec3& v) {
-    const double m = std::fmax(std::fabs(v.x), std::fmax(std::fabs(v.y), std::fabs(v.z)));
-    if (!(m > 0.0) || !std::isfinite(m)) return m == 0.0 ? dvec3(0.0) : v;
-    const dvec3 s = v / m;
-    return s / std::sqrt(glm::dot(s, s));
-}
-
-double powSpec(double x, double e) { return e == 0.0 ? 1.0 : std::pow(x, e); }
-
-double cosCutoff(double degrees) {
-    if (degrees == 90.0) return 0.0;
-    if (degrees == 0.0) return 1.0;
-    return std::cos(degrees * (3.14159265358979323846 / 180.0));
-}
 
 bool finite4(const glm::vec4& v) {
     return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z) && std::isfinite(v.w);
@@ -70,7 +55,7 @@ dvec3 rgb(const glm::vec4& c) { return {c.r, c.g, c.b}; }
 
 }  // namespace
 
-bool deriveLighting(const kernels::ReferenceInputs& in, bool hasColor, bool fast, DerivedLighting& out) {
+bool deriveLighting(const LightingInputs& in, bool hasColor, bool fast, DerivedLighting& out) {
     const state::LightingGroup& g = *in.lighting;
     if (!g.lightingEnabled) return false;
     out = DerivedLighting{};
@@ -85,20 +70,9 @@ bool deriveLighting(const kernels::ReferenceInputs& in, bool hasColor, bool fast
             out.modelview[c * 4 + r] = M[c][r];
         }
     key.affineModelview = M[0][3] == 0.0 && M[1][3] == 0.0 && M[2][3] == 0.0 && M[3][3] == 1.0;
-    glm::dmat4 inv(1.0);
-    const double det = glm::determinant(M);
-    if (det != 0.0 && std::isfinite(det)) {
-        inv = glm::inverse(M);
-        bool finite = true;
-        for (int c = 0; c < 4; ++c)
-            for (int r = 0; r < 4; ++r) finite = finite && std::isfinite(inv[c][r]);
-        if (!finite) inv = glm::dmat4(1.0);
-    }
-    double rescale = 1.0;
-    if (in.rescaleNormalEnabled) {
-        const double s = inv[0][2] * inv[0][2] + inv[1][2] * inv[1][2] + inv[2][2] * inv[2][2];
-        if (s > 0.0 && std::isfinite(s)) rescale = 1.0 / std::sqrt(s);
-    }
+    const NormalTransform nt = normalTransform(M, in.rescaleNormalEnabled);
+    const glm::dmat4& inv = nt.inverse;
+    const double rescale = nt.rescale;
     // n_eye[r] = dot(n_obj, inv[r].xyz) · rescale
     for (int r = 0; r < 3; ++r)
         for (int c = 0; c < 3; ++c) out.normalMatrix[r * 3 + c] = inv[r][c] * rescale;

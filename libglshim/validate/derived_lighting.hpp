@@ -3,7 +3,7 @@
 
 #include <cstdint>
 
-#include "kernels/reference.hpp"
+#include "validate/lighting_inputs.hpp"
 #include "validate/lighting_key.hpp"
 
 namespace glshim::validate {
@@ -46,7 +46,7 @@ using DerivedLighting = DerivedLightingT<double>;
 // Derives the kernel inputs for lighting `batch`-like data under `in` (hasColor: whether vertices
 // carry colors). Returns false when the state needs something the kernels do not handle (then the
 // scalar reference lights the batch): lighting off, non-finite parameters.
-bool deriveLighting(const kernels::ReferenceInputs& in, bool hasColor, bool fast, DerivedLighting& out);
+bool deriveLighting(const LightingInputs& in, bool hasColor, bool fast, DerivedLighting& out);
 
 // The float copy used by the fast kernels.
 DerivedLightingT<float> toFloat(const DerivedLighting& d);
