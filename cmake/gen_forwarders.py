@@ -6,7 +6,7 @@ linked, so this script needs no list of owned names.
 
 A wrapper is what makes glshim a complete drop-in: a handle glshim hands out for dlopen("libGL.so.1")
 (api/interpose.cpp) resolves every name through glshim, and get-proc-address answers glshim's
-function for every name. A GL wrapper asks glshim::forward::beforeCall (backends/forward/forwarding.cpp)
+function for every name. A GL wrapper asks glshim::api::beforeCall (api/forwarding.cpp)
 whether and how the call reaches the driver: adoption of a driver context made current behind
 glshim's back, errors between glBegin and glEnd (GL 2.1 §2.6.3), display-list compilation (GL 2.1
 §5.4), the driver's state brought up to date; then it calls the driver's definition. A window-system
@@ -223,13 +223,13 @@ def gl_body(name, ret, plist, argnames, legacy, core_profile):
         else:
             body.append("    GLSHIM_COMPILE(%s(%s));" % (name, call_args))
             comps = list(argnames)
-        comps = ["glshim::forward::rasterCoordinate(%s)" % x for x in comps] + ["0.0f", "1.0f"][n - 2:]
+        comps = ["glshim::api::rasterCoordinate(%s)" % x for x in comps] + ["0.0f", "1.0f"][n - 2:]
         body.append("    const float p_[4] = {%s};" % ", ".join(comps) if not vector else
                     "    float p_[4] = {0.0f, 0.0f, 0.0f, 1.0f};")
         if vector:
-            body.append("    for (int k_ = 0; %s && k_ < %d; ++k_) p_[k_] = glshim::forward::rasterCoordinate(%s[k_]);"
+            body.append("    for (int k_ = 0; %s && k_ < %d; ++k_) p_[k_] = glshim::api::rasterCoordinate(%s[k_]);"
                         % (argnames[0], n, argnames[0]))
-        body.append("    if (!glshim::forward::beforeRasterPos(%s, \"%s\", %s)) return;"
+        body.append("    if (!glshim::api::beforeRasterPos(%s, \"%s\", %s)) return;"
                     % (" | ".join(gl_flags(name, inside, core_profile)), name,
                        "%s ? p_ : nullptr" % argnames[0] if vector else "p_"))
         body.extend(call_driver(name, ret, call_args))
@@ -245,13 +245,13 @@ def gl_body(name, ret, plist, argnames, legacy, core_profile):
             rec_args = ", ".join("P_" if a == ptrarg else a for a in argnames)
             body.append("    GLSHIM_COMPILE_FORWARDED_V(%s, %d, %s, %s, %s(%s));" % (t, n, cnt, ptrarg, name, rec_args))
         elif has_ptr:
-            body.append("    glshim::forward::notCompiled(\"%s\");" % name)
+            body.append("    glshim::api::notCompiled(\"%s\");" % name)
         else:
             body.append("    GLSHIM_COMPILE_FORWARDED(%s(%s));" % (name, call_args))
     flags = gl_flags(name, inside, core_profile)
     fl = " | ".join(flags) if flags else "0u"
     ret_default = "" if ret == "void" else " {}"
-    body.append("    if (!glshim::forward::beforeCall(%s, \"%s\")) return%s;" % (fl, name, ret_default))
+    body.append("    if (!glshim::api::beforeCall(%s, \"%s\")) return%s;" % (fl, name, ret_default))
     body.extend(call_driver(name, ret, call_args))
     return body
 
@@ -260,13 +260,13 @@ def gl_flags(name, inside, core_profile):
     """What the forwarder of `name` tells beforeCall about its command (forwarding.hpp CallFlags)."""
     flags = []
     if inside:
-        flags.append("glshim::forward::kInsideBeginEnd")
+        flags.append("glshim::api::kInsideBeginEnd")
     if RASTER_POS.match(name):
-        flags.append("glshim::forward::kRasterPos")
+        flags.append("glshim::api::kRasterPos")
     if name in core_profile:
-        flags.append("glshim::forward::kCoreProfile")
+        flags.append("glshim::api::kCoreProfile")
     if NOT_COMPILED.match(name) or NOT_COMPILED_LATER.match(name):
-        flags.append("glshim::forward::kNotCompiled")
+        flags.append("glshim::api::kNotCompiled")
     return flags
 
 
@@ -297,9 +297,9 @@ def generate(api, cxx, out_dir):
     for m in macros:
         out.append("#define %s 1" % m)
     if api == "gl":
-        out.append('#include "backends/forward/forwarding.hpp"')
+        out.append('#include "api/forwarding.hpp"')
     else:
-        out.append('#include "backends/forward/forwarding_ws.hpp"')
+        out.append('#include "api/forwarding_ws.hpp"')
     for h in includes:
         out.append("#include <%s>" % h)
     out.append("")
@@ -324,15 +324,15 @@ def generate(api, cxx, out_dir):
         table.append((name, impl))
     # The forwarders by name, for get-proc-address: a name whose export is still the forwarder
     # is not owned by glshim (api/interpose.cpp).
-    out.append("namespace glshim::forward {")
-    out.append("extern const ForwarderEntry k%sForwarders[];" % api.capitalize())
+    out.append("namespace glshim::api {")
+    out.append("extern const forward::ForwarderEntry k%sForwarders[];" % api.capitalize())
     out.append("extern const std::size_t k%sForwarderCount;" % api.capitalize())
-    out.append("const ForwarderEntry k%sForwarders[] = {" % api.capitalize())
+    out.append("const forward::ForwarderEntry k%sForwarders[] = {" % api.capitalize())
     for name, impl in table:
         out.append('    {"%s", reinterpret_cast<void*>(&%s)},' % (name, impl))
     out.append("};")
     out.append("const std::size_t k%sForwarderCount = %d;" % (api.capitalize(), len(table)))
-    out.append("}  // namespace glshim::forward")
+    out.append("}  // namespace glshim::api")
     out.append("// clang-format on")
     path = os.path.join(out_dir, "%s_forwarders.cpp" % api)
     text = "\n".join(out) + "\n"

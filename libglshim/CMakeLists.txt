@@ -1,6 +1,7 @@
 # libglshim.so: the exported GL entry points and the glshim* control API.
 file(GLOB_RECURSE GLSHIM_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/api/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/support/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/state/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/geometry/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/backends/*.cpp)

@@ -14,9 +14,9 @@
 #include "api/array_fetch.hpp"
 #include "api/lists.hpp"
 #include "api/passthrough.hpp"
-#include "backends/forward/forwarding.hpp"
+#include "api/forwarding.hpp"
 #include "backends/forward/passthrough.hpp"
-#include "state/log.hpp"
+#include "support/log.hpp"
 
 namespace glshim::api {
 
@@ -576,7 +576,7 @@ Context* drawContext(GLenum mode) {
 }
 
 void drawArraysEntry(GLenum mode, GLint first, GLsizei count) {
-    const state::NonStopFloatingPoint nonStop;  // no FP trap inside glshim (state/fp_env.hpp)
+    const support::NonStopFloatingPoint nonStop;  // no FP trap inside glshim (support/fp_env.hpp)
     Context* c = drawContext(mode);
     if (!c) return;
     // NOTE: a negative first is a glshim guard (GL 2.1 leaves it undefined): it would read before the arrays.
@@ -585,7 +585,7 @@ void drawArraysEntry(GLenum mode, GLint first, GLsizei count) {
 }
 
 void drawElementsEntry(GLenum mode, GLsizei count, GLenum type, const void* indices) {
-    const state::NonStopFloatingPoint nonStop;
+    const support::NonStopFloatingPoint nonStop;
     Context* c = drawContext(mode);
     if (!c) return;
     if (count < 0) return drawError(*c, GL_INVALID_VALUE);
@@ -594,7 +594,7 @@ void drawElementsEntry(GLenum mode, GLsizei count, GLenum type, const void* indi
 }
 
 void drawRangeElementsEntry(GLenum mode, GLuint start, GLuint end, GLsizei count, GLenum type, const void* indices) {
-    const state::NonStopFloatingPoint nonStop;
+    const support::NonStopFloatingPoint nonStop;
     Context* c = drawContext(mode);
     if (!c) return;
     if (count < 0 || end < start) return drawError(*c, GL_INVALID_VALUE);
@@ -604,7 +604,7 @@ void drawRangeElementsEntry(GLenum mode, GLuint start, GLuint end, GLsizei count
 }
 
 void multiDrawArraysEntry(GLenum mode, const GLint* first, const GLsizei* count, GLsizei drawcount) {
-    const state::NonStopFloatingPoint nonStop;
+    const support::NonStopFloatingPoint nonStop;
     Context* c = drawContext(mode);
     if (!c) return;
     if (drawcount < 0 || (drawcount > 0 && (!first || !count))) return drawError(*c, GL_INVALID_VALUE);
@@ -616,7 +616,7 @@ void multiDrawArraysEntry(GLenum mode, const GLint* first, const GLsizei* count,
 
 void multiDrawElementsEntry(GLenum mode, const GLsizei* count, GLenum type, const void* const* indices,
                             GLsizei drawcount) {
-    const state::NonStopFloatingPoint nonStop;
+    const support::NonStopFloatingPoint nonStop;
     Context* c = drawContext(mode);
     if (!c) return;
     if (drawcount < 0 || (drawcount > 0 && (!count || !indices))) return drawError(*c, GL_INVALID_VALUE);
@@ -654,7 +654,7 @@ bool refusedWhileCompiling(Context& c) {
 }
 
 void drawArraysInstancedEntry(GLenum mode, GLint first, GLsizei count, GLsizei instances) {
-    const state::NonStopFloatingPoint nonStop;
+    const support::NonStopFloatingPoint nonStop;
     Context* c = drawContext(mode);
     if (!c || refusedWhileCompiling(*c)) return;
     if (count < 0 || first < 0 || instances < 0) return drawError(*c, GL_INVALID_VALUE);
@@ -665,7 +665,7 @@ void drawArraysInstancedEntry(GLenum mode, GLint first, GLsizei count, GLsizei i
 
 void drawElementsInstancedEntry(GLenum mode, GLsizei count, GLenum type, const void* indices, GLsizei instances,
                                 GLint baseVertex) {
-    const state::NonStopFloatingPoint nonStop;
+    const support::NonStopFloatingPoint nonStop;
     Context* c = drawContext(mode);
     if (!c || refusedWhileCompiling(*c)) return;
     if (count < 0 || instances < 0) return drawError(*c, GL_INVALID_VALUE);
@@ -726,7 +726,7 @@ std::optional<std::uint64_t> capturedVertices(GLuint id, GLuint stream) {
 // instances) of the count captured (the arrays bound now are read, as the driver reads them).
 // Returns false where glshim does not draw it: the caller sends it to the driver as issued.
 bool drawTransformFeedbackEntry(GLenum mode, GLuint id, GLuint stream, GLsizei instances) {
-    const state::NonStopFloatingPoint nonStop;
+    const support::NonStopFloatingPoint nonStop;
     Context* c = ctx();
     // Recorded by the driver into its lists (glshim's own lists and invalid modes are its too).
     if (!c || compiling(*c) || c->insideBeginEnd || !c->backendImpl || !c->backendImpl->forwards() ||
@@ -739,7 +739,7 @@ bool drawTransformFeedbackEntry(GLenum mode, GLuint id, GLuint stream, GLsizei i
     syncForPassThrough(*c);  // the driver's arrays and buffers are the program's for the count
     const std::optional<std::uint64_t> count = capturedVertices(id, stream);
     if (!count) {
-        glshim::state::warnOnce("glDrawTransformFeedback: the captured vertex count cannot be asked of the driver now "
+        glshim::support::warnOnce("glDrawTransformFeedback: the captured vertex count cannot be asked of the driver now "
                         "(a GL_PRIMITIVES_GENERATED query or transform feedback active); drawn by the driver, unlit");
         return false;
     }
@@ -756,7 +756,7 @@ bool drawTransformFeedbackEntry(GLenum mode, GLuint id, GLuint stream, GLsizei i
 // DrawElementsBaseVertex, DrawRangeElementsBaseVertex, MultiDrawElementsBaseVertex: compiled
 // into lists as DrawElements is (the indices dereferenced at compilation, §5.4).
 void drawElementsBaseVertexEntry(GLenum mode, GLsizei count, GLenum type, const void* indices, GLint baseVertex) {
-    const state::NonStopFloatingPoint nonStop;
+    const support::NonStopFloatingPoint nonStop;
     Context* c = drawContext(mode);
     if (!c) return;
     if (count < 0) return drawError(*c, GL_INVALID_VALUE);
@@ -766,7 +766,7 @@ void drawElementsBaseVertexEntry(GLenum mode, GLsizei count, GLenum type, const 
 
 void multiDrawElementsBaseVertexEntry(GLenum mode, const GLsizei* count, GLenum type, const void* const* indices,
                                       GLsizei drawcount, const GLint* baseVertex) {
-    const state::NonStopFloatingPoint nonStop;
+    const support::NonStopFloatingPoint nonStop;
     Context* c = drawContext(mode);
     if (!c) return;
     if (drawcount < 0 || (drawcount > 0 && (!count || !indices || !baseVertex))) return drawError(*c, GL_INVALID_VALUE);
@@ -849,7 +849,7 @@ void drawIndirectCommands(Context& c, const void* indirect, GLsizei drawcount, G
 }
 
 void drawArraysIndirectCommands(GLenum mode, const void* indirect, GLsizei drawcount, GLsizei stride) {
-    const state::NonStopFloatingPoint nonStop;
+    const support::NonStopFloatingPoint nonStop;
     Context* c = drawContext(mode);
     if (!c || refusedWhileCompiling(*c)) return;
     drawIndirectCommands<ArraysIndirectCommand>(*c, indirect, drawcount, stride, [&](const ArraysIndirectCommand& cmd) {
@@ -860,7 +860,7 @@ void drawArraysIndirectCommands(GLenum mode, const void* indirect, GLsizei drawc
 }
 
 void drawElementsIndirectCommands(GLenum mode, GLenum type, const void* indirect, GLsizei drawcount, GLsizei stride) {
-    const state::NonStopFloatingPoint nonStop;
+    const support::NonStopFloatingPoint nonStop;
     Context* c = drawContext(mode);
     if (!c || refusedWhileCompiling(*c)) return;
     if (indexSize(type) == 0) return c->setError(GL_INVALID_ENUM);
@@ -968,7 +968,7 @@ namespace fw = glshim::forward;
 #define GLSHIM_DRIVER_ARRAYS(kind, name, ...)                                                       \
     do {                                                                                            \
         if (Context* dc_ = ctx(); dc_ && driverArrays(*dc_)) {                                      \
-            if (!fw::beforeCall(0u, #name)) return;                                                 \
+            if (!glshim::api::beforeCall(0u, #name)) return;                                        \
             markStale(*dc_, kind);                                                                  \
             GLSHIM_CALL_DRIVER(name, __VA_ARGS__);                                                  \
         }                                                                                           \
@@ -980,7 +980,7 @@ namespace fw = glshim::forward;
 #define GLSHIM_PASS_DRAW(name, ...)                                                                 \
     do {                                                                                            \
         if (Context* pc_ = ctx(); pc_ && !compiling(*pc_) && passThrough(*pc_)) {                   \
-            if (!fw::beforeCall(fw::kCoreProfile, #name)) return;                                   \
+            if (!glshim::api::beforeCall(glshim::api::kCoreProfile, #name)) return;                 \
             syncForPassThrough(*pc_);                                                               \
             GLSHIM_CALL_DRIVER(name, __VA_ARGS__);                                                  \
         }                                                                                           \
@@ -1101,7 +1101,7 @@ GLSHIM_EXPORT void glClientActiveTexture(GLenum texture) {
     GLSHIM_ENTRY(glClientActiveTexture, texture);
     Context* c = ctx();
     if (c && driverArrays(*c)) {
-        if (!fw::beforeCall(0u, "glClientActiveTexture")) return;
+        if (!glshim::api::beforeCall(0u, "glClientActiveTexture")) return;
         static constinit fw::Proc<void (*)(GLenum)> driverFn("glClientActiveTexture");
         if (auto* f = driverFn.get()) f(texture);
         // Kept as the driver accepted it (its own range).
@@ -1124,7 +1124,7 @@ GLSHIM_EXPORT void glClientActiveTextureARB(GLenum texture) { glClientActiveText
     GLSHIM_EXPORT void name params {                                                                \
         GLSHIM_ENTRY(name, __VA_ARGS__);                                                            \
         Context* c = ctx();                                                                         \
-        if (!fw::beforeCall(fw::kCoreProfile, #name)) return;                                       \
+        if (!glshim::api::beforeCall(glshim::api::kCoreProfile, #name)) return;                     \
         if (c) markStale(*c, -1);                                                                   \
         GLSHIM_CALL_DRIVER(name, __VA_ARGS__);                                                      \
     }
@@ -1209,7 +1209,7 @@ GLSHIM_EXPORT void glPushClientAttrib(GLbitfield mask) {
 GLSHIM_EXPORT void glPopClientAttrib(void) {
     GLSHIM_ENTRY(glPopClientAttrib);
     if (Context* dc = ctx(); dc && driverArrays(*dc)) {
-        if (!fw::beforeCall(0u, "glPopClientAttrib")) return;
+        if (!glshim::api::beforeCall(0u, "glPopClientAttrib")) return;
         static constinit fw::Proc<void (*)()> driverFn("glPopClientAttrib");
         if (auto* f = driverFn.get()) f();
         markStale(*dc, -1);
@@ -1233,12 +1233,12 @@ GLSHIM_EXPORT void glPopClientAttrib(void) {
 
 GLSHIM_EXPORT void glArrayElement(GLint i) {
     GLSHIM_ENTRY(glArrayElement, i);
-    const state::NonStopFloatingPoint nonStop;
+    const support::NonStopFloatingPoint nonStop;
     if (Context* c = ctx()) guarded(*c, [&] { arrayElement(*c, i); });  // legal between Begin and End
 }
 GLSHIM_EXPORT void glArrayElementEXT(GLint i) {
     GLSHIM_ENTRY(glArrayElementEXT, i);
-    const state::NonStopFloatingPoint nonStop;
+    const support::NonStopFloatingPoint nonStop;
     if (Context* c = ctx()) guarded(*c, [&] { arrayElement(*c, i); });
 }
 
@@ -1327,7 +1327,7 @@ GLSHIM_EXPORT void glDrawArraysInstancedBaseInstance(GLenum mode, GLint first, G
 #define GLSHIM_TRANSFORM_FEEDBACK_DRAW(name, stream, instances, ...)                              \
     do {                                                                                            \
         if (drawTransformFeedbackEntry(mode, id, stream, instances)) return;                        \
-        if (!fw::beforeCall(fw::kCoreProfile, #name)) return;                                       \
+        if (!glshim::api::beforeCall(glshim::api::kCoreProfile, #name)) return;                     \
         if (Context* pc_ = ctx()) syncForPassThrough(*pc_);                                         \
         GLSHIM_CALL_DRIVER(name, __VA_ARGS__);                                                      \
     } while (0)
@@ -1473,12 +1473,12 @@ GLSHIM_EXPORT void glMultiDrawElementsIndirectCountARB(GLenum mode, GLenum type,
 GLSHIM_EXPORT void glProvokingVertex(GLenum mode) {
     GLSHIM_ENTRY(glProvokingVertex, mode);
     if (Context* c = ctx()) c->provokingVertexUsed = true;
-    if (!fw::beforeCall(fw::kCoreProfile, "glProvokingVertex")) return;
+    if (!glshim::api::beforeCall(glshim::api::kCoreProfile, "glProvokingVertex")) return;
     GLSHIM_CALL_DRIVER(glProvokingVertex, mode);
 }
 GLSHIM_EXPORT void glProvokingVertexEXT(GLenum mode) {
     GLSHIM_ENTRY(glProvokingVertexEXT, mode);
     if (Context* c = ctx()) c->provokingVertexUsed = true;
-    if (!fw::beforeCall(0u, "glProvokingVertexEXT")) return;
+    if (!glshim::api::beforeCall(0u, "glProvokingVertexEXT")) return;
     GLSHIM_CALL_DRIVER(glProvokingVertexEXT, mode);
 }

@@ -5,7 +5,7 @@
 #include <stdexcept>
 
 #include "api/arrays.hpp"
-#include "backends/forward/forwarding.hpp"
+#include "api/forwarding.hpp"
 #include "backends/forward/passthrough.hpp"
 
 namespace glshim::api {
@@ -288,7 +288,7 @@ using namespace glshim::api;
 #define GLSHIM_DRIVER_BUFFERS(name, ...)                                                            \
     do {                                                                                            \
         if (Context* dc_ = ctx(); dc_ && dc_->backendImpl && dc_->backendImpl->forwards()) {        \
-            if (!glshim::forward::beforeCall(glshim::forward::kCoreProfile, #name))                 \
+            if (!glshim::api::beforeCall(glshim::api::kCoreProfile, #name))                         \
                 return decltype(::name(__VA_ARGS__))();                                             \
             GLSHIM_CALL_DRIVER(name, __VA_ARGS__);                                                  \
         }                                                                                           \

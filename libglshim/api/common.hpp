@@ -12,7 +12,7 @@
 
 #include "backends/forward/proc.hpp"
 #include "state/context.hpp"
-#include "state/fp_env.hpp"
+#include "support/fp_env.hpp"
 
 #define GLSHIM_EXPORT extern "C" __attribute__((visibility("default")))
 
@@ -55,6 +55,7 @@ namespace glshim::api {
 
 using state::Context;
 namespace state = glshim::state;
+namespace support = glshim::support;
 
 // The current context, or nullptr when there is none (the call is then ignored).
 inline Context* ctx() { return state::current(); }

@@ -1,12 +1,19 @@
 // The glshim control API of include/glshim/glshim.h: contexts and CPU lighting of vertex arrays.
 #include "api/common.hpp"
 #include "backends/capture.hpp"
+#include "backends/forward/proc.hpp"
 #include "backends/headless.hpp"
 #include "kernels/reference.hpp"
 #include "kernels/simd.hpp"
-#include "state/handle.hpp"
+#include "api/handle.hpp"
 
+#include <GL/gl.h>
+#include <png.h>
+
+#include <cstdio>
 #include <new>
+#include <optional>
+#include <utility>
 
 
 using namespace glshim::api;
@@ -16,9 +23,22 @@ GLSHIM_EXPORT GlshimContext* glshimCreateContext(const GlshimContextDesc* desc) 
     if (d.width < 0 || d.height < 0) return nullptr;
     // Every allocation below turns its failure into nullptr; none may escape a C function.
     try {
-        if (d.backend == GLSHIM_BACKEND_FORWARD || d.backend == GLSHIM_BACKEND_CORE)
-            return glshim::backends::createHeadlessContext(d);
-        GlshimContext* handle = glshim::state::newContext(d.backend);
+        if (d.backend == GLSHIM_BACKEND_FORWARD || d.backend == GLSHIM_BACKEND_CORE) {
+            // A headless OSMesa drawable of the backend's profile: compatibility for forward (the
+            // driver's fixed-function pipeline draws), 3.3 core for core.
+            const bool core = d.backend == GLSHIM_BACKEND_CORE;
+            std::optional<glshim::backends::HeadlessDrawable> drawable =
+                glshim::backends::createHeadlessDrawable(core, d.width, d.height);
+            if (!drawable) return nullptr;
+            GlshimContext* handle = glshim::api::newContext(d.backend);
+            if (!handle) return nullptr;  // the drawable goes with `drawable`
+            handle->onMakeCurrent = std::move(drawable->bind);
+            handle->onRelease = std::move(drawable->release);
+            handle->onDestroy = std::move(drawable->destroy);
+            handle->impl.viewport.viewport = {0, 0, drawable->width, drawable->height};
+            return handle;
+        }
+        GlshimContext* handle = glshim::api::newContext(d.backend);
         if (handle) handle->impl.viewport.viewport = {0, 0, d.width, d.height};
         return handle;
     } catch (const std::bad_alloc&) {
@@ -26,17 +46,17 @@ GLSHIM_EXPORT GlshimContext* glshimCreateContext(const GlshimContextDesc* desc) 
     }
 }
 
-GLSHIM_EXPORT int glshimMakeCurrent(GlshimContext* ctx) { return glshim::state::makeCurrentHandle(ctx, true) ? 1 : 0; }
+GLSHIM_EXPORT int glshimMakeCurrent(GlshimContext* ctx) { return glshim::api::makeCurrentHandle(ctx, true) ? 1 : 0; }
 
-GLSHIM_EXPORT GlshimContext* glshimGetCurrentContext(void) { return glshim::state::currentHandle(); }
+GLSHIM_EXPORT GlshimContext* glshimGetCurrentContext(void) { return glshim::api::currentHandle(); }
 
-GLSHIM_EXPORT void glshimDestroyContext(GlshimContext* ctx) { glshim::state::destroyHandle(ctx); }
+GLSHIM_EXPORT void glshimDestroyContext(GlshimContext* ctx) { glshim::api::destroyHandle(ctx); }
 
 GLSHIM_EXPORT unsigned int glshimLightVertices(int n, const float* positions, const float* normals,
                                                const float* colors, float* out_front_primary,
                                                float* out_front_secondary, float* out_back_primary,
                                                float* out_back_secondary) {
-    const state::NonStopFloatingPoint nonStop;  // no FP trap inside glshim (state/fp_env.hpp)
+    const support::NonStopFloatingPoint nonStop;  // no FP trap inside glshim (support/fp_env.hpp)
     Context* c = ctx();
     if (!c) return GL_INVALID_OPERATION;
     if (n < 0 || (n > 0 && (!positions || !normals))) {
@@ -107,3 +127,38 @@ GLSHIM_EXPORT void glshimCaptureClear(GlshimContext* ctx) {
 }
 
 GLSHIM_EXPORT const char* glshimVersion(void) { return "0.1.0"; }
+
+GLSHIM_EXPORT int glshimReadPixels(int x, int y, int width, int height, unsigned char* rgba) {
+    static constinit glshim::forward::Proc<void (*)(GLint, GLint, GLsizei, GLsizei, GLenum, GLenum, void*)> readPixels(
+        "glReadPixels");
+    static constinit glshim::forward::Proc<void (*)(GLenum, GLint)> pixelStorei("glPixelStorei");
+    static constinit glshim::forward::Proc<void (*)()> finish("glFinish");
+    if (!rgba || width <= 0 || height <= 0 || !readPixels.get() || !pixelStorei.get()) return 0;
+    if (auto* f = finish.get()) f();
+    pixelStorei.get()(GL_PACK_ALIGNMENT, 1);
+    readPixels.get()(x, y, width, height, GL_RGBA, GL_UNSIGNED_BYTE, rgba);
+    return 1;
+}
+
+GLSHIM_EXPORT int glshimWritePNG(const char* path, int width, int height, const unsigned char* rgba) {
+    if (!path || !rgba || width <= 0 || height <= 0) return 0;
+    FILE* f = std::fopen(path, "wb");
+    if (!f) return 0;
+    png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
+    png_infop info = png ? png_create_info_struct(png) : nullptr;
+    if (!png || !info || setjmp(png_jmpbuf(png))) {
+        png_destroy_write_struct(&png, &info);
+        std::fclose(f);
+        return 0;
+    }
+    png_init_io(png, f);
+    png_set_IHDR(png, info, static_cast<png_uint_32>(width), static_cast<png_uint_32>(height), 8,
+                 PNG_COLOR_TYPE_RGBA, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
+    png_write_info(png, info);
+    // GL rows run bottom-up; PNG rows top-down.
+    for (int row = height - 1; row >= 0; --row)
+        png_write_row(png, rgba + static_cast<std::size_t>(row) * static_cast<std::size_t>(width) * 4);
+    png_write_end(png, nullptr);
+    png_destroy_write_struct(&png, &info);
+    return std::fclose(f) == 0;
+}

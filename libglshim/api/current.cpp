@@ -25,7 +25,7 @@ constexpr bool kCopiedAsIs = std::is_same_v<T, GLfloat>;
 
 template <int N, typename T>
 [[gnu::noinline]] void colorvConverted(const T* v) {
-    const state::NonStopFloatingPoint nonStop;  // no FP trap inside glshim (state/fp_env.hpp)
+    const support::NonStopFloatingPoint nonStop;  // no FP trap inside glshim (support/fp_env.hpp)
     Context* c = ctx();
     if (!c) return;
     if (!v) return nullArgument(*c);
@@ -47,7 +47,7 @@ void colorv(const T* v) {
 
 template <typename T>
 [[gnu::noinline]] void secondaryColorvConverted(const T* v) {
-    const state::NonStopFloatingPoint nonStop;
+    const support::NonStopFloatingPoint nonStop;
     Context* c = ctx();
     if (!c) return;
     if (!v) return nullArgument(*c);
@@ -69,7 +69,7 @@ void secondaryColorv(const T* v) {
 
 template <typename T>
 [[gnu::noinline]] void normalvConverted(const T* v) {
-    const state::NonStopFloatingPoint nonStop;
+    const support::NonStopFloatingPoint nonStop;
     Context* c = ctx();
     if (!c) return;
     if (!v) return nullArgument(*c);
@@ -153,7 +153,7 @@ namespace glshim::api {
 namespace {
 template <int N, typename T>
 [[gnu::noinline]] void texCoordvConverted(const T* v) {
-    const state::NonStopFloatingPoint nonStop;
+    const support::NonStopFloatingPoint nonStop;
     Context* c = ctx();
     if (!c) return;
     if (!v) return nullArgument(*c);

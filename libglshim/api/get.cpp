@@ -121,7 +121,7 @@ bool query(Context& c, GLenum pname, Query& q) {
 
 template <typename T>
 void get(GLenum pname, T* out) {
-    const state::NonStopFloatingPoint nonStop;  // widening a stored signaling NaN raises invalid
+    const support::NonStopFloatingPoint nonStop;  // widening a stored signaling NaN raises invalid
     Context* c = ctxOutsideBeginEnd();
     if (!c) return;
     Query q;

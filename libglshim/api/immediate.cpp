@@ -120,7 +120,7 @@ template <int N, typename T>
 [[gnu::noinline]] void vertexvConverted(const T* v) {
     Context* c = ctx();
     if (!c) return;
-    const state::NonStopFloatingPoint nonStop;  // no FP trap inside glshim (state/fp_env.hpp)
+    const support::NonStopFloatingPoint nonStop;  // no FP trap inside glshim (support/fp_env.hpp)
     if (!v) return nullArgument(*c);
     glm::vec4 p(0.0f, 0.0f, 0.0f, 1.0f);
     for (int k = 0; k < N; ++k) p[k] = static_cast<float>(v[k]);  // positions convert directly
@@ -158,7 +158,7 @@ using namespace glshim::api;
 
 GLSHIM_EXPORT void glBegin(GLenum mode) {
     GLSHIM_ENTRY_ATTRIB(glBegin, mode);
-    const state::NonStopFloatingPoint nonStop;
+    const support::NonStopFloatingPoint nonStop;
     if (Context* rc = ctx(); rc && recordBegin(*rc, mode)) return;
     Context* c = ctxOutsideBeginEnd();
     if (!c) return;
@@ -181,7 +181,7 @@ GLSHIM_EXPORT void glEnd(void) {
     GLSHIM_ENTRY_ATTRIB(glEnd);
     Context* c = ctx();
     if (!c) return;
-    const state::NonStopFloatingPoint nonStop;
+    const support::NonStopFloatingPoint nonStop;
     if (recordEnd(*c)) return;
     if (!c->insideBeginEnd) return c->setError(GL_INVALID_OPERATION);
     if (c->passthroughBegin) return endPassthrough(*c);

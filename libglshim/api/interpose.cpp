@@ -15,9 +15,9 @@
 #include "api/common.hpp"
 #include "backends/core33/selection.hpp"
 #include "backends/forward/driver_libraries.hpp"
-#include "backends/forward/forwarding.hpp"
-#include "state/handle.hpp"
-#include "state/log.hpp"
+#include "api/forwarding.hpp"
+#include "api/handle.hpp"
+#include "support/log.hpp"
 
 namespace {
 
@@ -36,8 +36,8 @@ void* selfHandle() {
 const std::unordered_map<std::string_view, void*>& forwarders() {
     static const auto* table = [] {
         auto* m = new std::unordered_map<std::string_view, void*>;
-        using namespace glshim::forward;
-        const std::pair<const ForwarderEntry*, std::size_t> all[] = {{kGlForwarders, kGlForwarderCount},
+        using namespace glshim::api;
+        const std::pair<const glshim::forward::ForwarderEntry*, std::size_t> all[] = {{kGlForwarders, kGlForwarderCount},
                                                                      {kGlxForwarders, kGlxForwarderCount},
                                                                      {kEglForwarders, kEglForwarderCount},
                                                                      {kOsmesaForwarders, kOsmesaForwarderCount}};
@@ -78,15 +78,15 @@ void afterMakeCurrent(const void* driverCtx, Platform platform, const char* via)
     bool foreign = false;
     // The platform first: the questions contextForDriver asks the driver resolve GL names by it.
     glshim::forward::setCurrentPlatform(driverCtx ? platform : Platform::None);
-    GlshimContext* h = glshim::state::contextForDriver(driverCtx, platformName(platform), via, &foreign);
+    GlshimContext* h = glshim::api::contextForDriver(driverCtx, platformName(platform), via, &foreign);
     glshim::state::setForeignCurrent(foreign);
-    if (!glshim::state::makeCurrentHandle(h, false)) {
+    if (!glshim::api::makeCurrentHandle(h, false)) {
         // NOTE: the driver let a context current on another thread be made current here too
         // (OSMesa does not check; EGL and GLX refuse): glshim's state for it stays with the other
         // thread, and this thread's calls reach the driver as issued.
-        glshim::state::warnOnce(std::string(via) +
+        glshim::support::warnOnce(std::string(via) +
                                 ": the context is current on another thread; glshim leaves it to the driver on this one");
-        glshim::state::makeCurrentHandle(nullptr, false);
+        glshim::api::makeCurrentHandle(nullptr, false);
         glshim::state::setForeignCurrent(true);
         return;
     }
@@ -156,9 +156,9 @@ void* createCoreInstead(const std::vector<int>& pairs, void* sharelist) {
     a.insert(a.end(), {kOsmesaProfile, kOsmesaCoreProfile, kOsmesaMajor, major, kOsmesaMinor, minor, 0});
     void* ctx = create(a.data(), sharelist);
     if (ctx) {
-        glshim::state::requestDriverBackend(ctx, GLSHIM_BACKEND_CORE);
+        glshim::api::requestDriverBackend(ctx, GLSHIM_BACKEND_CORE);
     } else {
-        glshim::state::warnOnce("GLSHIM_BACKEND=core: OSMesa could not create a core-profile context; "
+        glshim::support::warnOnce("GLSHIM_BACKEND=core: OSMesa could not create a core-profile context; "
                                 "creating the requested context with the forward backend");
     }
     return ctx;
@@ -186,7 +186,7 @@ bool resolveNoContext(const char* entryPoint) {
         // it again and again.
         static std::atomic<bool> warned{false};
         if (!warned.exchange(true))
-            state::warnOnce(std::string(entryPoint) +
+            support::warnOnce(std::string(entryPoint) +
                             " was called with no GL context current: ignored, as GL does (and any later such call)");
         return false;
     }
@@ -211,7 +211,7 @@ GLSHIM_EXPORT void* dlopen(const char* fileName, int flags) {
     glshim::forward::noteProgramHandle(lib, real);
     void* self = glshim::forward::realDlopen(glshim::forward::selfPath(), (flags & ~RTLD_NOLOAD) | RTLD_NOLOAD);
     if (!self) return real;
-    glshim::state::logDebug(std::string("dlopen(\"") + fileName + "\") answered with glshim's own handle");
+    glshim::support::logDebug(std::string("dlopen(\"") + fileName + "\") answered with glshim's own handle");
     return self;
 }
 
@@ -282,7 +282,7 @@ GLSHIM_EXPORT void OSMesaDestroyContext(void* ctx) {
     static constinit Proc<void (*)(void*)> real("OSMesaDestroyContext");
     // NOTE: OSMesa would free a context another thread is drawing with: glshim defers that
     // destruction to the thread's release, as EGL and GLX drivers do themselves.
-    glshim::state::destroyContextForDriver(ctx, real.get());
+    glshim::api::destroyContextForDriver(ctx, real.get());
 }
 
 GLSHIM_EXPORT VoidFn OSMesaGetProcAddress(const char* name) {
@@ -332,7 +332,7 @@ GLSHIM_EXPORT int glXMakeCurrentReadSGI(void* dpy, unsigned long draw, unsigned 
 
 GLSHIM_EXPORT void glXDestroyContext(void* dpy, void* ctx) {
     static constinit Proc<void (*)(void*, void*)> real("glXDestroyContext");
-    glshim::state::destroyContextForDriver(ctx);
+    glshim::api::destroyContextForDriver(ctx);
     if (auto* f = real.get()) f(dpy, ctx);
 }
 
@@ -361,7 +361,7 @@ GLSHIM_EXPORT unsigned int eglMakeCurrent(void* dpy, void* draw, void* read, voi
 
 GLSHIM_EXPORT unsigned int eglDestroyContext(void* dpy, void* ctx) {
     static constinit Proc<unsigned int (*)(void*, void*)> real("eglDestroyContext");
-    glshim::state::destroyContextForDriver(ctx);
+    glshim::api::destroyContextForDriver(ctx);
     auto* f = real.get();
     return f ? f(dpy, ctx) : 0;
 }

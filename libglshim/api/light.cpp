@@ -86,7 +86,7 @@ void storeLight(Context* c, int i, GLenum pname, const float* p) {
 }
 
 void lightv(GLenum light, GLenum pname, const float* p, bool scalar) {
-    const state::NonStopFloatingPoint nonStop;  // no FP trap inside glshim (state/fp_env.hpp)
+    const support::NonStopFloatingPoint nonStop;  // no FP trap inside glshim (support/fp_env.hpp)
     Context* c = ctxOutsideBeginEnd();
     if (!c) return;
     const int i = checkLight(c, light, pname, scalar);
@@ -96,7 +96,7 @@ void lightv(GLenum light, GLenum pname, const float* p, bool scalar) {
 }
 
 void lightiv(GLenum light, GLenum pname, const GLint* p, bool scalar) {
-    const state::NonStopFloatingPoint nonStop;
+    const support::NonStopFloatingPoint nonStop;
     Context* c = ctxOutsideBeginEnd();
     if (!c) return;
     const int i = checkLight(c, light, pname, scalar);
@@ -131,7 +131,7 @@ int readLight(const state::Light& L, GLenum pname, float* out) {
 
 template <typename T>
 void getLight(GLenum light, GLenum pname, T* out) {
-    const state::NonStopFloatingPoint nonStop;  // widening a stored signaling NaN raises invalid
+    const support::NonStopFloatingPoint nonStop;  // widening a stored signaling NaN raises invalid
     Context* c = ctxOutsideBeginEnd();
     if (!c) return;
     const int i = checkLight(c, light, pname, false);
@@ -149,7 +149,7 @@ void getLight(GLenum light, GLenum pname, T* out) {
 
 // glLightModel (§2.14.2): values already converted; `isInt` selects the color conversion.
 void lightModel(GLenum pname, const void* params, bool scalar, bool isInt) {
-    const state::NonStopFloatingPoint nonStop;
+    const support::NonStopFloatingPoint nonStop;
     Context* c = ctxOutsideBeginEnd();
     if (!c) return;
     const bool known = pname == GL_LIGHT_MODEL_AMBIENT || pname == GL_LIGHT_MODEL_LOCAL_VIEWER ||

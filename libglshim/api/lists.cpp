@@ -297,7 +297,7 @@ void replayDriverList(Context& c, GLuint name) {
         // vertex attributes set so far go first, in order.
         flushPassthroughAttributes(c);
     } else {
-        const state::NonStopFloatingPoint nonStop;  // the sync may light (a raster position in the list)
+        const support::NonStopFloatingPoint nonStop;  // the sync may light (a raster position in the list)
         b->sync(state::driverSync(c));
     }
     b->callDriverList(name);
@@ -310,7 +310,7 @@ void openDriverSegment(Context& c) {
     auto& lists = L(c);
     if (!compiling(c) || lists.openDriverList != 0 || !c.backendImpl) return;
     if (lists.compilingMode == GL_COMPILE_AND_EXECUTE) {
-        const state::NonStopFloatingPoint nonStop;
+        const support::NonStopFloatingPoint nonStop;
         c.backendImpl->sync(state::driverSync(c));  // the forwarded commands also execute now
     }
     const GLuint name = c.backendImpl->newDriverList(lists.compilingMode);
@@ -666,7 +666,7 @@ GLSHIM_EXPORT void glEndList(void) {
 
 GLSHIM_EXPORT void glCallList(GLuint list) {
     GLSHIM_ENTRY(glCallList, list);
-    const state::NonStopFloatingPoint nonStop;  // no FP trap inside glshim (state/fp_env.hpp)
+    const support::NonStopFloatingPoint nonStop;  // no FP trap inside glshim (support/fp_env.hpp)
     Context* c = ctx();  // legal between Begin and End
     if (!c) return;
     if (recordCommand(*c, [list](Context& cc) { callList(cc, list); })) return;
@@ -675,7 +675,7 @@ GLSHIM_EXPORT void glCallList(GLuint list) {
 
 GLSHIM_EXPORT void glCallLists(GLsizei n, GLenum type, const GLvoid* lists) {
     GLSHIM_ENTRY(glCallLists, n, type, lists);
-    const state::NonStopFloatingPoint nonStop;
+    const support::NonStopFloatingPoint nonStop;
     Context* c = ctx();
     if (!c) return;
     if (compiling(*c)) {

@@ -71,7 +71,7 @@ void storeMaterial(Context* c, unsigned faces, GLenum pname, const float* p) {
 
 template <typename T>
 void material(GLenum face, GLenum pname, const T* p, bool scalar) {
-    const state::NonStopFloatingPoint nonStop;  // no FP trap inside glshim (state/fp_env.hpp)
+    const support::NonStopFloatingPoint nonStop;  // no FP trap inside glshim (support/fp_env.hpp)
     Context* c = ctx();  // legal between Begin and End (§2.6.3)
     if (!c) return;
     const unsigned faces = faceBits(face);
@@ -90,7 +90,7 @@ void material(GLenum face, GLenum pname, const T* p, bool scalar) {
 
 template <typename T>
 void getMaterial(GLenum face, GLenum pname, T* out) {
-    const state::NonStopFloatingPoint nonStop;  // widening a stored signaling NaN raises invalid
+    const support::NonStopFloatingPoint nonStop;  // widening a stored signaling NaN raises invalid
     Context* c = ctxOutsideBeginEnd();
     if (!c) return;
     if ((face != GL_FRONT && face != GL_BACK) || materialPnameSize(pname) == 0 || pname == GL_AMBIENT_AND_DIFFUSE)

@@ -125,99 +125,99 @@ GLSHIM_EXPORT void glLoadIdentity(void) {
 }
 GLSHIM_EXPORT void glLoadMatrixf(const GLfloat* m) {
     GLSHIM_ENTRY(glLoadMatrixf, m);
-    const state::NonStopFloatingPoint nonStop;  // before any float argument is widened
+    const support::NonStopFloatingPoint nonStop;  // before any float argument is widened
     GLSHIM_COMPILE_V(GLfloat, 16, 16, m, glLoadMatrixf(P_));
     matrixv(m, true, false);
 }
 GLSHIM_EXPORT void glLoadMatrixd(const GLdouble* m) {
     GLSHIM_ENTRY(glLoadMatrixd, m);
-    const state::NonStopFloatingPoint nonStop;  // before any float argument is widened
+    const support::NonStopFloatingPoint nonStop;  // before any float argument is widened
     GLSHIM_COMPILE_V(GLdouble, 16, 16, m, glLoadMatrixd(P_));
     matrixv(m, true, false);
 }
 GLSHIM_EXPORT void glMultMatrixf(const GLfloat* m) {
     GLSHIM_ENTRY(glMultMatrixf, m);
-    const state::NonStopFloatingPoint nonStop;  // before any float argument is widened
+    const support::NonStopFloatingPoint nonStop;  // before any float argument is widened
     GLSHIM_COMPILE_V(GLfloat, 16, 16, m, glMultMatrixf(P_));
     matrixv(m, false, false);
 }
 GLSHIM_EXPORT void glMultMatrixd(const GLdouble* m) {
     GLSHIM_ENTRY(glMultMatrixd, m);
-    const state::NonStopFloatingPoint nonStop;  // before any float argument is widened
+    const support::NonStopFloatingPoint nonStop;  // before any float argument is widened
     GLSHIM_COMPILE_V(GLdouble, 16, 16, m, glMultMatrixd(P_));
     matrixv(m, false, false);
 }
 GLSHIM_EXPORT void glLoadTransposeMatrixf(const GLfloat* m) {
     GLSHIM_ENTRY(glLoadTransposeMatrixf, m);
-    const state::NonStopFloatingPoint nonStop;  // before any float argument is widened
+    const support::NonStopFloatingPoint nonStop;  // before any float argument is widened
     GLSHIM_COMPILE_V(GLfloat, 16, 16, m, glLoadTransposeMatrixf(P_));
     matrixv(m, true, true);
 }
 GLSHIM_EXPORT void glLoadTransposeMatrixd(const GLdouble* m) {
     GLSHIM_ENTRY(glLoadTransposeMatrixd, m);
-    const state::NonStopFloatingPoint nonStop;  // before any float argument is widened
+    const support::NonStopFloatingPoint nonStop;  // before any float argument is widened
     GLSHIM_COMPILE_V(GLdouble, 16, 16, m, glLoadTransposeMatrixd(P_));
     matrixv(m, true, true);
 }
 GLSHIM_EXPORT void glMultTransposeMatrixf(const GLfloat* m) {
     GLSHIM_ENTRY(glMultTransposeMatrixf, m);
-    const state::NonStopFloatingPoint nonStop;  // before any float argument is widened
+    const support::NonStopFloatingPoint nonStop;  // before any float argument is widened
     GLSHIM_COMPILE_V(GLfloat, 16, 16, m, glMultTransposeMatrixf(P_));
     matrixv(m, false, true);
 }
 GLSHIM_EXPORT void glMultTransposeMatrixd(const GLdouble* m) {
     GLSHIM_ENTRY(glMultTransposeMatrixd, m);
-    const state::NonStopFloatingPoint nonStop;  // before any float argument is widened
+    const support::NonStopFloatingPoint nonStop;  // before any float argument is widened
     GLSHIM_COMPILE_V(GLdouble, 16, 16, m, glMultTransposeMatrixd(P_));
     matrixv(m, false, true);
 }
 
 GLSHIM_EXPORT void glTranslatef(GLfloat x, GLfloat y, GLfloat z) {
     GLSHIM_ENTRY(glTranslatef, x, y, z);
-    const state::NonStopFloatingPoint nonStop;  // before any float argument is widened
+    const support::NonStopFloatingPoint nonStop;  // before any float argument is widened
     GLSHIM_COMPILE(glTranslatef(x, y, z));
     apply(translation(x, y, z), false);
 }
 GLSHIM_EXPORT void glTranslated(GLdouble x, GLdouble y, GLdouble z) {
     GLSHIM_ENTRY(glTranslated, x, y, z);
-    const state::NonStopFloatingPoint nonStop;  // before any float argument is widened
+    const support::NonStopFloatingPoint nonStop;  // before any float argument is widened
     GLSHIM_COMPILE(glTranslated(x, y, z));
     apply(translation(x, y, z), false);
 }
 GLSHIM_EXPORT void glScalef(GLfloat x, GLfloat y, GLfloat z) {
     GLSHIM_ENTRY(glScalef, x, y, z);
-    const state::NonStopFloatingPoint nonStop;  // before any float argument is widened
+    const support::NonStopFloatingPoint nonStop;  // before any float argument is widened
     GLSHIM_COMPILE(glScalef(x, y, z));
     apply(scaling(x, y, z), false);
 }
 GLSHIM_EXPORT void glScaled(GLdouble x, GLdouble y, GLdouble z) {
     GLSHIM_ENTRY(glScaled, x, y, z);
-    const state::NonStopFloatingPoint nonStop;  // before any float argument is widened
+    const support::NonStopFloatingPoint nonStop;  // before any float argument is widened
     GLSHIM_COMPILE(glScaled(x, y, z));
     apply(scaling(x, y, z), false);
 }
 GLSHIM_EXPORT void glRotatef(GLfloat a, GLfloat x, GLfloat y, GLfloat z) {
     GLSHIM_ENTRY(glRotatef, a, x, y, z);
-    const state::NonStopFloatingPoint nonStop;  // before any float argument is widened
+    const support::NonStopFloatingPoint nonStop;  // before any float argument is widened
     GLSHIM_COMPILE(glRotatef(a, x, y, z));
     apply(rotation(a, x, y, z), false);
 }
 GLSHIM_EXPORT void glRotated(GLdouble a, GLdouble x, GLdouble y, GLdouble z) {
     GLSHIM_ENTRY(glRotated, a, x, y, z);
-    const state::NonStopFloatingPoint nonStop;  // before any float argument is widened
+    const support::NonStopFloatingPoint nonStop;  // before any float argument is widened
     GLSHIM_COMPILE(glRotated(a, x, y, z));
     apply(rotation(a, x, y, z), false);
 }
 
 GLSHIM_EXPORT void glFrustum(GLdouble l, GLdouble r, GLdouble b, GLdouble t, GLdouble n, GLdouble f) {
     GLSHIM_ENTRY(glFrustum, l, r, b, t, n, f);
-    const state::NonStopFloatingPoint nonStop;  // before any float argument is widened
+    const support::NonStopFloatingPoint nonStop;  // before any float argument is widened
     GLSHIM_COMPILE(glFrustum(l, r, b, t, n, f));
     frustum(l, r, b, t, n, f);
 }
 GLSHIM_EXPORT void glOrtho(GLdouble l, GLdouble r, GLdouble b, GLdouble t, GLdouble n, GLdouble f) {
     GLSHIM_ENTRY(glOrtho, l, r, b, t, n, f);
-    const state::NonStopFloatingPoint nonStop;  // before any float argument is widened
+    const support::NonStopFloatingPoint nonStop;  // before any float argument is widened
     GLSHIM_COMPILE(glOrtho(l, r, b, t, n, f));
     ortho(l, r, b, t, n, f);
 }
@@ -255,7 +255,7 @@ GLSHIM_EXPORT void glViewport(GLint x, GLint y, GLsizei w, GLsizei h) {
 
 GLSHIM_EXPORT void glDepthRange(GLclampd n, GLclampd f) {
     GLSHIM_ENTRY(glDepthRange, n, f);
-    const state::NonStopFloatingPoint nonStop;  // before any float argument is widened
+    const support::NonStopFloatingPoint nonStop;  // before any float argument is widened
     GLSHIM_COMPILE(glDepthRange(n, f));
     Context* c = ctxOutsideBeginEnd();
     if (!c) return;

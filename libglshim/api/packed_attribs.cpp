@@ -41,37 +41,37 @@ bool word(const GLuint* p, GLuint* out) {
 }
 
 void vertexP(int n, GLenum type, GLuint w) {
-    const state::NonStopFloatingPoint nonStop;
+    const support::NonStopFloatingPoint nonStop;
     float v[4];
     if (!unpack(type, w, false, v)) return;
     glVertex4f(v[0], v[1], n > 2 ? v[2] : 0.0f, n > 3 ? v[3] : 1.0f);
 }
 void texCoordP(int n, GLenum type, GLuint w) {
-    const state::NonStopFloatingPoint nonStop;
+    const support::NonStopFloatingPoint nonStop;
     float v[4];
     if (!unpack(type, w, false, v)) return;
     glTexCoord4f(v[0], n > 1 ? v[1] : 0.0f, n > 2 ? v[2] : 0.0f, n > 3 ? v[3] : 1.0f);
 }
 void multiTexCoordP(GLenum unit, int n, GLenum type, GLuint w) {
-    const state::NonStopFloatingPoint nonStop;
+    const support::NonStopFloatingPoint nonStop;
     float v[4];
     if (!unpack(type, w, false, v)) return;
     glMultiTexCoord4f(unit, v[0], n > 1 ? v[1] : 0.0f, n > 2 ? v[2] : 0.0f, n > 3 ? v[3] : 1.0f);
 }
 void normalP(GLenum type, GLuint w) {
-    const state::NonStopFloatingPoint nonStop;
+    const support::NonStopFloatingPoint nonStop;
     float v[4];
     if (!unpack(type, w, true, v)) return;
     glNormal3f(v[0], v[1], v[2]);
 }
 void colorP(int n, GLenum type, GLuint w) {
-    const state::NonStopFloatingPoint nonStop;
+    const support::NonStopFloatingPoint nonStop;
     float v[4];
     if (!unpack(type, w, true, v)) return;
     glColor4f(v[0], v[1], v[2], n > 3 ? v[3] : 1.0f);
 }
 void secondaryColorP(GLenum type, GLuint w) {
-    const state::NonStopFloatingPoint nonStop;
+    const support::NonStopFloatingPoint nonStop;
     float v[4];
     if (!unpack(type, w, true, v)) return;
     glSecondaryColor3f(v[0], v[1], v[2]);

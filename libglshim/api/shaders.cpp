@@ -8,7 +8,7 @@
 
 #include "api/common.hpp"
 #include "api/passthrough.hpp"
-#include "backends/forward/forwarding.hpp"
+#include "api/forwarding.hpp"
 #include "backends/forward/passthrough.hpp"
 
 namespace glshim::api {
@@ -112,7 +112,7 @@ bool passThrough(Context& c) {
 }
 
 void syncForPassThrough(Context& c) {
-    const state::NonStopFloatingPoint nonStop;
+    const support::NonStopFloatingPoint nonStop;
     backends::DriverSync s = state::driverSync(c);
     backends::DriverLighting lighting;
     if (vertexStageIsProgram(c)) {
@@ -133,7 +133,7 @@ namespace fw = glshim::forward;
     GLSHIM_EXPORT ret name params {                                                                 \
         GLSHIM_ENTRY(name, GLSHIM_UNPAREN args);                                                    \
         Context* c = ctx();                                                                         \
-        if (!fw::beforeCall(fw::kCoreProfile, #name)) return decltype(::name args)();               \
+        if (!glshim::api::beforeCall(glshim::api::kCoreProfile, #name)) return decltype(::name args)(); \
         shaderCommand(c, pipeline);                                                                 \
         after;                                                                                      \
         GLSHIM_CALL_DRIVER(name, GLSHIM_UNPAREN args);                                              \
@@ -156,7 +156,7 @@ GLSHIM_SHADER_COMMAND(void, glUseProgramStages, (GLuint pipeline, GLbitfield sta
 GLSHIM_EXPORT GLuint glCreateShaderProgramv(GLenum type, GLsizei count, const GLchar* const* strings) {
     GLSHIM_ENTRY(glCreateShaderProgramv, type, count, strings);
     Context* c = ctx();
-    if (!fw::beforeCall(fw::kCoreProfile, "glCreateShaderProgramv")) return 0;
+    if (!glshim::api::beforeCall(glshim::api::kCoreProfile, "glCreateShaderProgramv")) return 0;
     shaderCommand(c);
     static constinit fw::Proc<decltype(&::glCreateShaderProgramv)> driverFn("glCreateShaderProgramv");
     auto* f = driverFn.get();

@@ -4,7 +4,7 @@
 
 #include "api/common.hpp"
 #include "api/lists.hpp"
-#include "backends/forward/forwarding.hpp"
+#include "api/forwarding.hpp"
 
 namespace glshim::api {
 namespace {
@@ -37,7 +37,7 @@ void carried(Context& c, int unit, const glm::vec4& v) {
 
 template <int N, typename T>
 void multiTexCoord(GLenum target, const T* v) {
-    const state::NonStopFloatingPoint nonStop;
+    const support::NonStopFloatingPoint nonStop;
     Context* c = ctx();  // legal between Begin and End
     if (!c) return;
     if (!v) return nullArgument(*c);
@@ -53,7 +53,7 @@ void multiTexCoord(GLenum target, const T* v) {
 
 template <typename T>
 void fogCoord(const T* v) {
-    const state::NonStopFloatingPoint nonStop;
+    const support::NonStopFloatingPoint nonStop;
     Context* c = ctx();
     if (!c) return;
     if (!v) return nullArgument(*c);
@@ -67,7 +67,7 @@ void activeTexture(GLenum texture) {
     Context* c = ctxOutsideBeginEnd();
     if (!c) return;
     if (c->backendImpl && c->backendImpl->forwards()) {
-        if (!fw::beforeCall(fw::kCoreProfile, "glActiveTexture")) return;
+        if (!glshim::api::beforeCall(glshim::api::kCoreProfile, "glActiveTexture")) return;
         static constinit fw::Proc<void (*)(GLenum)> driverFn("glActiveTexture");
         if (auto* f = driverFn.get()) f(texture);
         // The driver's range of units (its combined image units) decides what is accepted.

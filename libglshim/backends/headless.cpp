@@ -1,20 +1,15 @@
-// Headless OSMesa contexts, pixel read-back and PNG output (glshimCreateContext, glshimReadPixels, glshimWritePNG).
+// Headless OSMesa drawables for the contexts glshimCreateContext makes (forward and core backends).
 #include "backends/headless.hpp"
 
 #include <GL/gl.h>
 #include <dlfcn.h>
-#include <png.h>
 
-#include <cstdio>
 #include <cstdlib>
 #include <memory>
 #include <new>
 
 #include "backends/forward/driver_libraries.hpp"
-#include "backends/forward/proc.hpp"
-#include "api/common.hpp"
-#include "state/handle.hpp"
-#include "state/log.hpp"
+#include "support/log.hpp"
 
 namespace glshim::backends {
 
@@ -74,7 +69,7 @@ struct Surface {
         }
         if (!fits) {
             if (ask) release();  // the 1x1 binding
-            state::warnOnce("glshimMakeCurrent: the headless context is larger than the driver's "
+            support::warnOnce("glshimMakeCurrent: the headless context is larger than the driver's "
                             "GL_MAX_VIEWPORT_DIMS; not made current");
             return false;
         }
@@ -83,7 +78,7 @@ struct Surface {
         return true;
     }
     static bool refused() {
-        state::warnOnce("OSMesa refused to make a headless context current");
+        support::warnOnce("OSMesa refused to make a headless context current");
         release();
         return false;
     }
@@ -103,21 +98,20 @@ struct Surface {
 
 }  // namespace
 
-GlshimContext* createHeadlessContext(const GlshimContextDesc& desc) {
+std::optional<HeadlessDrawable> createHeadlessDrawable(bool core, int width, int height) {
     const OSMesa& o = osmesa();
     if (!o.ok) {
-        state::warnOnce("OSMesa (libOSMesa.so.8) is not available: no headless context");
-        return nullptr;
+        support::warnOnce("OSMesa (libOSMesa.so.8) is not available: no headless context");
+        return std::nullopt;
     }
-    const bool core = desc.backend == GLSHIM_BACKEND_CORE;
-    const int w = desc.width > 0 ? desc.width : 1, h = desc.height > 0 ? desc.height : 1;
+    const int w = width > 0 ? width : 1, h = height > 0 ? height : 1;
     // NOTE: calloc, not a vector: a large buffer is mapped on demand (nothing is touched before
     // the driver accepts the size), and a size that cannot be had is a NULL context, not an abort.
     std::unique_ptr<Surface> surface(new (std::nothrow) Surface);
     if (surface) surface->pixels = static_cast<unsigned char*>(std::calloc(static_cast<std::size_t>(w) * static_cast<std::size_t>(h), 4));
     if (!surface || !surface->pixels) {
-        state::warnOnce("glshimCreateContext: no memory for the drawable's pixels: no headless context");
-        return nullptr;
+        support::warnOnce("glshimCreateContext: no memory for the drawable's pixels: no headless context");
+        return std::nullopt;
     }
     surface->width = w;
     surface->height = h;
@@ -129,58 +123,18 @@ GlshimContext* createHeadlessContext(const GlshimContextDesc& desc) {
                                kOsmesaProfile, kOsmesaCoreProfile, kOsmesaMajor, 3, kOsmesaMinor, 3, 0};
     surface->context = o.createAttribs(core ? coreAttribs : compatAttribs, nullptr);
     if (!surface->context) {
-        state::warnOnce(core ? "OSMesa could not create a 3.3 core-profile context: no core headless context"
+        support::warnOnce(core ? "OSMesa could not create a 3.3 core-profile context: no core headless context"
                              : "OSMesa could not create a compatibility context: no forward headless context");
-        return nullptr;
+        return std::nullopt;
     }
-    GlshimContext* handle = state::newContext(core ? GLSHIM_BACKEND_CORE : GLSHIM_BACKEND_FORWARD);
-    if (!handle) return nullptr;
-    try {
-        std::shared_ptr<Surface> s(std::move(surface));
-        handle->onMakeCurrent = [s] { return s->bind(); };
-        handle->onRelease = &Surface::release;
-        handle->onDestroy = [s] { s->destroy(); };
-    } catch (const std::bad_alloc&) {
-        state::destroyHandle(handle);  // the surface goes with the last copy of s
-        return nullptr;
-    }
-    handle->impl.viewport.viewport = {0, 0, w, h};
-    return handle;
+    std::shared_ptr<Surface> s(std::move(surface));
+    HeadlessDrawable d;
+    d.bind = [s] { return s->bind(); };
+    d.release = &Surface::release;
+    d.destroy = [s] { s->destroy(); };
+    d.width = w;
+    d.height = h;
+    return d;
 }
 
 }  // namespace glshim::backends
-
-GLSHIM_EXPORT int glshimReadPixels(int x, int y, int width, int height, unsigned char* rgba) {
-    static constinit glshim::forward::Proc<void (*)(GLint, GLint, GLsizei, GLsizei, GLenum, GLenum, void*)> readPixels(
-        "glReadPixels");
-    static constinit glshim::forward::Proc<void (*)(GLenum, GLint)> pixelStorei("glPixelStorei");
-    static constinit glshim::forward::Proc<void (*)()> finish("glFinish");
-    if (!rgba || width <= 0 || height <= 0 || !readPixels.get() || !pixelStorei.get()) return 0;
-    if (auto* f = finish.get()) f();
-    pixelStorei.get()(GL_PACK_ALIGNMENT, 1);
-    readPixels.get()(x, y, width, height, GL_RGBA, GL_UNSIGNED_BYTE, rgba);
-    return 1;
-}
-
-GLSHIM_EXPORT int glshimWritePNG(const char* path, int width, int height, const unsigned char* rgba) {
-    if (!path || !rgba || width <= 0 || height <= 0) return 0;
-    FILE* f = std::fopen(path, "wb");
-    if (!f) return 0;
-    png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
-    png_infop info = png ? png_create_info_struct(png) : nullptr;
-    if (!png || !info || setjmp(png_jmpbuf(png))) {
-        png_destroy_write_struct(&png, &info);
-        std::fclose(f);
-        return 0;
-    }
-    png_init_io(png, f);
-    png_set_IHDR(png, info, static_cast<png_uint_32>(width), static_cast<png_uint_32>(height), 8,
-                 PNG_COLOR_TYPE_RGBA, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
-    png_write_info(png, info);
-    // GL rows run bottom-up; PNG rows top-down.
-    for (int row = height - 1; row >= 0; --row)
-        png_write_row(png, rgba + static_cast<std::size_t>(row) * static_cast<std::size_t>(width) * 4);
-    png_write_end(png, nullptr);
-    png_destroy_write_struct(&png, &info);
-    return std::fclose(f) == 0;
-}

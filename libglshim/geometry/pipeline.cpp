@@ -13,7 +13,7 @@
 #include "kernels/reference.hpp"
 #include "kernels/simd.hpp"
 #include "state/context.hpp"
-#include "state/fp_env.hpp"
+#include "support/fp_env.hpp"
 
 namespace glshim::geometry {
 
@@ -435,7 +435,7 @@ SoaView Pipeline::Pending::view() const {
 }
 
 void Pipeline::flushFull(state::Context& c) {
-    const state::NonStopFloatingPoint nonStop;  // no FP trap inside glshim (state/fp_env.hpp)
+    const support::NonStopFloatingPoint nonStop;  // no FP trap inside glshim (support/fp_env.hpp)
     flushLighting(c);
 }
 

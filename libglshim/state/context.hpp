@@ -158,7 +158,7 @@ struct Context {
     GLenum passthroughMode = GL_POINTS;  // the last passed-through block's mode
 
     // Counts the entry points glshim ran (GLSHIM_ENTRY): the driver's copy of glshim's state is
-    // brought up to date before a forwarded command only when it moved (forward::beforeCall).
+    // brought up to date before a forwarded command only when it moved (glshim::api::beforeCall).
     std::uint64_t stateEpoch = 0;
     std::uint64_t syncedEpoch = ~std::uint64_t{0};
 

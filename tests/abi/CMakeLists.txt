@@ -14,3 +14,6 @@ if(GLSHIM_SANITIZE)
   # The programs are plain C; the sanitizer runtime comes in with libglshim.so.
   set_tests_properties(link_as_needed PROPERTIES ENVIRONMENT "ASAN_OPTIONS=verify_asan_link_order=0:detect_leaks=0")
 endif()
+
+# The library's floors: each folder of libglshim/ includes only itself and the floors below it.
+add_test(NAME layering COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/layers.py ${PROJECT_SOURCE_DIR}/libglshim)

@@ -3,7 +3,7 @@
 
 #include "glshim/glshim.h"
 #include "kernels/reference.hpp"
-#include "state/handle.hpp"
+#include "api/handle.hpp"
 #include "stress/reference_path.hpp"
 
 namespace glshim::test::stress {

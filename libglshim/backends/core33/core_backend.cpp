@@ -7,7 +7,7 @@
 
 #include "backends/core33/core_driver.hpp"
 #include "backends/core33/legacy_features.hpp"
-#include "state/log.hpp"
+#include "support/log.hpp"
 
 namespace glshim::backends {
 
@@ -86,7 +86,7 @@ bool CoreBackend::ensureObjects() {
                                     reinterpret_cast<const void*>(a.offset));
     }
     if (!vao_ || !vbo_) {
-        state::warnOnce("core backend: could not create its vertex array and buffer; nothing is drawn");
+        support::warnOnce("core backend: could not create its vertex array and buffer; nothing is drawn");
         broken_ = true;
     }
     return !broken_;
@@ -149,7 +149,7 @@ void CoreBackend::drawPrimitives(const PrimitiveBatch& batch) {
         checkedDriver_ = true;
         if (!d.complete()) {
             broken_ = true;
-            state::warnOnce("core backend: the driver lacks GL 3.3 core entry points; nothing is drawn");
+            support::warnOnce("core backend: the driver lacks GL 3.3 core entry points; nothing is drawn");
             return;
         }
     }

@@ -4,7 +4,7 @@
 #include <GL/gl.h>
 #include <GL/glext.h>
 
-#include "backends/forward/forwarding.hpp"
+#include "backends/forward/proc.hpp"
 
 namespace glshim::backends::core33 {
 

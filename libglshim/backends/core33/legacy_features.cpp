@@ -9,7 +9,7 @@
 #include <set>
 #include <string>
 
-#include "state/log.hpp"
+#include "support/log.hpp"
 
 namespace glshim::backends::core33 {
 
@@ -167,7 +167,7 @@ bool firstTime(const char* feature) {
 
 template <typename Message>
 void warnFeatureOnce(const char* feature, Message message) {
-    if (firstTime(feature)) state::warnOnce(message());
+    if (firstTime(feature)) support::warnOnce(message());
 }
 
 }  // namespace

@@ -4,7 +4,7 @@
 #include <vector>
 
 #include "backends/core33/core_driver.hpp"
-#include "state/log.hpp"
+#include "support/log.hpp"
 
 namespace glshim::backends::core33 {
 
@@ -75,7 +75,7 @@ GLuint compile(GLenum type, const std::string& source) {
     GLint ok = GL_FALSE;
     d.getShaderiv.get()(shader, GL_COMPILE_STATUS, &ok);
     if (!ok) {
-        state::warnOnce(std::string("core backend: a generated ") + (type == GL_VERTEX_SHADER ? "vertex" : "fragment") +
+        support::warnOnce(std::string("core backend: a generated ") + (type == GL_VERTEX_SHADER ? "vertex" : "fragment") +
                         " shader does not compile: " + infoLog(shader, false));
         d.deleteShader.get()(shader);
         return 0;
@@ -103,7 +103,7 @@ Program build(const ProgramKey& key) {
     GLint ok = GL_FALSE;
     d.getProgramiv.get()(prog, GL_LINK_STATUS, &ok);
     if (!ok) {
-        state::warnOnce("core backend: a generated program does not link: " + infoLog(prog, true));
+        support::warnOnce("core backend: a generated program does not link: " + infoLog(prog, true));
         d.deleteProgram.get()(prog);
         return p;
     }
@@ -116,7 +116,7 @@ Program build(const ProgramKey& key) {
         d.useProgram.get()(prog);
         d.uniform1i.get()(d.getUniformLocation.get()(prog, "uTexture"), kTextureUnit);
     }
-    state::logDebug("core backend: built program " + std::to_string(prog) + " for key " +
+    support::logDebug("core backend: built program " + std::to_string(prog) + " for key " +
                     std::to_string(key.packed()));
     return p;
 }

@@ -10,7 +10,7 @@
 #include <string>
 
 #include "backends/forward/proc.hpp"
-#include "state/log.hpp"
+#include "support/log.hpp"
 
 namespace glshim::backends::core33 {
 
@@ -67,7 +67,7 @@ std::optional<GlshimBackend> backendFromEnvironment() {
     if (!v || !*v) return std::nullopt;
     if (std::strcmp(v, "forward") == 0) return GLSHIM_BACKEND_FORWARD;
     if (std::strcmp(v, "core") == 0) return GLSHIM_BACKEND_CORE;
-    state::warnOnce(std::string("GLSHIM_BACKEND=") + v + " is not forward or core; using the default");
+    support::warnOnce(std::string("GLSHIM_BACKEND=") + v + " is not forward or core; using the default");
     return std::nullopt;
 }
 
@@ -99,7 +99,7 @@ DriverContextChoice chooseForCurrentDriverContext(std::optional<GlshimBackend> r
             c.description += ", compatibility profile: core backend (GLSHIM_BACKEND=core)";
             return c;
         }
-        state::warnOnce("GLSHIM_BACKEND=core needs GL 3.3; this context offers " + std::to_string(p.major) + "." +
+        support::warnOnce("GLSHIM_BACKEND=core needs GL 3.3; this context offers " + std::to_string(p.major) + "." +
                         std::to_string(p.minor) + ": using the forward backend");
     }
     c.backend = GLSHIM_BACKEND_FORWARD;

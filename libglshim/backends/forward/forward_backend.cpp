@@ -5,7 +5,7 @@
 #include <cstring>
 #include <vector>
 
-#include "backends/forward/forwarding.hpp"
+#include "backends/forward/proc.hpp"
 
 namespace glshim::backends {
 

@@ -1,5 +1,5 @@
 // Diagnostics on stderr, GLSHIM_LOG=off|warn|info|debug; warnings are printed once per message.
-#include "state/log.hpp"
+#include "support/log.hpp"
 
 #include <cstdio>
 #include <cstdlib>
@@ -7,7 +7,7 @@
 #include <mutex>
 #include <set>
 
-namespace glshim::state {
+namespace glshim::support {
 
 LogLevel logLevel() {
     static const LogLevel level = [] {
@@ -39,4 +39,4 @@ void logDebug(const std::string& message) {
     if (logLevel() >= LogLevel::Debug) std::fprintf(stderr, "glshim: debug: %s\n", message.c_str());
 }
 
-}  // namespace glshim::state
+}  // namespace glshim::support

@@ -12,7 +12,7 @@
 #include "api/lists.hpp"
 #include "backends/forward/proc.hpp"
 
-namespace glshim::forward {
+namespace glshim::api {
 
 // What a generated forwarder tells beforeCall about its command.
 enum CallFlags : unsigned {
@@ -51,28 +51,28 @@ bool compilesInGlshim(state::Context& c);
 void notCompiled(const char* name);
 
 // Every forwarder glshim generates, by name (gl, glx, egl, osmesa), for get-proc-address.
-extern const ForwarderEntry kGlForwarders[];
+extern const forward::ForwarderEntry kGlForwarders[];
 extern const std::size_t kGlForwarderCount;
-extern const ForwarderEntry kGlxForwarders[];
+extern const forward::ForwarderEntry kGlxForwarders[];
 extern const std::size_t kGlxForwarderCount;
-extern const ForwarderEntry kEglForwarders[];
+extern const forward::ForwarderEntry kEglForwarders[];
 extern const std::size_t kEglForwarderCount;
-extern const ForwarderEntry kOsmesaForwarders[];
+extern const forward::ForwarderEntry kOsmesaForwarders[];
 extern const std::size_t kOsmesaForwarderCount;
 
-}  // namespace glshim::forward
+}  // namespace glshim::api
 
 // Where glshim keeps the list being compiled (compilesInGlshim), records `call` (re-issuing this
 // entry point with by-value arguments) and returns under GL_COMPILE.
-#define GLSHIM_COMPILE_FORWARDED(call) GLSHIM_COMPILE_IF(::glshim::forward::compilesInGlshim(*rc_), call)
+#define GLSHIM_COMPILE_FORWARDED(call) GLSHIM_COMPILE_IF(::glshim::api::compilesInGlshim(*rc_), call)
 // As GLSHIM_COMPILE_FORWARDED for a v-form: copies `count` (≤ N) elements of `ptr` now; `call` uses P_.
 #define GLSHIM_COMPILE_FORWARDED_V(T, N, count, ptr, call) \
-    GLSHIM_COMPILE_V_IF(::glshim::forward::compilesInGlshim(*rc_), T, N, count, ptr, call)
+    GLSHIM_COMPILE_V_IF(::glshim::api::compilesInGlshim(*rc_), T, N, count, ptr, call)
 
 // A forwarded command legal between glBegin and glEnd, while a list is compiled: glshim records it
 // itself where it keeps the list, or where a glBegin of the list is open (the driver could not
 // keep it among glshim's vertices); it returns under GL_COMPILE.
 #define GLSHIM_COMPILE_INSIDE_BEGIN_END(call) \
-    GLSHIM_COMPILE_IF(rc_->lists.block || ::glshim::forward::compilesInGlshim(*rc_), call)
+    GLSHIM_COMPILE_IF(rc_->lists.block || ::glshim::api::compilesInGlshim(*rc_), call)
 #define GLSHIM_COMPILE_INSIDE_BEGIN_END_V(T, N, count, ptr, call) \
-    GLSHIM_COMPILE_V_IF(rc_->lists.block || ::glshim::forward::compilesInGlshim(*rc_), T, N, count, ptr, call)
+    GLSHIM_COMPILE_V_IF(rc_->lists.block || ::glshim::api::compilesInGlshim(*rc_), T, N, count, ptr, call)

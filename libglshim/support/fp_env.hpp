@@ -7,7 +7,7 @@
 #include <xmmintrin.h>
 #endif
 
-namespace glshim::state {
+namespace glshim::support {
 
 // NOTE: glshim's arithmetic on hostile values leans on IEEE non-stop semantics: the evaluator and
 // the kernels let 1/0, 0·∞, ∞−∞, overflow and NaN comparisons happen and define the outcome
@@ -54,4 +54,4 @@ private:
     std::fenv_t saved_{};
 };
 
-}  // namespace glshim::state
+}  // namespace glshim::support

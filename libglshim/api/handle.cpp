@@ -1,5 +1,5 @@
 // Context handles: thread-local current context, per-driver-context state, GLSHIM_STATS at exit.
-#include "state/handle.hpp"
+#include "api/handle.hpp"
 
 #include <cstdio>
 #include <cstdlib>
@@ -14,9 +14,9 @@
 #include "backends/core33/core_backend.hpp"
 #include "backends/core33/selection.hpp"
 #include "backends/forward/forward_backend.hpp"
-#include "state/log.hpp"
+#include "support/log.hpp"
 
-namespace glshim::state {
+namespace glshim::api {
 
 namespace {
 
@@ -96,7 +96,7 @@ void drop(GlshimContext* handle) {
     if (dead) finishDestroy(handle);
 }
 
-// Makes handle the slot's context (state::makeCurrentHandle).
+// Makes handle the slot's context (api::makeCurrentHandle).
 bool switchCurrent(CurrentSlot& slot, GlshimContext* handle, bool bindDriver) {
     GlshimContext* old = slot.handle;
     if (old == handle) return !(bindDriver && handle && handle->onMakeCurrent) || handle->onMakeCurrent();
@@ -126,7 +126,7 @@ CurrentSlot::~CurrentSlot() { switchCurrent(*this, nullptr, true); }
 
 bool makeCurrentHandle(GlshimContext* handle, bool bindDriver) {
     if (!switchCurrent(tCurrent, handle, bindDriver)) return false;
-    Context* c = handle ? &handle->impl : nullptr;
+    state::Context* c = handle ? &handle->impl : nullptr;
     if (c && !c->driverLimitsRead && c->backend == GLSHIM_BACKEND_FORWARD && c->backendImpl) {
         // The stack depths a program sees are the driver's (Table 6.50 limits).
         c->driverLimitsRead = true;
@@ -217,7 +217,7 @@ GlshimContext* contextForDriver(const void* driverContext, const char* platform,
     char origin[512];
     std::snprintf(origin, sizeof origin, "%s context %p (%s), reached through %s", platform, driverContext,
                   choice.description.c_str(), via);
-    logInfo(origin);
+    support::logInfo(origin);
     if (!choice.backend) {
         std::lock_guard<std::mutex> lock(r.mutex);
         r.foreign.insert(driverContext);
@@ -272,4 +272,4 @@ void destroyContextForDriver(const void* driverContext, void (*destroyDriver)(vo
     }
 }
 
-}  // namespace glshim::state
+}  // namespace glshim::api

@@ -3,7 +3,7 @@
 
 #include <string>
 
-namespace glshim::state {
+namespace glshim::support {
 
 enum class LogLevel { Off = 0, Warn = 1, Info = 2, Debug = 3 };
 
@@ -12,4 +12,4 @@ void warnOnce(const std::string& message);
 void logInfo(const std::string& message);
 void logDebug(const std::string& message);
 
-}  // namespace glshim::state
+}  // namespace glshim::support

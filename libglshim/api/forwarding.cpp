@@ -1,67 +1,16 @@
-// Resolution of the driver's entry points and the per-call hook of forwarded commands (GL 2.1 §2.6.3, §5.4).
-#include "backends/forward/forwarding.hpp"
+// The per-call hook of glshim's generated forwarders: errors between Begin and End, display lists, driver sync (GL 2.1 §2.6.3, §5.4).
+#include "api/forwarding.hpp"
 
-#include <dlfcn.h>
-
-#include <cstdio>
-#include <cstring>
-#include <mutex>
-#include <set>
 #include <string>
 
 #include "api/passthrough.hpp"
 #include "backends/core33/legacy_features.hpp"
 #include "backends/forward/driver_libraries.hpp"
 #include "state/context.hpp"
-#include "state/fp_env.hpp"
-#include "state/log.hpp"
+#include "support/fp_env.hpp"
+#include "support/log.hpp"
 
-namespace glshim::forward {
-
-namespace {
-
-using GetProc = void* (*)(const char*);
-
-// A symbol of glshim's own (glshim's handle may answer where the program dlopened glshim as a GL
-// library): never the driver's.
-bool isOwn(void* p) {
-    Dl_info info{};
-    static const void* selfBase = [] {
-        Dl_info self{};
-        return dladdr(reinterpret_cast<void*>(&isOwn), &self) ? self.dli_fbase : nullptr;
-    }();
-    return p && dladdr(p, &info) && info.dli_fbase == selfBase;
-}
-
-}  // namespace
-
-void* driverSym(const char* name) {
-    if (void* p = dlsym(RTLD_NEXT, name); p && !isOwn(p)) return p;
-    if (void* p = librarySymbol(name)) return p;
-    // Entry points a driver only hands out through its get-proc-address.
-    static const char* const kGetProcs[] = {"OSMesaGetProcAddress", "glXGetProcAddressARB", "eglGetProcAddress"};
-    const bool windowSystem = std::strncmp(name, "glX", 3) == 0 || std::strncmp(name, "egl", 3) == 0 ||
-                              std::strncmp(name, "OSMesa", 6) == 0;
-    for (const char* gp : kGetProcs) {
-        // A GL name from the get-proc-address of the current platform's library first.
-        void* f = dlsym(RTLD_NEXT, gp);
-        if (!f || isOwn(f)) f = loadedSymbol(gp);
-        if (!f) continue;
-        if (windowSystem && std::strncmp(name, gp, 3) != 0) continue;
-        if (void* p = reinterpret_cast<GetProc>(f)(name); p && !isOwn(p)) return p;
-    }
-    return nullptr;
-}
-
-void missingDriverFunction(const char* name, const char* library) {
-    // One line per name (the library itself, when missing, was named by systemLibrary already).
-    static std::mutex m;
-    static std::set<std::string> seen;
-    std::lock_guard<std::mutex> lock(m);
-    if (!seen.insert(name).second) return;
-    std::fprintf(stderr, "glshim: error: %s is not provided by %s (or %s is missing): the call does nothing\n", name,
-                 library, library);
-}
+namespace glshim::api {
 
 namespace {
 
@@ -126,7 +75,7 @@ bool before(unsigned flags, const char* name, const float* rasterPosition) {
         c->syncedEpoch = c->stateEpoch;
         return true;
     }
-    const state::NonStopFloatingPoint nonStop;  // driverSync lights the raster position
+    const support::NonStopFloatingPoint nonStop;  // driverSync lights the raster position
     const bool lit = (flags & kRasterPos) && c->lighting.lightingEnabled;
     c->backendImpl->sync(state::driverSync(*c, (flags & kRasterPos) ? rasterPosition : nullptr));
     c->syncedEpoch = lit ? ~std::uint64_t{0} : c->stateEpoch;
@@ -146,7 +95,7 @@ bool compilesInGlshim(state::Context& c) { return !(c.backendImpl && c.backendIm
 void notCompiled(const char* name) {
     state::Context* c = state::current();
     if (!c || !api::compiling(*c) || (!compilesInGlshim(*c) && !c->passthroughBegin)) return;
-    state::warnOnce(std::string(name) + " is not recorded in display lists; it executes immediately");
+    support::warnOnce(std::string(name) + " is not recorded in display lists; it executes immediately");
 }
 
-}  // namespace glshim::forward
+}  // namespace glshim::api

@@ -19,13 +19,13 @@ struct GlshimContext {
     std::function<void()> onRelease;      // leaves the calling thread without that driver context
     std::string origin;  // what the context is and how glshim reached it (GLSHIM_LOG=info, GLSHIM_STATS)
     const void* driverContext = nullptr;  // the program's driver context it serves (contextForDriver)
-    // The thread it is current on (at most one: state::makeCurrentHandle), and a destruction
-    // waiting for it to let go (state::destroyHandle); both guarded by the context registry's mutex.
+    // The thread it is current on (at most one: api::makeCurrentHandle), and a destruction
+    // waiting for it to let go (api::destroyHandle); both guarded by the context registry's mutex.
     int currentThreads = 0;
     bool destroyRequested = false;
 };
 
-namespace glshim::state {
+namespace glshim::api {
 
 // Makes handle current on this thread (nullptr: none), and with bindDriver the driver context
 // glshim made for it (onMakeCurrent; a release or a switch to a context without one unbinds the
@@ -61,4 +61,4 @@ GlshimContext* newContext(GlshimBackend backend);
 void registerContext(GlshimContext* handle);
 void unregisterContext(GlshimContext* handle);
 
-}  // namespace glshim::state
+}  // namespace glshim::api
