@@ -1,6 +1,7 @@
 // Reading vertex arrays for a draw: resolution to memory, bounds, and the conversions of GL 2.1 §2.8 / Table 2.9.
 #pragma once
 
+#include <algorithm>
 #include <cstddef>
 #include <array>
 #include <cstdint>
@@ -138,5 +139,30 @@ void compactIndices(std::vector<std::uint32_t>& indices, std::vector<std::uint32
 // Indices per part of a large indexed draw, live (drawElementRun) or from a list: each part's
 // vertices are gathered and lit once, so what the draw needs beside its data is bounded.
 inline constexpr std::size_t kIndexPart = std::size_t{1} << 18;
+
+// Draws `count` indices of `mode` in parts of kIndexPart indices (live or from a list): `gather`
+// takes a part's referenced vertices (their element values, distinct and ascending) and returns
+// them as a view, lit once; the part's primitives follow its remapped indices. Carried
+// attributes (`extras`, a backends::ExtraAttributes with a mask and an elements pointer) are
+// fetched by serial when the assembly hands vertices on: serials run over the parts' vertices.
+template <typename Extras, typename Gather>
+void drawIndexParts(Context& c, GLenum mode, bool fromList, const std::uint32_t* indices, std::size_t count,
+                    Extras& extras, Gather&& gather) {
+    std::vector<std::uint32_t> part, referenced, serials;
+    c.pipeline.begin(c, mode, fromList, extras.mask ? &extras : nullptr);
+    for (std::size_t at = 0; at < count; at += kIndexPart) {
+        const std::size_t m = std::min(kIndexPart, count - at);
+        part.assign(indices + at, indices + at + m);
+        compactIndices(part, referenced);
+        geometry::SoaView v = gather(referenced);
+        if (extras.mask) {
+            v.serialBase = static_cast<std::uint32_t>(serials.size());
+            serials.insert(serials.end(), referenced.begin(), referenced.end());
+            extras.elements = serials.data();
+        }
+        c.pipeline.pushIndexed(c, v, part.data(), m);
+    }
+    c.pipeline.end(c);
+}
 
 }  // namespace glshim::api

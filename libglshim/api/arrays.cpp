@@ -365,25 +365,11 @@ bool restartIndex(Context& c, GLenum type, std::uint32_t* index) {
 // run over the parts' vertices in order (`serials`, 4 bytes each).
 void drawElementParts(Context& c, GLenum mode, const std::vector<std::uint32_t>& idx, DrawSources& s, BufferMaps& maps) {
     geometry::SoaBatch batch;
-    std::vector<std::uint32_t> unique;
     ArrayExtras extras;
     extras.resolve(c, &maps, c.texgenUsed);
-    std::vector<std::uint32_t> serials;
-    c.pipeline.begin(c, mode, false, extras.mask ? &extras : nullptr);
-    std::vector<std::uint32_t> part;
-    for (std::size_t at = 0; at < idx.size(); at += kIndexPart) {
-        const std::size_t m = std::min(kIndexPart, idx.size() - at);
-        part.assign(idx.begin() + static_cast<std::ptrdiff_t>(at), idx.begin() + static_cast<std::ptrdiff_t>(at + m));
-        compactIndices(part, unique);
-        geometry::SoaView v = gatherColumns(c, s, unique.data(), 0, unique.size(), batch);
-        if (extras.mask) {
-            v.serialBase = static_cast<std::uint32_t>(serials.size());
-            serials.insert(serials.end(), unique.begin(), unique.end());
-            extras.elements = serials.data();
-        }
-        c.pipeline.pushIndexed(c, v, part.data(), m);
-    }
-    c.pipeline.end(c);
+    drawIndexParts(c, mode, false, idx.data(), idx.size(), extras, [&](const std::vector<std::uint32_t>& unique) {
+        return gatherColumns(c, s, unique.data(), 0, unique.size(), batch);
+    });
 }
 
 // The indices `idx` (element values) as one primitive sequence of `mode`: each referenced vertex

@@ -445,27 +445,14 @@ bool recordIndexedGeometry(Context& c, GLenum mode, std::size_t unique, const Ga
             cc.pipeline.drawIndexed(cc, rec->mode, batch, rec->indices.data(), rec->indices.size(), true,
                                     extras.mask ? &extras : nullptr);
         } else {
-            // A large draw goes in parts of kIndexPart indices, as outside a list (drawElementRun):
-            // each part's vertices gathered from the list's and lit once, so the replay needs
-            // the part beside the list. Carried attributes are fetched by serial when the
-            // assembly hands vertices on: serials run over the parts' vertices (4 bytes each).
-            std::vector<std::uint32_t> part, referenced, serials;
+            // A large draw goes in parts of kIndexPart indices, as outside a list: each part's
+            // vertices gathered from the list's and lit once, so the replay needs the part
+            // beside the list.
             geometry::SoaBatch scratch;
-            cc.pipeline.begin(cc, rec->mode, true, extras.mask ? &extras : nullptr);
-            for (std::size_t at = 0; at < rec->indices.size(); at += kIndexPart) {
-                const std::size_t m = std::min(kIndexPart, rec->indices.size() - at);
-                const auto from = rec->indices.begin() + static_cast<std::ptrdiff_t>(at);
-                part.assign(from, from + static_cast<std::ptrdiff_t>(m));
-                compactIndices(part, referenced);
-                geometry::SoaView v = geometry::gatherView(batch, referenced.data(), referenced.size(), scratch);
-                if (extras.mask) {
-                    v.serialBase = static_cast<std::uint32_t>(serials.size());
-                    serials.insert(serials.end(), referenced.begin(), referenced.end());
-                    extras.elements = serials.data();
-                }
-                cc.pipeline.pushIndexed(cc, v, part.data(), m);
-            }
-            cc.pipeline.end(cc);
+            drawIndexParts(cc, rec->mode, true, rec->indices.data(), rec->indices.size(), extras,
+                           [&](const std::vector<std::uint32_t>& referenced) {
+                               return geometry::gatherView(batch, referenced.data(), referenced.size(), scratch);
+                           });
         }
         // As the recorded sequence of array elements would leave them (the last vertex's values).
         applyAttribs(cc, rec->unique.at(rec->indices.back()), rec->attribs);
