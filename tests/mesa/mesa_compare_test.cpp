@@ -13,6 +13,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <map>
 #include <optional>
 #include <string>
@@ -33,19 +34,25 @@ namespace mesa = glshim::test::mesa;
 
 constexpr double kTolerance = 2e-3;
 constexpr int kVertices = 16;
-// Rendered readback: 5000 scenes in oracle processes of 125 scenes, two at a time (one per core).
-// NOTE: Mesa's time per scene grows with the number of scenes one process has drawn
-// (seeds 2000-2399: 52 s in one process, 8 s in four of 100), so short processes keep the
-// whole run linear in the number of scenes.
+// Rendered readback: oracle processes of 125 scenes, two at a time (one per core). The suite
+// compares 1000 scenes; GLSHIM_MESA_SCENES asks for more (`./run mesa` takes 5000).
+// NOTE: the time is Mesa's, compiling each scene's own fixed-function shaders with LLVM: about
+// 0.2 s of CPU a scene while Mesa's shader cache (~/.cache/mesa_shader_cache) is cold, as on a
+// fresh machine, and 0.015 s once it holds them.
 constexpr std::uint32_t kRenderFirstSeed = 0;
 constexpr std::uint32_t kRenderScenesPerJob = 125;
-constexpr int kRenderJobs = 40;
+constexpr int kDefaultRenderScenes = 1000;
 constexpr std::size_t kRenderProcesses = 2;
+int renderJobs() {
+    const char* v = std::getenv("GLSHIM_MESA_SCENES");
+    const long scenes = v != nullptr && *v != '\0' ? std::strtol(v, nullptr, 10) : kDefaultRenderScenes;
+    const long per = kRenderScenesPerJob;
+    return static_cast<int>(std::clamp((scenes + per - 1) / per, 1L, 100000L / per));
+}
 // Feedback readback is about 10x slower per new lighting state in Mesa: a smaller, separate set.
 constexpr std::uint32_t kFeedbackFirstSeed = 1000000;
 constexpr std::uint32_t kFeedbackScenes = 60;
-// A run that compares fewer scenes than this proves too little (a classifier gone wild).
-constexpr int kMinComparedRenderScenes = 2500;
+// A run that compares fewer than half its scenes proves too little (a classifier gone wild).
 constexpr int kMinComparedFeedbackScenes = 25;
 
 struct Part {
@@ -239,7 +246,8 @@ TEST(MesaCompare, RandomScenesMatchMesaRendered) {
     ASSERT_TRUE(scratch.ok());
     std::vector<std::string> files;
     std::vector<std::vector<std::string>> jobs;
-    for (int j = 0; j < kRenderJobs; ++j) {
+    const int renderJobCount = renderJobs();
+    for (int j = 0; j < renderJobCount; ++j) {
         files.push_back(scratch.file("render" + std::to_string(j) + ".bin"));
         jobs.push_back(oracleArgs(kRenderFirstSeed + static_cast<std::uint32_t>(j) * kRenderScenesPerJob,
                                   kRenderScenesPerJob, false, files.back()));
@@ -254,7 +262,7 @@ TEST(MesaCompare, RandomScenesMatchMesaRendered) {
     EXPECT_EQ(st.missing, 0);
     EXPECT_EQ(st.failingChannels, 0) << st.failingChannels << " channels differ by more than "
                                      << kTolerance << ":" << failureText(st);
-    EXPECT_GE(st.scenesCompared, kMinComparedRenderScenes);
+    EXPECT_GE(st.scenesCompared, renderJobCount * static_cast<int>(kRenderScenesPerJob) / 2);
 }
 
 // Primary colors from feedback mode (spec §10 "How to ask Mesa"), secondary from rendering.
