@@ -10,19 +10,23 @@ namespace glshim::api {
 namespace {
 
 void saveEnables(const Context& c, state::AttribEntry::Enables& e) {
-    e.lighting = c.lighting.lightingEnabled;
-    e.lights = c.lighting.lightEnabled;
-    e.colorMaterial = c.lighting.colorMaterialEnabled;
+    e.lighting = c.lighting().lightingEnabled;
+    e.lights = c.lighting().lightEnabled;
+    e.colorMaterial = c.lighting().colorMaterialEnabled;
     e.normalize = c.transform.normalizeEnabled;
     e.rescaleNormal = c.transform.rescaleNormalEnabled;
     e.other = c.other;
 }
 
 void restoreEnables(Context& c, const state::AttribEntry::Enables& e) {
-    const bool cmWas = c.lighting.colorMaterialEnabled;
-    c.lighting.lightingEnabled = e.lighting;
-    c.lighting.lightEnabled = e.lights;
-    c.lighting.colorMaterialEnabled = e.colorMaterial;
+    const state::LightingGroup& g = c.lighting();
+    const bool cmWas = g.colorMaterialEnabled;
+    if (g.lightingEnabled != e.lighting || g.lightEnabled != e.lights || g.colorMaterialEnabled != e.colorMaterial) {
+        state::LightingGroup& w = c.editLighting();
+        w.lightingEnabled = e.lighting;
+        w.lightEnabled = e.lights;
+        w.colorMaterialEnabled = e.colorMaterial;
+    }
     c.transform.normalizeEnabled = e.normalize;
     c.transform.rescaleNormalEnabled = e.rescaleNormal;
     c.other = e.other;
@@ -43,7 +47,7 @@ GLSHIM_EXPORT void glPushAttrib(GLbitfield mask) {
     if (static_cast<int>(c->attribStack.size()) >= c->maxAttribStackDepth) return c->setError(GL_STACK_OVERFLOW);
     glshim::state::AttribEntry e;
     e.mask = mask;
-    if (mask & GL_LIGHTING_BIT) e.lighting = c->lighting;
+    if (mask & GL_LIGHTING_BIT) e.lighting = c->lighting();
     if (mask & GL_ENABLE_BIT) saveEnables(*c, e.enables);
     if (mask & GL_TRANSFORM_BIT) e.transform = c->transform;
     if (mask & GL_CURRENT_BIT) e.current = c->current;
@@ -76,7 +80,7 @@ GLSHIM_EXPORT void glPopAttrib(void) {
     // NOTE: the saved lighting group (materials included) is copied back last, so with tracking
     // enabled the popped material wins until the next glColor (spec notes §10). Eye-space
     // positions come back as saved, not re-transformed.
-    if (e.mask & GL_LIGHTING_BIT) c->lighting = e.lighting;
+    if ((e.mask & GL_LIGHTING_BIT) && !glshim::state::sameBits(c->lighting(), e.lighting)) c->editLighting() = e.lighting;
     if (e.mask & GL_TRANSFORM_BIT) {
         // GL_TRANSFORM_BIT holds NORMALIZE/RESCALE_NORMAL too; restore the whole group.
         c->transform = e.transform;

@@ -63,13 +63,7 @@ GLSHIM_EXPORT unsigned int glshimLightVertices(int n, const float* positions, co
         c->setError(GL_INVALID_VALUE);
         return GL_INVALID_VALUE;
     }
-    glshim::kernels::ReferenceInputs in;
-    in.lighting = &c->lighting;
-    in.normalizeEnabled = c->transform.normalizeEnabled;
-    in.rescaleNormalEnabled = c->transform.rescaleNormalEnabled;
-    in.modelview = c->modelview.top();
-    in.currentColor = c->current.color;
-    in.currentSecondaryColor = c->current.secondaryColor;
+    const glshim::kernels::ReferenceInputs in = glshim::geometry::lightingInputs(*c);
     const auto batch = glshim::kernels::VertexBatch::packed(static_cast<std::size_t>(n), positions, normals, colors);
     const auto out = glshim::kernels::LitColors::packed(out_front_primary, out_front_secondary, out_back_primary,
                                                         out_back_secondary);

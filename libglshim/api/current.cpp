@@ -10,7 +10,7 @@ namespace glshim::api {
 void setCurrentColor(Context& c, const glm::vec4& v) {
     c.writeColor(v);
     // NOTE: while tracking, the selected material properties follow the current color (§2.14.3).
-    if (c.lighting.colorMaterialEnabled) applyColorMaterial(c);
+    if (c.lighting().colorMaterialEnabled) applyColorMaterial(c);
 }
 
 namespace {

@@ -38,22 +38,38 @@ bool otherCapInitial(GLenum cap, bool* initial) {
     }
 }
 
-// The enable flag glshim owns for cap, or nullptr.
-bool* ownedEnable(Context& c, GLenum cap) {
-    if (cap >= GL_LIGHT0 && cap < GL_LIGHT0 + state::kMaxLights)
-        return &c.lighting.lightEnabled[cap - GL_LIGHT0];
-    switch (cap) {
-        case GL_LIGHTING: return &c.lighting.lightingEnabled;
-        case GL_COLOR_MATERIAL: return &c.lighting.colorMaterialEnabled;
-        case GL_NORMALIZE: return &c.transform.normalizeEnabled;
-        case GL_RESCALE_NORMAL: return &c.transform.rescaleNormalEnabled;
-        case GL_COLOR_SUM: return &c.other.colorSumEnabled;
-        default: return nullptr;
-    }
+namespace {
+
+// The flag for cap in the lighting group g, or nullptr.
+template <typename Group>
+auto* lightingFlag(Group& g, GLenum cap) {
+    if (cap >= GL_LIGHT0 && cap < GL_LIGHT0 + state::kMaxLights) return &g.lightEnabled[cap - GL_LIGHT0];
+    if (cap == GL_LIGHTING) return &g.lightingEnabled;
+    return cap == GL_COLOR_MATERIAL ? &g.colorMaterialEnabled : nullptr;
+}
+
+// The flag for cap in c's other groups, or nullptr.
+template <typename Ctx>
+auto* otherFlag(Ctx& c, GLenum cap) {
+    if (cap == GL_NORMALIZE) return &c.transform.normalizeEnabled;
+    if (cap == GL_RESCALE_NORMAL) return &c.transform.rescaleNormalEnabled;
+    return cap == GL_COLOR_SUM ? &c.other.colorSumEnabled : nullptr;
+}
+
+}  // namespace
+
+const bool* ownedEnable(const Context& c, GLenum cap) {
+    if (const bool* f = lightingFlag(c.lighting(), cap)) return f;
+    return otherFlag(c, cap);
+}
+
+bool* editOwnedEnable(Context& c, GLenum cap) {
+    if (lightingFlag(c.lighting(), cap)) return lightingFlag(c.editLighting(), cap);
+    return otherFlag(c, cap);
 }
 
 bool queryEnable(Context& c, GLenum cap, bool* value) {
-    if (bool* owned = ownedEnable(c, cap)) {
+    if (const bool* owned = ownedEnable(c, cap)) {
         *value = *owned;
         return true;
     }
@@ -72,9 +88,10 @@ namespace {
 void setEnable(GLenum cap, bool value) {
     Context* c = ctxOutsideBeginEnd();
     if (!c) return;
-    if (bool* owned = ownedEnable(*c, cap)) {
+    if (const bool* owned = ownedEnable(*c, cap)) {
         const bool was = *owned;
-        *owned = value;
+        if (was == value) return;
+        *editOwnedEnable(*c, cap) = value;
         // NOTE: enabling color material copies the current color at once (§2.14.3).
         if (cap == GL_COLOR_MATERIAL && value && !was) applyColorMaterial(*c);
         return;

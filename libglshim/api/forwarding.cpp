@@ -76,7 +76,7 @@ bool before(unsigned flags, const char* name, const float* rasterPosition) {
         return true;
     }
     const support::NonStopFloatingPoint nonStop;  // driverSync lights the raster position
-    const bool lit = (flags & kRasterPos) && c->lighting.lightingEnabled;
+    const bool lit = (flags & kRasterPos) && c->lighting().lightingEnabled;
     c->backendImpl->sync(state::driverSync(*c, (flags & kRasterPos) ? rasterPosition : nullptr));
     c->syncedEpoch = lit ? ~std::uint64_t{0} : c->stateEpoch;
     return true;

@@ -71,7 +71,7 @@ bool query(Context& c, GLenum pname, Query& q) {
         q.kind = Kind::Int;
         return true;
     }
-    const state::LightingGroup& g = c.lighting;
+    const state::LightingGroup& g = c.lighting();
     switch (pname) {
         case GL_LIGHT_MODEL_AMBIENT: put(q, Kind::Color, g.modelAmbient, 4); return true;
         case GL_LIGHT_MODEL_LOCAL_VIEWER: put1(q, Kind::Bool, g.localViewer); return true;

@@ -48,7 +48,7 @@ void flushPassthroughAttributes(Context& c) {
         c.passthroughMaterialDirty = false;
         if (c.backendImpl) c.backendImpl->driverLightingChanged();
         for (int f = 0; f < 2; ++f) {
-            const state::Material& m = c.lighting.material[static_cast<std::size_t>(f)];
+            const state::Material& m = c.lighting().material[static_cast<std::size_t>(f)];
             const GLenum face = f == 0 ? GL_FRONT : GL_BACK;
             forward::driverMaterial(face, GL_AMBIENT, &m.ambient[0]);
             forward::driverMaterial(face, GL_DIFFUSE, &m.diffuse[0]);
@@ -101,7 +101,7 @@ void endPassthrough(Context& c) {
         if (c.activeTexture < state::kMaxTextureCoords) c.current.texCoordOf(c.activeTexture) = d.texCoord;
         c.current.fogCoord = d.fogCoord;
         c.current.edgeFlag = d.edgeFlag;
-        if (c.lighting.colorMaterialEnabled) applyColorMaterial(c);
+        if (c.lighting().colorMaterialEnabled) applyColorMaterial(c);
     }
 }
 

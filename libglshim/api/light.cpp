@@ -46,18 +46,20 @@ int checkLight(Context* c, GLenum light, GLenum pname, bool scalar) {
     return i;
 }
 
-// Stores already-converted values (Table 2.10 ranges; NaN passes, as §10 says).
+// Stores already-converted values (Table 2.10 ranges; NaN passes, as §10 says); an equal value
+// leaves the lighting group unmarked.
 void storeLight(Context* c, int i, GLenum pname, const float* p) {
-    state::Light& L = c->lighting.lights[static_cast<std::size_t>(i)];
+    const auto li = static_cast<std::size_t>(i);
+    state::Light L = c->lighting().lights[li];
     switch (pname) {
         case GL_SPOT_EXPONENT:
             if (p[0] < 0.0f || p[0] > 128.0f) return c->setError(GL_INVALID_VALUE);
             L.spotExponent = p[0];
-            return;
+            break;
         case GL_SPOT_CUTOFF:
             if ((p[0] < 0.0f || p[0] > 90.0f) && p[0] != 180.0f) return c->setError(GL_INVALID_VALUE);
             L.spotCutoff = p[0];
-            return;
+            break;
         case GL_CONSTANT_ATTENUATION:
         case GL_LINEAR_ATTENUATION:
         case GL_QUADRATIC_ATTENUATION:
@@ -65,24 +67,25 @@ void storeLight(Context* c, int i, GLenum pname, const float* p) {
             (pname == GL_CONSTANT_ATTENUATION ? L.constantAttenuation
              : pname == GL_LINEAR_ATTENUATION ? L.linearAttenuation
                                               : L.quadraticAttenuation) = p[0];
-            return;
-        case GL_AMBIENT: L.ambient = glm::vec4(p[0], p[1], p[2], p[3]); return;
-        case GL_DIFFUSE: L.diffuse = glm::vec4(p[0], p[1], p[2], p[3]); return;
-        case GL_SPECULAR: L.specular = glm::vec4(p[0], p[1], p[2], p[3]); return;
+            break;
+        case GL_AMBIENT: L.ambient = glm::vec4(p[0], p[1], p[2], p[3]); break;
+        case GL_DIFFUSE: L.diffuse = glm::vec4(p[0], p[1], p[2], p[3]); break;
+        case GL_SPECULAR: L.specular = glm::vec4(p[0], p[1], p[2], p[3]); break;
         case GL_POSITION: {
             // NOTE: snapshot in eye space with the modelview current now (§2.14.2); not divided by w.
             const glm::dmat4 M(c->modelview.top());
             L.position = glm::vec4(M * glm::dvec4(p[0], p[1], p[2], p[3]));
-            return;
+            break;
         }
         case GL_SPOT_DIRECTION: {
             // NOTE: the upper 3×3 of M, not the inverse transpose; stored unnormalized.
             const glm::dmat3 Mu(glm::dmat4(c->modelview.top()));
             L.spotDirection = glm::vec3(Mu * glm::dvec3(p[0], p[1], p[2]));
-            return;
+            break;
         }
         default: return;
     }
+    if (!state::sameBits(L, c->lighting().lights[li])) c->editLighting().lights[li] = L;
 }
 
 void lightv(GLenum light, GLenum pname, const float* p, bool scalar) {
@@ -138,7 +141,7 @@ void getLight(GLenum light, GLenum pname, T* out) {
     if (i < 0) return;
     if (!out) return c->setError(GL_INVALID_VALUE);
     float v[4];
-    const int n = readLight(c->lighting.lights[static_cast<std::size_t>(i)], pname, v);
+    const int n = readLight(c->lighting().lights[static_cast<std::size_t>(i)], pname, v);
     for (int k = 0; k < n; ++k) {
         if constexpr (std::is_same_v<T, GLint>)
             out[k] = isColorPname(pname) ? colorToInt(v[k]) : roundToInt(v[k]);
@@ -158,21 +161,34 @@ void lightModel(GLenum pname, const void* params, bool scalar, bool isInt) {
     if (!params) return c->setError(GL_INVALID_VALUE);
     const auto* fp = static_cast<const GLfloat*>(params);
     const auto* ip = static_cast<const GLint*>(params);
-    state::LightingGroup& g = c->lighting;
+    const state::LightingGroup& g = c->lighting();
     switch (pname) {
-        case GL_LIGHT_MODEL_AMBIENT:
-            for (int k = 0; k < 4; ++k) g.modelAmbient[k] = isInt ? signedToFloat(ip[k]) : fp[k];
+        case GL_LIGHT_MODEL_AMBIENT: {
+            glm::vec4 a;
+            for (int k = 0; k < 4; ++k) a[k] = isInt ? signedToFloat(ip[k]) : fp[k];
+            if (!state::sameBits(a, g.modelAmbient)) c->editLighting().modelAmbient = a;
             return;
-        case GL_LIGHT_MODEL_LOCAL_VIEWER: g.localViewer = isInt ? ip[0] != 0 : fp[0] != 0.0f; return;
-        case GL_LIGHT_MODEL_TWO_SIDE: g.twoSide = isInt ? ip[0] != 0 : fp[0] != 0.0f; return;
+        }
+        case GL_LIGHT_MODEL_LOCAL_VIEWER: {
+            const bool v = isInt ? ip[0] != 0 : fp[0] != 0.0f;
+            if (v != g.localViewer) c->editLighting().localViewer = v;
+            return;
+        }
+        case GL_LIGHT_MODEL_TWO_SIDE: {
+            const bool v = isInt ? ip[0] != 0 : fp[0] != 0.0f;
+            if (v != g.twoSide) c->editLighting().twoSide = v;
+            return;
+        }
         case GL_LIGHT_MODEL_COLOR_CONTROL: {
             const double v = isInt ? static_cast<double>(ip[0]) : static_cast<double>(fp[0]);
+            GLenum control = 0;
             if (v == GL_SINGLE_COLOR)
-                g.colorControl = GL_SINGLE_COLOR;
+                control = GL_SINGLE_COLOR;
             else if (v == GL_SEPARATE_SPECULAR_COLOR)
-                g.colorControl = GL_SEPARATE_SPECULAR_COLOR;
+                control = GL_SEPARATE_SPECULAR_COLOR;
             else
-                c->setError(GL_INVALID_ENUM);
+                return c->setError(GL_INVALID_ENUM);
+            if (control != g.colorControl) c->editLighting().colorControl = control;
             return;
         }
         default: return;

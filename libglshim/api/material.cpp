@@ -1,4 +1,5 @@
 // glMaterial*, glGetMaterial*, glColorMaterial, glShadeModel: GL 2.1 §2.14.2–2.14.3, §2.14.7, §6.1.3.
+#include <array>
 #include <type_traits>
 
 #include "api/common.hpp"
@@ -50,14 +51,11 @@ unsigned pnameBits(GLenum pname) {
 
 void storeMaterial(Context* c, unsigned faces, GLenum pname, const float* p) {
     if (pname == GL_SHININESS && (p[0] < 0.0f || p[0] > 128.0f)) return c->setError(GL_INVALID_VALUE);
-    // NOTE: between Begin and End the change applies from the next vertex on: light the
-    // vertices specified so far with the old material first (never collapsed per batch).
-    if (c->insideBeginEnd) c->pipeline.flushLighting(*c);
-    c->passthroughMaterialDirty = c->passthroughBegin;  // a shader reads it from the next vertex on
-    const state::ColorMaterialMasks cm = state::colorMaterialMasks(c->lighting);
+    const state::ColorMaterialMasks cm = state::colorMaterialMasks(c->lighting());
+    std::array<Material, 2> next = c->lighting().material;
     for (unsigned f = 0; f < 2; ++f) {
         if (!(faces & (1u << f))) continue;
-        Material& m = c->lighting.material[f];
+        Material& m = next[f];
         if (pname == GL_SHININESS) {
             m.shininess = p[0];
         } else if (pname == GL_COLOR_INDEXES) {
@@ -67,6 +65,13 @@ void storeMaterial(Context* c, unsigned faces, GLenum pname, const float* p) {
             state::applyMaterialColor(m, pnameBits(pname) & ~cm.face[f], glm::vec4(p[0], p[1], p[2], p[3]));
         }
     }
+    // The material it holds already: nothing changes, between Begin and End neither.
+    if (state::sameBits(next, c->lighting().material)) return;
+    // NOTE: between Begin and End the change applies from the next vertex on: light the
+    // vertices specified so far with the old material first (never collapsed per batch).
+    if (c->insideBeginEnd) c->pipeline.flushLighting(*c);
+    c->passthroughMaterialDirty = c->passthroughBegin;  // a shader reads it from the next vertex on
+    c->editLighting().material = next;
 }
 
 template <typename T>
@@ -96,7 +101,7 @@ void getMaterial(GLenum face, GLenum pname, T* out) {
     if ((face != GL_FRONT && face != GL_BACK) || materialPnameSize(pname) == 0 || pname == GL_AMBIENT_AND_DIFFUSE)
         return c->setError(GL_INVALID_ENUM);
     if (!out) return c->setError(GL_INVALID_VALUE);
-    const Material& m = c->lighting.material[face == GL_FRONT ? 0 : 1];
+    const Material& m = c->lighting().material[face == GL_FRONT ? 0 : 1];
     const float* v = nullptr;
     int n = 4;
     switch (pname) {
@@ -119,9 +124,14 @@ void getMaterial(GLenum face, GLenum pname, T* out) {
 
 // Copies the current color into the tracked material properties (§2.14.3).
 void applyColorMaterial(Context& c) {
-    const state::ColorMaterialMasks cm = state::colorMaterialMasks(c.lighting);
-    state::applyMaterialColor(c.lighting.material[0], cm.face[0], c.current.color);
-    state::applyMaterialColor(c.lighting.material[1], cm.face[1], c.current.color);
+    const state::ColorMaterialMasks cm = state::colorMaterialMasks(c.lighting());
+    const std::array<Material, 2>& m = c.lighting().material;
+    if (!state::materialColorChanges(m[0], cm.face[0], c.current.color) &&
+        !state::materialColorChanges(m[1], cm.face[1], c.current.color))
+        return;  // the tracked properties hold the color already
+    state::LightingGroup& g = c.editLighting();
+    state::applyMaterialColor(g.material[0], cm.face[0], c.current.color);
+    state::applyMaterialColor(g.material[1], cm.face[1], c.current.color);
     if (c.passthroughBegin) c.passthroughMaterialDirty = true;
 }
 
@@ -160,10 +170,13 @@ GLSHIM_EXPORT void glColorMaterial(GLenum face, GLenum mode) {
     Context* c = ctxOutsideBeginEnd();
     if (!c) return;
     if (faceBits(face) == 0 || state::colorMaterialModeBits(mode) == 0) return c->setError(GL_INVALID_ENUM);
-    c->lighting.colorMaterialFace = face;
-    c->lighting.colorMaterialMode = mode;
+    if (face != c->lighting().colorMaterialFace || mode != c->lighting().colorMaterialMode) {
+        state::LightingGroup& g = c->editLighting();
+        g.colorMaterialFace = face;
+        g.colorMaterialMode = mode;
+    }
     // NOTE: takes effect at once while tracking is enabled (§2.14.3).
-    if (c->lighting.colorMaterialEnabled) applyColorMaterial(*c);
+    if (c->lighting().colorMaterialEnabled) applyColorMaterial(*c);
 }
 
 GLSHIM_EXPORT void glShadeModel(GLenum mode) {
@@ -172,5 +185,5 @@ GLSHIM_EXPORT void glShadeModel(GLenum mode) {
     Context* c = ctxOutsideBeginEnd();
     if (!c) return;
     if (mode != GL_FLAT && mode != GL_SMOOTH) return c->setError(GL_INVALID_ENUM);
-    c->lighting.shadeModel = mode;
+    if (mode != c->lighting().shadeModel) c->editLighting().shadeModel = mode;
 }

@@ -16,8 +16,7 @@ void apply(const dmat4& m, bool load) {
     if (!c) return;
     state::MatrixStack* stack = c->currentStack();
     if (!stack) return c->setError(GL_INVALID_OPERATION);  // a texture unit without coordinates
-    glm::mat4& top = stack->top();
-    top = load ? glm::mat4(m) : glm::mat4(dmat4(top) * m);
+    stack->set(load ? glm::mat4(m) : glm::mat4(dmat4(stack->top()) * m));
 }
 
 template <typename T>
@@ -230,7 +229,7 @@ GLSHIM_EXPORT void glPushMatrix(void) {
     state::MatrixStack* s = c->currentStack();
     if (!s) return c->setError(GL_INVALID_OPERATION);
     if (s->depth() >= s->maxDepth) return c->setError(GL_STACK_OVERFLOW);
-    s->entries.push_back(s->top());
+    s->push();
 }
 
 GLSHIM_EXPORT void glPopMatrix(void) {
@@ -241,7 +240,7 @@ GLSHIM_EXPORT void glPopMatrix(void) {
     state::MatrixStack* s = c->currentStack();
     if (!s) return c->setError(GL_INVALID_OPERATION);
     if (s->depth() <= 1) return c->setError(GL_STACK_UNDERFLOW);
-    s->entries.pop_back();
+    s->pop();
 }
 
 GLSHIM_EXPORT void glViewport(GLint x, GLint y, GLsizei w, GLsizei h) {

@@ -108,7 +108,7 @@ bool vertexStageIsProgram(Context& c) {
 bool passThrough(Context& c) {
     if (!overDriver(c)) return false;
     if (vertexStageIsProgram(c)) return true;
-    return c.backend == GLSHIM_BACKEND_FORWARD && !c.lighting.lightingEnabled;
+    return c.backend == GLSHIM_BACKEND_FORWARD && !c.lighting().lightingEnabled;
 }
 
 void syncForPassThrough(Context& c) {

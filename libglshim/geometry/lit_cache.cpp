@@ -22,16 +22,27 @@ LitColorCache::Snapshot::Snapshot(const state::LightingGroup& g, std::size_t* c)
 
 LitColorCache::Snapshot::~Snapshot() { *counter -= sizeof(Snapshot); }
 
-std::shared_ptr<const LitColorCache::Snapshot> LitColorCache::snapshotOf(const state::LightingGroup& g) {
-    if (last_ && std::memcmp(last_->bytes, &g, sizeof last_->bytes) == 0) return last_;
+bool LitColorCache::Snapshot::holds(const state::LightingGroup& g, std::uint64_t gen) const {
+    if (gen != 0 && gen == generation) return true;  // the group has not changed since
+    // Bytewise, so that a sign of zero or a NaN payload that changed is a change.
+    if (std::memcmp(bytes, &g, sizeof bytes) != 0) return false;
+    generation = gen;
+    return true;
+}
+
+std::shared_ptr<const LitColorCache::Snapshot> LitColorCache::snapshotOf(const state::LightingGroup& g,
+                                                                        std::uint64_t generation) {
+    if (last_ && last_->holds(g, generation)) return last_;
     last_ = std::make_shared<const Snapshot>(g, &snapshotBytes_);
+    last_->generation = generation;
     return last_;
 }
 
-bool LitColorCache::same(const Entry& e, const state::LightingGroup& lighting, const LitInputs& in) const {
+bool LitColorCache::same(const Entry& e, const state::LightingGroup& lighting, std::uint64_t generation,
+                         const LitInputs& in) const {
     // Bytewise, so that a sign of zero or a NaN payload that changed is a change.
     const LitInputs& k = e.inputs;
-    return std::memcmp(e.lighting->bytes, &lighting, sizeof e.lighting->bytes) == 0 &&
+    return e.lighting->holds(lighting, generation) &&
            std::memcmp(&k.modelview, &in.modelview, sizeof k.modelview) == 0 &&
            std::memcmp(&k.normal, &in.normal, sizeof k.normal) == 0 &&
            std::memcmp(&k.color, &in.color, sizeof k.color) == 0 && k.normalize == in.normalize &&
@@ -39,9 +50,9 @@ bool LitColorCache::same(const Entry& e, const state::LightingGroup& lighting, c
 }
 
 const LitColorCache::Colors* LitColorCache::find(const Key& key, const state::LightingGroup& lighting,
-                                                 const LitInputs& inputs) {
+                                                 std::uint64_t generation, const LitInputs& inputs) {
     const auto it = entries_.find(key);
-    if (it == entries_.end() || !same(it->second, lighting, inputs)) return nullptr;
+    if (it == entries_.end() || !same(it->second, lighting, generation, inputs)) return nullptr;
     recency_.splice(recency_.begin(), recency_, it->second.recency);
     return &it->second.colors;
 }
@@ -53,7 +64,8 @@ void LitColorCache::erase(Map::iterator it) {
 }
 
 const LitColorCache::Colors* LitColorCache::store(const Key& key, const state::LightingGroup& lighting,
-                                                  const LitInputs& inputs, const Colors& colors, std::size_t n) {
+                                                  std::uint64_t generation, const LitInputs& inputs,
+                                                  const Colors& colors, std::size_t n) {
     if (const auto old = entries_.find(key); old != entries_.end()) erase(old);
     // The earlier column a column aliases (one-sided, the back colors are the front ones), or -1.
     int alias[4] = {-1, -1, -1, -1};
@@ -65,13 +77,13 @@ const LitColorCache::Colors* LitColorCache::store(const Key& key, const state::L
     std::size_t floats = 0;
     for (int k = 0; k < 4; ++k) floats += (colors[static_cast<std::size_t>(k)].shared() || alias[k] >= 0) ? 0 : 4 * n;
     const std::size_t bytes = sizeof(Entry) + kMapNodeOverhead + kListNodeBytes + floats * sizeof(float);
-    const bool newSnapshot = !last_ || std::memcmp(last_->bytes, &lighting, sizeof last_->bytes) != 0;
+    const bool newSnapshot = !last_ || !last_->holds(lighting, generation);
     const std::size_t need = bytes + (newSnapshot ? sizeof(Snapshot) : 0);
     if (need > kBudgetBytes) return nullptr;
     while (!recency_.empty() && this->bytes() + need > kBudgetBytes) erase(recency_.back());
     try {
         Entry e;
-        e.lighting = snapshotOf(lighting);
+        e.lighting = snapshotOf(lighting, generation);
         e.inputs = inputs;
         e.data.resize(floats);
         std::size_t at = 0;

@@ -42,13 +42,16 @@ public:
     LitColorCache& operator=(const LitColorCache&) = delete;
 
     // The colors kept for `key` when they were lit from `lighting` and `inputs` (the entry becomes
-    // the most recently used), or null.
-    const Colors* find(const Key& key, const state::LightingGroup& lighting, const LitInputs& inputs);
+    // the most recently used), or null. `generation` is the lighting group's
+    // (state::Context::lightingGeneration): an entry lit at the same generation needs no compare
+    // of the group; another is compared bit for bit (the group may have come back to its value).
+    const Colors* find(const Key& key, const state::LightingGroup& lighting, std::uint64_t generation,
+                       const LitInputs& inputs);
     // Keeps a copy of `colors` (n vertices; a column that aliases an earlier one stays an alias)
     // for `key`, evicting the least recently used entries to stay within the budget. Returns the
     // kept copy, or null when it cannot keep one (larger than the budget, or out of memory).
-    const Colors* store(const Key& key, const state::LightingGroup& lighting, const LitInputs& inputs,
-                        const Colors& colors, std::size_t n);
+    const Colors* store(const Key& key, const state::LightingGroup& lighting, std::uint64_t generation,
+                        const LitInputs& inputs, const Colors& colors, std::size_t n);
     // Drops every batch of block `tag` (a deleted or redefined list's blocks).
     void forget(std::uint64_t tag);
     void clear();
@@ -64,6 +67,9 @@ private:
         Snapshot& operator=(const Snapshot&) = delete;
         unsigned char bytes[sizeof(state::LightingGroup)];
         std::size_t* counter;
+        // The latest generation of the group known to hold these bytes (0: none).
+        mutable std::uint64_t generation = 0;
+        bool holds(const state::LightingGroup& g, std::uint64_t gen) const;
     };
     struct Entry;
     using Map = std::map<Key, Entry>;
@@ -75,8 +81,9 @@ private:
         std::list<Map::iterator>::iterator recency;
         std::size_t bytes = 0;  // what this entry costs the budget
     };
-    bool same(const Entry& e, const state::LightingGroup& lighting, const LitInputs& inputs) const;
-    std::shared_ptr<const Snapshot> snapshotOf(const state::LightingGroup& g);
+    bool same(const Entry& e, const state::LightingGroup& lighting, std::uint64_t generation,
+              const LitInputs& inputs) const;
+    std::shared_ptr<const Snapshot> snapshotOf(const state::LightingGroup& g, std::uint64_t generation);
     void erase(Map::iterator it);
 
     // Declared first: the snapshots count themselves out here when the entries below release them.

@@ -17,17 +17,20 @@
 
 namespace glshim::geometry {
 
-namespace {
-
-// The lighting evaluators' inputs from the context (the vertex data aside).
 kernels::ReferenceInputs lightingInputs(const state::Context& c) {
     kernels::ReferenceInputs ri;
-    ri.lighting = &c.lighting;
+    ri.lighting = &c.lighting();
     ri.normalizeEnabled = c.transform.normalizeEnabled;
     ri.rescaleNormalEnabled = c.transform.rescaleNormalEnabled;
     ri.modelview = c.modelview.top();
+    ri.currentColor = c.current.color;
+    ri.currentSecondaryColor = c.current.secondaryColor;
+    ri.lightingGeneration = c.lightingGeneration();
+    ri.modelviewGeneration = c.modelview.generation();
     return ri;
 }
+
+namespace {
 
 float clamp01(float v) { return v > 0.0f ? (v < 1.0f ? v : 1.0f) : 0.0f; }  // NaN → 0
 glm::vec4 clamp01(const glm::vec4& v) { return {clamp01(v.x), clamp01(v.y), clamp01(v.z), clamp01(v.w)}; }
@@ -101,7 +104,7 @@ AssemblyState Pipeline::assemblyState(const state::Context& c, GLenum mode, bool
     AssemblyState s;
     s.mode = mode;
     s.quadsAsInLists = fromList;
-    s.flat = c.lighting.shadeModel == GL_FLAT;
+    s.flat = c.lighting().shadeModel == GL_FLAT;
     if (s.flat && c.provokingVertexUsed && c.backendImpl && c.backendImpl->forwards()) {
         // Asked of the driver, which keeps the convention through lists and attribute stacks.
         GLint convention = 0, quads = 0;
@@ -110,9 +113,9 @@ AssemblyState Pipeline::assemblyState(const state::Context& c, GLenum mode, bool
         if (s.provokingFirst && c.backendImpl->getIntegerv(GL_QUADS_FOLLOW_PROVOKING_VERTEX_CONVENTION, &quads))
             s.quadsFirst = quads != 0;
     }
-    s.twoSided = c.lighting.lightingEnabled && c.lighting.twoSide;
-    s.separateSpecular = c.lighting.lightingEnabled ? c.lighting.colorControl == GL_SEPARATE_SPECULAR_COLOR
-                                                    : c.other.colorSumEnabled;
+    s.twoSided = c.lighting().lightingEnabled && c.lighting().twoSide;
+    s.separateSpecular = c.lighting().lightingEnabled ? c.lighting().colorControl == GL_SEPARATE_SPECULAR_COLOR
+                                                      : c.other.colorSumEnabled;
     s.frontFace = c.polygon.frontFace;
     s.modelview = c.modelview.top();
     s.projection = c.projection.top();
@@ -135,7 +138,7 @@ LitInputs Pipeline::reuseInputs(const state::Context& c, std::size_t n) const {
     in.modelview = c.modelview.top();
     in.normal = reuseNormal_;
     // The vertex color is a lighting input only under color material.
-    in.color = c.lighting.colorMaterialEnabled ? reuseColor_ : glm::vec4(0.0f);
+    in.color = c.lighting().colorMaterialEnabled ? reuseColor_ : glm::vec4(0.0f);
     in.normalize = c.transform.normalizeEnabled;
     in.rescale = c.transform.rescaleNormalEnabled;
     in.precision = kernels::precisionFromEnvironment();
@@ -144,7 +147,7 @@ LitInputs Pipeline::reuseInputs(const state::Context& c, std::size_t n) const {
 }
 
 bool Pipeline::reuseLit(const state::Context& c, const LitColorCache::Key& key, std::size_t n) {
-    const LitColorCache::Colors* kept = litCache_.find(key, c.lighting, reuseInputs(c, n));
+    const LitColorCache::Colors* kept = litCache_.find(key, c.lighting(), c.lightingGeneration(), reuseInputs(c, n));
     if (!kept) return false;
     useLitColors(*kept);
     return true;
@@ -155,12 +158,13 @@ void Pipeline::keepLit(const state::Context& c, const LitColorCache::Key& key, s
                                           lit_.backSecondary};
     // Not kept (larger than the budget, or out of memory): lit_ goes on referring to out_, and
     // the batch is lit again at the next replay.
-    if (const LitColorCache::Colors* kept = litCache_.store(key, c.lighting, reuseInputs(c, n), colors, n))
+    if (const LitColorCache::Colors* kept =
+            litCache_.store(key, c.lighting(), c.lightingGeneration(), reuseInputs(c, n), colors, n))
         useLitColors(*kept);  // lit_ now refers to the kept copy, so the next batch may overwrite out_
 }
 
 void Pipeline::light(state::Context& c, const SoaView& in) {
-    if (reuseTag_ == 0 || !c.lighting.lightingEnabled) return lightFresh(c, in);
+    if (reuseTag_ == 0 || !c.lighting().lightingEnabled) return lightFresh(c, in);
     const LitColorCache::Key key{reuseTag_, reuseBatch_++};
     if (reuseLit(c, key, in.count)) {
         lit_.count = in.count;
@@ -192,7 +196,7 @@ void Pipeline::lightFresh(state::Context& c, const SoaView& in) {
         for (std::size_t k = 0; k < 4; ++k) r.col[k] = stream(base + k);
         return r;
     };
-    if (!c.lighting.lightingEnabled) {
+    if (!c.lighting().lightingEnabled) {
         // Lighting off: no lighting work, the vertex colors clamped (§2.14.6).
         auto clamped = [&](const Columns<4>& src, std::size_t base) {
             Columns<4> r;
@@ -244,8 +248,8 @@ void Pipeline::lightFresh(state::Context& c, const SoaView& in) {
     b.hasColor = true;
     // Only the colors assembly can use are computed: the back colors when two-sided, the
     // secondary when separate specular; the others are copies or the constant (0,0,0,1).
-    const bool twoSided = c.lighting.twoSide;
-    const bool separate = c.lighting.colorControl == GL_SEPARATE_SPECULAR_COLOR;
+    const bool twoSided = c.lighting().twoSide;
+    const bool separate = c.lighting().colorControl == GL_SEPARATE_SPECULAR_COLOR;
     kernels::LitColors lc;
     for (std::size_t k = 0; k < 4; ++k) {
         lc.frontPrimary[k] = {stream(0 + k), 1};
@@ -277,8 +281,8 @@ void Pipeline::lightFresh(state::Context& c, const SoaView& in) {
 // those assembly can use; one-sided, the back ones are the front ones; single color, the
 // secondary is the constant (0,0,0,1).
 void Pipeline::setLitColors(const state::Context& c, const std::array<Columns<4>, 4>& computed) {
-    const bool twoSided = c.lighting.twoSide;
-    const bool separate = c.lighting.colorControl == GL_SEPARATE_SPECULAR_COLOR;
+    const bool twoSided = c.lighting().twoSide;
+    const bool separate = c.lighting().colorControl == GL_SEPARATE_SPECULAR_COLOR;
     Columns<4> noSecondary;
     noSecondary.value = {0.0f, 0.0f, 0.0f, 1.0f};
     lit_.frontPrimary = computed[0];
@@ -528,7 +532,7 @@ bool Pipeline::drawsDirect(const state::Context& c, GLenum mode, std::size_t cou
     if (directChunk(mode) == 0 && count > kDirectWholeVertices) return false;
     // A point is its own provoking vertex and takes its front colors (§2.14.1); lines take the
     // front colors too. Triangles keep per-vertex colors only when smooth and one-sided.
-    const bool smooth = c.lighting.shadeModel == GL_SMOOTH;
+    const bool smooth = c.lighting().shadeModel == GL_SMOOTH;
     switch (mode) {
         case GL_POINTS: return true;
         case GL_LINES:
@@ -537,7 +541,7 @@ bool Pipeline::drawsDirect(const state::Context& c, GLenum mode, std::size_t cou
         // NOTE: Mesa outlines a quad strip under GL_LINE polygon mode unlike its assembly as
         // separate quads (DirectDraw.EveryModeDrawsWhatAssemblyDraws): glshim assembles them.
         case GL_QUAD_STRIP: return false;
-        default: return smooth && !(c.lighting.lightingEnabled && c.lighting.twoSide);
+        default: return smooth && !(c.lighting().lightingEnabled && c.lighting().twoSide);
     }
 }
 
@@ -550,8 +554,8 @@ void Pipeline::drawDirect(state::Context& c, const backends::DirectDraw& arrays,
     // NOTE: Mesa applies edge flags to strips and fans under GL_LINE polygon mode; the spec does
     // not (GL 2.1 §2.6.2): every edge of theirs is a boundary edge.
     d.ignoreEdgeFlags = !usesEdgeFlags(d.mode);
-    d.separateSpecular = c.lighting.lightingEnabled ? c.lighting.colorControl == GL_SEPARATE_SPECULAR_COLOR
-                                                    : c.other.colorSumEnabled;
+    d.separateSpecular = c.lighting().lightingEnabled ? c.lighting().colorControl == GL_SEPARATE_SPECULAR_COLOR
+                                                      : c.other.colorSumEnabled;
     d.modelview = c.modelview.top();
     d.projection = c.projection.top();
     const std::size_t n = arrays.count;
@@ -560,13 +564,13 @@ void Pipeline::drawDirect(state::Context& c, const backends::DirectDraw& arrays,
     // SIMD kernels read x, y and z only for positional lights, a local viewer or a projective
     // modelview; unlit colors read none.
     bool xyz = false;
-    if (c.lighting.lightingEnabled) {
+    if (c.lighting().lightingEnabled) {
         xyz = !prepared_.prepare(lightingInputs(c), true, kernels::precisionFromEnvironment()) || prepared_.key().needEyePosition ||
               !prepared_.key().affineModelview;
     }
     const bool parallel = threads() > 1;
     // The evaluators write lit secondary colors only under separate specular.
-    const bool separate = c.lighting.lightingEnabled && c.lighting.colorControl == GL_SEPARATE_SPECULAR_COLOR;
+    const bool separate = c.lighting().lightingEnabled && c.lighting().colorControl == GL_SEPARATE_SPECULAR_COLOR;
     for (std::size_t done = 0; done < n;) {
         const std::size_t m = std::min(chunk, n - done);
         if (directColor_.size() < 4 * m) directColor_.resize(4 * m);
@@ -663,7 +667,7 @@ backends::DriverSync driverSync(const Context& c, const float* rasterPosition) {
     s.viewport = c.viewport.viewport;
     s.depthRange = c.viewport.depthRange;
     s.frontFace = c.polygon.frontFace;
-    s.shadeModel = c.lighting.shadeModel;
+    s.shadeModel = c.lighting().shadeModel;
     s.normalize = c.transform.normalizeEnabled;
     s.rescaleNormal = c.transform.rescaleNormalEnabled;
     s.colorSum = c.other.colorSumEnabled;
@@ -673,14 +677,12 @@ backends::DriverSync driverSync(const Context& c, const float* rasterPosition) {
     for (std::size_t u = 0; u < s.texCoords.size(); ++u) s.texCoords[u] = c.current.texCoordOf(static_cast<GLuint>(u));
     s.fogCoord = c.current.fogCoord;
     s.edgeFlag = c.current.edgeFlag;
-    if (rasterPosition && c.lighting.lightingEnabled) {
+    if (rasterPosition && c.lighting().lightingEnabled) {
         // NOTE: the raster position is lit like a vertex (GL 2.1 §2.13): at its own eye-space
         // position (modelview × the object coordinates of glRasterPos), with the current normal
         // and color; the raster color is the front color, never the back one. The driver, its
         // lighting off, takes these as its current colors for the position it transforms and clips.
-        kernels::ReferenceInputs ri = geometry::lightingInputs(c);
-        ri.currentColor = c.current.color;
-        ri.currentSecondaryColor = c.current.secondaryColor;
+        const kernels::ReferenceInputs ri = geometry::lightingInputs(c);
         const float* pos = rasterPosition;
         const float* n = &c.current.normal[0];
         float pri[4], sec[4];
@@ -694,7 +696,7 @@ backends::DriverSync driverSync(const Context& c, const float* rasterPosition) {
 
 backends::DriverLighting driverLighting(const Context& c) {
     backends::DriverLighting d;
-    const LightingGroup& g = c.lighting;
+    const LightingGroup& g = c.lighting();
     for (std::size_t i = 0; i < d.lights.size(); ++i) {
         const Light& L = g.lights[i];
         backends::DriverLight& o = d.lights[i];

@@ -55,6 +55,10 @@ private:
     std::array<std::vector<glm::vec4>, kSlots> values_;
 };
 
+// What lighting reads of a context besides the vertices (validate's inputs), with the generations
+// that let validate reuse what it derived.
+kernels::ReferenceInputs lightingInputs(const state::Context& c);
+
 class Pipeline {
 public:
     static constexpr std::size_t kBatchVertices = 1024;
@@ -128,6 +132,8 @@ public:
     // Drops the lit colors kept for block `tag` (its list was deleted or redefined).
     void forgetLit(std::uint64_t tag) { litCache_.forget(tag); }
     std::size_t litCacheBytes() const { return litCache_.bytes(); }
+    // How many times this context's lighting was derived (validate::LightingCache::derivations).
+    std::uint64_t lightingDerivations() const { return prepared_.derivations(); }
 
     Stats stats;
 

@@ -37,6 +37,7 @@ public:
     const validate::LightingKey& key() const { return cache_.key(); }
     const validate::DerivedLighting& derived() const { return cache_.derived(); }
     bool valid() const { return cache_.valid(); }
+    std::uint64_t derivations() const { return cache_.derivations(); }
     Precision effectivePrecision() const { return cache_.effectivePrecision(); }
     bool floatLanes() const { return cache_.floatLanes(); }
     // The compiled code the key takes (one light has its own path).

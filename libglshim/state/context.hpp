@@ -5,6 +5,7 @@
 
 #include <array>
 #include <cstdint>
+#include <cstring>
 #include <map>
 #include <memory>
 #include <vector>
@@ -29,13 +30,31 @@ inline constexpr int kMaxTextureStackDepth = 10;
 inline constexpr int kMaxAttribStackDepth = 16;
 inline constexpr int kMaxViewportDim = 16384;
 
-struct MatrixStack {
-    std::vector<glm::mat4> entries{glm::mat4(1.0f)};  // back() is the top
+// A matrix stack (GL 2.1 §2.11.2). Its top is written only through set, push and pop, and each
+// change of the top moves generation() on (an equal value does not): lighting derived from the
+// modelview matrix is re-derived only after it moved.
+class MatrixStack {
+public:
     int maxDepth = 1;
-    glm::mat4& top() { return entries.back(); }
-    const glm::mat4& top() const { return entries.back(); }
-    int depth() const { return static_cast<int>(entries.size()); }
-    bool operator==(const MatrixStack&) const = default;
+    const glm::mat4& top() const { return entries_.back(); }
+    int depth() const { return static_cast<int>(entries_.size()); }
+    void set(const glm::mat4& m) {
+        if (std::memcmp(&m, &entries_.back(), sizeof m) == 0) return;  // bits: −0 is not 0
+        entries_.back() = m;
+        ++generation_;
+    }
+    void push() { entries_.push_back(entries_.back()); }  // the top keeps its value
+    void pop() {
+        const bool same = std::memcmp(&entries_[entries_.size() - 2], &entries_.back(), sizeof(glm::mat4)) == 0;
+        entries_.pop_back();
+        if (!same) ++generation_;
+    }
+    std::uint64_t generation() const { return generation_; }
+    bool operator==(const MatrixStack& o) const { return maxDepth == o.maxDepth && entries_ == o.entries_; }
+
+private:
+    std::vector<glm::mat4> entries_{glm::mat4(1.0f)};  // back() is the top
+    std::uint64_t generation_ = 1;
 };
 
 // GL_TRANSFORM_BIT (the parts glshim owns): matrix mode and the normal enables.
@@ -111,7 +130,15 @@ struct Context {
     explicit Context(GlshimBackend b);
 
     GlshimBackend backend;
-    LightingGroup lighting;
+    // GL_LIGHTING_BIT: read through lighting(), written through editLighting(), which marks the
+    // group changed (validate re-derives lighting only then). Setters compare before they edit,
+    // so that an equal value marks nothing.
+    const LightingGroup& lighting() const { return lighting_; }
+    LightingGroup& editLighting() {
+        ++lightingGeneration_;
+        return lighting_;
+    }
+    std::uint64_t lightingGeneration() const { return lightingGeneration_; }
     CurrentGroup current;
     TransformGroup transform;
     ViewportGroup viewport;
@@ -200,6 +227,10 @@ struct Context {
     MatrixStack* currentStack();
     // The driver's stack depths and attribute-stack depths (a backend over a driver).
     void adoptDriverLimits(int modelview, int projection, int texture, int attrib, int clientAttrib);
+
+private:
+    LightingGroup lighting_;
+    std::uint64_t lightingGeneration_ = 1;
 };
 
 // What a driver below glshim must match before a forwarded command or a draw. With a

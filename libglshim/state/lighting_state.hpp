@@ -4,6 +4,9 @@
 #include <GL/gl.h>
 
 #include <array>
+#include <cstring>
+#include <type_traits>
+
 #include <glm/glm.hpp>
 
 namespace glshim::state {
@@ -66,6 +69,24 @@ struct LightingGroup {
     }
 };
 
+// Bitwise equality of float state (−0 is not 0; a NaN equals its own bits): setters return early
+// only when what they would store is there already, bit for bit. For types of floats alone.
+template <typename T>
+bool sameBits(const T& a, const T& b) {
+    static_assert(sizeof(T) % sizeof(float) == 0);
+    return std::memcmp(&a, &b, sizeof(T)) == 0;
+}
+static_assert(sizeof(Light) == 24 * sizeof(float) && sizeof(Material) == 20 * sizeof(float),
+              "Light and Material hold floats alone (no padding for sameBits to read)");
+
+inline bool sameBits(const LightingGroup& a, const LightingGroup& b) {
+    return sameBits(a.lights, b.lights) && a.lightEnabled == b.lightEnabled && sameBits(a.material, b.material) &&
+           sameBits(a.modelAmbient, b.modelAmbient) && a.localViewer == b.localViewer && a.twoSide == b.twoSide &&
+           a.colorControl == b.colorControl && a.colorMaterialFace == b.colorMaterialFace &&
+           a.colorMaterialMode == b.colorMaterialMode && a.colorMaterialEnabled == b.colorMaterialEnabled &&
+           a.lightingEnabled == b.lightingEnabled && a.shadeModel == b.shadeModel;
+}
+
 // Which material properties of which faces color material replaces (spec §3), as masks per
 // face ([0] front, [1] back). Zero masks when tracking is disabled.
 struct ColorMaterialMasks {
@@ -90,6 +111,12 @@ inline ColorMaterialMasks colorMaterialMasks(const LightingGroup& g) {
     if (g.colorMaterialFace == GL_FRONT || g.colorMaterialFace == GL_FRONT_AND_BACK) m.face[0] = bits;
     if (g.colorMaterialFace == GL_BACK || g.colorMaterialFace == GL_FRONT_AND_BACK) m.face[1] = bits;
     return m;
+}
+
+// Whether writing color c into the properties selected by bits would change any of them.
+inline bool materialColorChanges(const Material& m, unsigned bits, const glm::vec4& c) {
+    return ((bits & kMatAmbient) && !sameBits(m.ambient, c)) || ((bits & kMatDiffuse) && !sameBits(m.diffuse, c)) ||
+           ((bits & kMatSpecular) && !sameBits(m.specular, c)) || ((bits & kMatEmission) && !sameBits(m.emission, c));
 }
 
 // Writes color c into the properties selected by bits.

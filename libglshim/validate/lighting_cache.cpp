@@ -31,11 +31,15 @@ bool floatExactKey(const DerivedLighting& g) {
 
 bool LightingCache::prepare(const LightingInputs& in, bool hasColor, Precision p) {
     const bool usesColor = in.lighting->colorMaterialEnabled && !hasColor;
-    if (cached_ && p == precision_ && hasColor == hasColor_ && *in.lighting == lighting_ &&
-        in.normalizeEnabled == normalize_ && in.rescaleNormalEnabled == rescale_ && in.modelview == modelview_ &&
-        (!usesColor || in.currentColor == currentColor_))
+    if (cached_ && in.lightingGeneration != 0 && in.lightingGeneration == lightingGeneration_ &&
+        in.modelviewGeneration != 0 && in.modelviewGeneration == modelviewGeneration_ && p == precision_ &&
+        hasColor == hasColor_ && in.normalizeEnabled == normalize_ && in.rescaleNormalEnabled == rescale_ &&
+        (!usesColor || state::sameBits(in.currentColor, currentColor_)))
         return valid_;
     cached_ = true;
+    ++derivations_;
+    lightingGeneration_ = in.lightingGeneration;
+    modelviewGeneration_ = in.modelviewGeneration;
     precision_ = p;
     hasColor_ = hasColor;
     lighting_ = *in.lighting;

@@ -12,8 +12,12 @@ enum class Precision { Exact, Fast };
 
 class LightingCache {
 public:
-    // Derives (or reuses) the kernel inputs. False: the state needs the scalar reference.
+    // Derives the kernel inputs, or reuses them when the inputs' generations, the normal enables,
+    // the precision, whether the batch has colors and (where color material reads it) the current
+    // color are those of the last derivation. False: the state needs the scalar reference.
     bool prepare(const LightingInputs& in, bool hasColor, Precision p);
+    // How many times prepare derived (the rest it reused).
+    std::uint64_t derivations() const { return derivations_; }
     bool valid() const { return valid_; }
     std::uint64_t keyHash() const { return keyHash_; }
     const LightingKey& key() const { return exact_.key; }
@@ -33,7 +37,9 @@ private:
     Precision precision_ = Precision::Exact;   // asked for
     Precision effective_ = Precision::Exact;   // used (fast falls back to exact for some keys)
     bool hasColor_ = false;
-    state::LightingGroup lighting_{};
+    std::uint64_t lightingGeneration_ = 0, modelviewGeneration_ = 0;
+    std::uint64_t derivations_ = 0;
+    state::LightingGroup lighting_{};  // the copy inputs() points to
     bool normalize_ = false, rescale_ = false;
     glm::mat4 modelview_{1.0f};
     glm::vec4 currentColor_{1.0f};

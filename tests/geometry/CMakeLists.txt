@@ -6,3 +6,8 @@ if(GEOMETRY_TEST_SOURCES)
   glshim_add_gtest_asan_options(glshim_geometry_tests "*BoundedMemory*"
     "verify_asan_link_order=0:quarantine_size_mb=0:thread_local_quarantine_size_kb=0" ${GEOMETRY_TEST_SOURCES})
 endif()
+
+# Dirty tracking of the lighting inputs, counted inside the context (built against the library's
+# own headers, as tests/stress's reference path is).
+glshim_add_gtest(glshim_derivation_tests derivations.cpp)
+target_link_libraries(glshim_derivation_tests PRIVATE glshim_lighting)

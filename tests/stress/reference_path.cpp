@@ -15,7 +15,7 @@ unsigned lightWithReference(int n, const float* positions, const float* normals,
     const state::Context& c = h->impl;
     // The inputs glshimLightVertices hands its kernel (api/control.cpp).
     kernels::ReferenceInputs in;
-    in.lighting = &c.lighting;
+    in.lighting = &c.lighting();
     in.normalizeEnabled = c.transform.normalizeEnabled;
     in.rescaleNormalEnabled = c.transform.rescaleNormalEnabled;
     in.modelview = c.modelview.top();
