@@ -37,7 +37,7 @@ GLenum resolveArray(const Context& c, const ArrayState& a, ResolvedArray& r, Buf
     if (const auto it = c.client.buffers.find(a.buffer); it != c.client.buffers.end()) {
         // glshim's own buffer objects (no driver below it).
         const state::BufferObject& b = it->second;
-        // NOTE: the GL may not source data from a mapped buffer object (§2.9).
+        // NOTE: the GL may not source data from a mapped buffer object (GL 2.1 §2.9).
         if (b.mapped) return GL_INVALID_OPERATION;
         data = b.data.data();
         size = b.data.size();
@@ -49,7 +49,7 @@ GLenum resolveArray(const Context& c, const ArrayState& a, ResolvedArray& r, Buf
     } else {
         return GL_INVALID_OPERATION;
     }
-    // The pointer is an offset into the buffer (§2.9.1).
+    // The pointer is an offset into the buffer (GL 2.1 §2.9.1).
     const std::uintptr_t offset = reinterpret_cast<std::uintptr_t>(a.pointer);
     r.base = data;
     if (!data || offset > size || size - offset < element) {
@@ -317,7 +317,7 @@ void ArrayExtras::fetch(unsigned bit, const std::uint32_t* serials, std::size_t 
         inside += e < a.count ? 1 : 0;
     }
     if (inside > 0) {
-        if (slot == 8) gather<true>(a, index.data(), 0, n, dst);  // normals convert as §2.8 says
+        if (slot == 8) gather<true>(a, index.data(), 0, n, dst);  // normals convert as GL 2.1 §2.8 says
         else gather<false>(a, index.data(), 0, n, dst);
     }
     for (std::size_t i = 0; i < n; ++i) {

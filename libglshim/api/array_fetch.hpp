@@ -73,8 +73,8 @@ struct DrawSources {
 
 // Resolves the enabled arrays (on the forward backend, as the driver holds them: refreshArrays).
 // Returns GL_NO_ERROR, or GL_INVALID_OPERATION when an array sources a mapped buffer object
-// (§2.9), a deleted one, or a NULL client pointer (a glshim guard). Buffer objects of a backend over
-// a driver are mapped through `maps` (required there).
+// (GL 2.1 §2.9), a deleted one, or a NULL client pointer (a glshim guard). Buffer objects of a
+// backend over a driver are mapped through `maps` (required there).
 GLenum resolveSources(Context& c, DrawSources& out, BufferMaps* maps);
 
 // The forward backend keeps the program's client arrays in the driver: glshim's copy of the ones
@@ -82,7 +82,7 @@ GLenum resolveSources(Context& c, DrawSources& out, BufferMaps* maps);
 void refreshArrays(Context& c);
 
 // Fills `out` with n vertices, element indices[i] (or first + i when indices is null) of the
-// enabled arrays, converted as §2.8 says; disabled arrays give the current values.
+// enabled arrays, converted as GL 2.1 §2.8 says; disabled arrays give the current values.
 // Every element read must be below s.limit.
 void gatherVertices(const Context& c, const DrawSources& s, const std::uint32_t* indices, std::uint64_t first,
                     std::size_t n, geometry::SoaBatch& out);

@@ -90,7 +90,7 @@ bool legalSize(int kind, GLint size) {
     }
 }
 
-// Records a pointer with the ARRAY_BUFFER binding of this moment (§2.9.1).
+// Records a pointer with the ARRAY_BUFFER binding of this moment (GL 2.1 §2.9.1).
 void setPointer(Context& c, int kind, GLint size, GLenum type, GLsizei stride, const void* ptr) {
     ArrayState& a = c.client.vertexArray.array(kind);
     a.size = size;
@@ -107,7 +107,8 @@ void setPointer(Context& c, int kind, GLint size, GLenum type, GLsizei stride, c
     a.orphaned = false;
 }
 
-// NOTE: client-state commands execute immediately, even while a list is being compiled (§5.4).
+// NOTE: client-state commands execute immediately, even while a list is being compiled
+// (GL 2.1 §5.4).
 void arrayPointer(int kind, GLint size, GLenum type, GLsizei stride, const void* ptr) {
     Context* c = ctxOutsideBeginEnd();
     if (!c) return;
@@ -202,7 +203,7 @@ const void* offsetPointer(const void* p, int offset) {
 // ---- Draws ---------------------------------------------------------------------------------
 
 // An error of a draw command: raised when the command executes, so a list being compiled
-// records it (§5.4: "errors are generated when the list is executed").
+// records it (GL 2.1 §5.4: "errors are generated when the list is executed").
 void drawError(Context& c, GLenum err) {
     if (recordCommand(c, [err](Context& cc) { cc.setError(err); })) return;
     c.setError(err);
@@ -248,7 +249,8 @@ void guarded(Context& c, F&& body) {
 }
 
 // DrawArrays once its arguments are valid (count ≥ 0, first ≥ 0, mode valid).
-// A draw that draws nothing still fails between glBegin and glEnd when a list runs it (§2.6.3).
+// A draw that draws nothing still fails between glBegin and glEnd when a list runs it
+// (GL 2.1 §2.6.3).
 void recordEmptyDraw(Context& c) {
     recordCommand(c, [](Context& cc) {
         if (cc.insideBeginEnd) cc.setError(GL_INVALID_OPERATION);
@@ -259,7 +261,8 @@ void drawElementRun(Context& c, GLenum mode, std::vector<std::uint32_t> idx, Dra
                     GLint baseVertex);
 
 void drawArrays(Context& c, GLenum mode, GLint first, GLsizei count) {
-    // NOTE: without the vertex array no primitives are generated (§2.8), and nothing is read.
+    // NOTE: without the vertex array no primitives are generated (GL 2.1 §2.8), and nothing is
+    // read.
     freshArrays(c);
     if (count == 0 || !vertexArrayEnabled(c)) return recordEmptyDraw(c);
     BufferMaps maps(c.backendImpl.get());
@@ -276,7 +279,8 @@ void drawArrays(Context& c, GLenum mode, GLint first, GLsizei count) {
         return drawElementRun(c, drawn, std::move(idx), s, maps, 0);
     }
     if (compiling(c)) {
-        // Dereferenced now; the list keeps the vertices (§5.4), and the attributes it carries.
+        // Dereferenced now; the list keeps the vertices (GL 2.1 §5.4), and the attributes it
+        // carries.
         state::CarriedColumns carried;
         captureCarried(c, &maps, base, nullptr, n, carried);
         const bool recorded = recordGeometry(
@@ -430,7 +434,7 @@ void drawElements(Context& c, GLenum mode, GLsizei count, GLenum type, const voi
     std::vector<std::uint32_t> idx;
     BufferMaps maps(c.backendImpl.get());
     if (const GLuint name = elementArrayBuffer(c)) {
-        // The indices pointer is an offset into the element array buffer (§2.9.2).
+        // The indices pointer is an offset into the element array buffer (GL 2.1 §2.9.2).
         const std::uint8_t* data = nullptr;
         std::size_t size = 0;
         if (const auto it = c.client.buffers.find(name); it != c.client.buffers.end()) {
@@ -474,7 +478,7 @@ void drawElements(Context& c, GLenum mode, GLsizei count, GLenum type, const voi
 // The attributes of `mask` from v become current, as glNormal/glColor/… would set them.
 void applyAttribs(Context& c, const geometry::VertexIn& v, unsigned mask) {
     if (mask & kAttrNormal) c.writeNormal(v.normal);
-    if (mask & kAttrColor) setCurrentColor(c, v.color);  // color material follows (§2.14.3)
+    if (mask & kAttrColor) setCurrentColor(c, v.color);  // color material follows (GL 2.1 §2.14.3)
     if (mask & kAttrSecondaryColor) c.writeSecondaryColor(v.secondaryColor);
     if (mask & kAttrTexCoord) c.writeTexCoord(v.texCoord);
     if (mask & kAttrEdgeFlag) c.writeEdgeFlag(v.edgeFlag);
@@ -528,7 +532,8 @@ void arrayElement(Context& c, GLint i) {
     };
 
     if (compiling(c)) {
-        // Compiled as the commands it issues, with the array data dereferenced now (§2.8, §5.4).
+        // Compiled as the commands it issues, with the array data dereferenced now
+        // (GL 2.1 §2.8, §5.4).
         bool skip = false;
         if (extras.mask) skip = recordCommand(c, applyCarried);
         if (attribs) skip = recordAttrib(c, attribs, v, [v, attribs](Context& cc) { applyAttribs(cc, v, attribs); });
@@ -740,7 +745,7 @@ bool drawTransformFeedbackEntry(GLenum mode, GLuint id, GLuint stream, GLsizei i
 }
 
 // DrawElementsBaseVertex, DrawRangeElementsBaseVertex, MultiDrawElementsBaseVertex: compiled
-// into lists as DrawElements is (the indices dereferenced at compilation, §5.4).
+// into lists as DrawElements is (the indices dereferenced at compilation, GL 2.1 §5.4).
 void drawElementsBaseVertexEntry(GLenum mode, GLsizei count, GLenum type, const void* indices, GLint baseVertex) {
     const support::NonStopFloatingPoint nonStop;
     Context* c = drawContext(mode);
@@ -1082,7 +1087,8 @@ GLSHIM_EXPORT void glDisableClientState(GLenum cap) {
     setClientState(cap, false);
 }
 
-// The client texture unit pointer and client-state commands for texture coordinates name (§2.8).
+// The client texture unit pointer and client-state commands for texture coordinates name
+// (GL 2.1 §2.8).
 GLSHIM_EXPORT void glClientActiveTexture(GLenum texture) {
     GLSHIM_ENTRY(glClientActiveTexture, texture);
     Context* c = ctx();
@@ -1130,7 +1136,7 @@ GLSHIM_EXPORT void glGetPointervEXT(GLenum pname, void** params) {
     getPointer(pname, params);
 }
 
-// §2.8: the command sequence InterleavedArrays stands for, with Table 2.5.
+// GL 2.1 §2.8: the command sequence InterleavedArrays stands for, with Table 2.5.
 GLSHIM_EXPORT void glInterleavedArrays(GLenum format, GLsizei stride, const GLvoid* pointer) {
     GLSHIM_ENTRY(glInterleavedArrays, format, stride, pointer);
     Context* c = ctxOutsideBeginEnd();
@@ -1175,7 +1181,7 @@ GLSHIM_EXPORT void glInterleavedArrays(GLenum format, GLsizei stride, const GLvo
     setPointer(*c, gs::kVertexArray, fmt->sv, GL_FLOAT, str, offsetPointer(pointer, fmt->pv));
 }
 
-// ---- Client attribute stack (§6.1.15) ------------------------------------------------------
+// ---- Client attribute stack (GL 2.1 §6.1.15) -----------------------------------------------
 
 GLSHIM_EXPORT void glPushClientAttrib(GLbitfield mask) {
     GLSHIM_ENTRY(glPushClientAttrib, mask);

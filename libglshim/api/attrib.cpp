@@ -30,7 +30,7 @@ void restoreEnables(Context& c, const state::AttribEntry::Enables& e) {
     c.transform.normalizeEnabled = e.normalize;
     c.transform.rescaleNormalEnabled = e.rescaleNormal;
     c.other = e.other;
-    // Re-enabling tracking behaves as glEnable(GL_COLOR_MATERIAL) does (§2.14.3).
+    // Re-enabling tracking behaves as glEnable(GL_COLOR_MATERIAL) does (GL 2.1 §2.14.3).
     if (e.colorMaterial && !cmWas) applyColorMaterial(c);
 }
 

@@ -63,8 +63,8 @@ BufferObject* boundBuffer(Context& c, GLenum target) {
     return &it->second;
 }
 
-// A deleted buffer's bindings in this context revert to zero (§2.9.1); arrays that sourced it
-// are left pointing at nothing (state::ArrayState::orphaned).
+// A deleted buffer's bindings in this context revert to zero (GL 2.1 §2.9.1); arrays that sourced
+// it are left pointing at nothing (state::ArrayState::orphaned).
 void unbindEverywhere(state::ClientArrays& client, GLuint name) {
     auto scrubArrays = [name](state::VertexArrayGroup& g) {
         if (g.arrayBuffer == name) g.arrayBuffer = 0;
@@ -281,7 +281,7 @@ void getBufferPointerv(GLenum target, GLenum pname, void** params) {
 
 using namespace glshim::api;
 
-// NOTE: buffer object commands are never compiled into display lists (§5.4).
+// NOTE: buffer object commands are never compiled into display lists (GL 2.1 §5.4).
 // On a backend over a driver (forward, core) the program's buffer objects are the driver's: every
 // command, every target, reaches it as issued; glshim maps a buffer only to read what it lights
 // (backends::DriverBuffers).

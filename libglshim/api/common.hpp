@@ -1,4 +1,4 @@
-// Shared helpers of the GL entry points: context access, Begin/End checks, value conversions (§2.5, Table 2.9).
+// Shared helpers of the GL entry points: context access, Begin/End checks, value conversions (GL 2.1 §2.5, Table 2.9).
 #pragma once
 
 #include <GL/gl.h>
@@ -60,7 +60,7 @@ namespace support = glshim::support;
 // The current context, or nullptr when there is none (the call is then ignored).
 inline Context* ctx() { return state::current(); }
 
-// The current context for a command that is illegal between Begin and End (§2.6.3): nullptr
+// The current context for a command that is illegal between Begin and End (GL 2.1 §2.6.3): nullptr
 // (after recording GL_INVALID_OPERATION) when inside, or when there is no context.
 inline Context* ctxOutsideBeginEnd() {
     Context* c = state::current();
@@ -100,19 +100,21 @@ inline GLint clampToInt(double v) {
     return static_cast<GLint>(v);
 }
 
-// Color (and normal, depth range) → integer, §6.1.2: c = ((2^32 − 1) f − 1) / 2, rounded half up.
+// Color (and normal, depth range) → integer, GL 2.1 §6.1.2: c = ((2^32 − 1) f − 1) / 2, rounded
+// half up.
 inline GLint colorToInt(float f) { return clampToInt(std::floor((4294967295.0 * f - 1.0) / 2.0 + 0.5)); }
 
-// Other float state → integer: nearest, half up (§6.1.2), clamped.
+// Other float state → integer: nearest, half up (GL 2.1 §6.1.2), clamped.
 inline GLint roundToInt(double f) { return clampToInt(std::floor(f + 0.5)); }
 
 // Specifies a vertex with the current values (between Begin and End); immediate.cpp.
 void submitVertex(Context& c, const glm::vec4& position);
 
-// Sets the current color, and the tracked material properties with it (§2.14.3); current.cpp.
+// Sets the current color, and the tracked material properties with it (GL 2.1 §2.14.3);
+// current.cpp.
 void setCurrentColor(Context& c, const glm::vec4& color);
 
-// Copies the current color into the tracked material properties (§2.14.3); material.cpp.
+// Copies the current color into the tracked material properties (GL 2.1 §2.14.3); material.cpp.
 void applyColorMaterial(Context& c);
 
 }  // namespace glshim::api

@@ -1,4 +1,4 @@
-// Component conversions of GL 2.1 Table 2.9 shared by glColor/glNormal and the color/normal arrays (§2.7, §2.8).
+// Component conversions of GL 2.1 Table 2.9 shared by glColor/glNormal and the color/normal arrays (GL 2.1 §2.7, §2.8).
 #pragma once
 
 #include "api/common.hpp"

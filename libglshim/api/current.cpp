@@ -9,7 +9,8 @@ namespace glshim::api {
 
 void setCurrentColor(Context& c, const glm::vec4& v) {
     c.writeColor(v);
-    // NOTE: while tracking, the selected material properties follow the current color (§2.14.3).
+    // NOTE: while tracking, the selected material properties follow the current color
+    // (GL 2.1 §2.14.3).
     if (c.lighting().colorMaterialEnabled) applyColorMaterial(c);
 }
 
@@ -148,7 +149,7 @@ GLSHIM_NORMAL_ENTRY_POINTS(i, GLint)
 GLSHIM_NORMAL_ENTRY_POINTS(f, GLfloat)
 GLSHIM_NORMAL_ENTRY_POINTS(d, GLdouble)
 
-// Texture coordinates and the edge flag are carried, not interpreted (§2.7).
+// Texture coordinates and the edge flag are carried, not interpreted (GL 2.1 §2.7).
 namespace glshim::api {
 namespace {
 template <int N, typename T>

@@ -92,7 +92,7 @@ void setEnable(GLenum cap, bool value) {
         const bool was = *owned;
         if (was == value) return;
         *editOwnedEnable(*c, cap) = value;
-        // NOTE: enabling color material copies the current color at once (§2.14.3).
+        // NOTE: enabling color material copies the current color at once (GL 2.1 §2.14.3).
         if (cap == GL_COLOR_MATERIAL && value && !was) applyColorMaterial(*c);
         return;
     }

@@ -53,8 +53,8 @@ bool before(unsigned flags, const char* name, const float* rasterPosition) {
             // no list there; the command executes and the list does not keep it.
             notCompiled(name);
         } else {
-            // The driver compiles the command (or executes it, as §5.4 says for the commands lists
-            // do not hold) into its own list, in order among glshim's commands.
+            // The driver compiles the command (or executes it, as GL 2.1 §5.4 says for the commands
+            // lists do not hold) into its own list, in order among glshim's commands.
             api::openDriverSegment(*c);
             return true;
         }

@@ -8,7 +8,7 @@
 namespace glshim::api {
 namespace {
 
-// How a value converts between the get forms (§6.1.2).
+// How a value converts between the get forms (GL 2.1 §6.1.2).
 enum class Kind { Bool, Int, Enum, Float, Color };
 
 struct Query {

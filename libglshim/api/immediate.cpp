@@ -11,7 +11,7 @@
 
 namespace glshim::api {
 
-// The vertex that a glVertex call specifies now: current values sampled (§2.7).
+// The vertex that a glVertex call specifies now: current values sampled (GL 2.1 §2.7).
 void submitVertex(Context& c, const glm::vec4& position) {
     if (c.passthroughBegin) return passthroughVertex(c, position);
     c.pipeline.vertex(c, position);
@@ -125,7 +125,8 @@ template <int N, typename T>
     glm::vec4 p(0.0f, 0.0f, 0.0f, 1.0f);
     for (int k = 0; k < N; ++k) p[k] = static_cast<float>(v[k]);  // positions convert directly
     if (recordVertex(*c, p, [p](Context&) { glVertex4fv(&p[0]); })) return;
-    // NOTE: outside Begin/End a vertex has no effect on GL state (§2.6.3 leaves it undefined).
+    // NOTE: outside Begin/End a vertex has no effect on GL state (GL 2.1 §2.6.3 leaves it
+    // undefined).
     if (!c->insideBeginEnd) return;
     withoutThrowing(*c, [&] { submitVertex(*c, p); });  // out of memory: the vertex is lost
 }
@@ -223,8 +224,8 @@ GLSHIM_VERTEX_ENTRY_POINTS(i, GLint)
 GLSHIM_VERTEX_ENTRY_POINTS(f, GLfloat)
 GLSHIM_VERTEX_ENTRY_POINTS(d, GLdouble)
 
-// glRect is exactly Begin(POLYGON), four vertices, End (§2.10), so it is lit like them.
-// NOTE: it is not among the commands allowed between Begin and End (§2.6.3): there it is an
+// glRect is exactly Begin(POLYGON), four vertices, End (GL 2.1 §2.10), so it is lit like them.
+// NOTE: it is not among the commands allowed between Begin and End (GL 2.1 §2.6.3): there it is an
 // INVALID_OPERATION and ignored, rather than its glEnd closing the open primitive.
 #define GLSHIM_RECT_ENTRY_POINTS(suffix, T)                                                         \
     GLSHIM_EXPORT void glRect##suffix(T x1, T y1, T x2, T y2) {                                     \

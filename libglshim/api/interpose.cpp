@@ -91,7 +91,8 @@ void afterMakeCurrent(const void* driverCtx, Platform platform, const char* via)
         return;
     }
     if (h && h->impl.viewport.viewport == std::array<int, 4>{0, 0, 0, 0}) {
-        // The viewport starts as the drawable's size on first make-current (§2.11.1): ask the driver.
+        // The viewport starts as the drawable's size on first make-current (GL 2.1 §2.11.1): ask
+        // the driver.
         static constinit Proc<void (*)(GLenum, GLint*)> getIntegerv("glGetIntegerv");
         if (auto* f = getIntegerv.get()) {
             GLint vp[4] = {0, 0, 0, 0};

@@ -1,4 +1,4 @@
-// glLight*, glGetLight*, glLightModel*: GL 2.1 §2.14.2, §6.1.3, with spec-notes §5 errors and §10 rules.
+// glLight*, glGetLight*, glLightModel*: GL 2.1 §2.14.2, §6.1.3, with spec notes §5 errors and §10 rules.
 #include <type_traits>
 
 #include <glm/glm.hpp>
@@ -46,8 +46,8 @@ int checkLight(Context* c, GLenum light, GLenum pname, bool scalar) {
     return i;
 }
 
-// Stores already-converted values (Table 2.10 ranges; NaN passes, as §10 says); an equal value
-// leaves the lighting group unmarked.
+// Stores already-converted values (Table 2.10 ranges; NaN passes, as spec notes §10 says); an
+// equal value leaves the lighting group unmarked.
 void storeLight(Context* c, int i, GLenum pname, const float* p) {
     const auto li = static_cast<std::size_t>(i);
     state::Light L = c->lighting().lights[li];
@@ -72,7 +72,8 @@ void storeLight(Context* c, int i, GLenum pname, const float* p) {
         case GL_DIFFUSE: L.diffuse = glm::vec4(p[0], p[1], p[2], p[3]); break;
         case GL_SPECULAR: L.specular = glm::vec4(p[0], p[1], p[2], p[3]); break;
         case GL_POSITION: {
-            // NOTE: snapshot in eye space with the modelview current now (§2.14.2); not divided by w.
+            // NOTE: snapshot in eye space with the modelview current now (GL 2.1 §2.14.2); not
+            // divided by w.
             const glm::dmat4 M(c->modelview.top());
             L.position = glm::vec4(M * glm::dvec4(p[0], p[1], p[2], p[3]));
             break;
@@ -150,7 +151,7 @@ void getLight(GLenum light, GLenum pname, T* out) {
     }
 }
 
-// glLightModel (§2.14.2): values already converted; `isInt` selects the color conversion.
+// glLightModel (GL 2.1 §2.14.2): values already converted; `isInt` selects the color conversion.
 void lightModel(GLenum pname, const void* params, bool scalar, bool isInt) {
     const support::NonStopFloatingPoint nonStop;
     Context* c = ctxOutsideBeginEnd();

@@ -180,7 +180,7 @@ void replayBlock(Context& c, const GeometryBlock& b) {
 
 void callList(Context& c, GLuint name) {
     auto& lists = L(c);
-    if (lists.callDepth >= state::kMaxListNesting) return;  // deeper calls are ignored (§5.4)
+    if (lists.callDepth >= state::kMaxListNesting) return;  // deeper calls are ignored (GL 2.1 §5.4)
     const auto it = lists.lists.find(name);
     if (it == lists.lists.end()) return;
     const std::shared_ptr<const DisplayList> keep = it->second;  // survives glDeleteLists in itself
@@ -379,7 +379,7 @@ bool recordGeometry(Context& c, GLenum mode, std::size_t count, const GatherPart
     lists.compiling->blockIds.push_back(block->id);
     lists.compiling->vertices += block->vertices.size();
     lists.compiling->commands.push_back([block](Context& cc) {
-        // A draw call fails between Begin and End (§2.6.3) and draws nothing.
+        // A draw call fails between Begin and End (GL 2.1 §2.6.3) and draws nothing.
         if (cc.insideBeginEnd) return cc.setError(GL_INVALID_OPERATION);
         replayBlock(cc, *block);
     });
@@ -568,7 +568,7 @@ GLSHIM_EXPORT GLuint glGenLists(GLsizei range) {
         return 0;
     }
     if (range == 0) return 0;
-    // NOTE: an implementation limit (GL_OUT_OF_MEMORY, §2.5): every name costs a map node.
+    // NOTE: an implementation limit (GL_OUT_OF_MEMORY, GL 2.1 §2.5): every name costs a map node.
     if (range > state::kMaxGenListsRange) {
         c->setError(GL_OUT_OF_MEMORY);
         return 0;

@@ -77,7 +77,7 @@ void storeMaterial(Context* c, unsigned faces, GLenum pname, const float* p) {
 template <typename T>
 void material(GLenum face, GLenum pname, const T* p, bool scalar) {
     const support::NonStopFloatingPoint nonStop;  // no FP trap inside glshim (support/fp_env.hpp)
-    Context* c = ctx();  // legal between Begin and End (§2.6.3)
+    Context* c = ctx();  // legal between Begin and End (GL 2.1 §2.6.3)
     if (!c) return;
     const unsigned faces = faceBits(face);
     const int n = materialPnameSize(pname);
@@ -122,7 +122,7 @@ void getMaterial(GLenum face, GLenum pname, T* out) {
 
 }  // namespace
 
-// Copies the current color into the tracked material properties (§2.14.3).
+// Copies the current color into the tracked material properties (GL 2.1 §2.14.3).
 void applyColorMaterial(Context& c) {
     const state::ColorMaterialMasks cm = state::colorMaterialMasks(c.lighting());
     const std::array<Material, 2>& m = c.lighting().material;
@@ -175,7 +175,7 @@ GLSHIM_EXPORT void glColorMaterial(GLenum face, GLenum mode) {
         g.colorMaterialFace = face;
         g.colorMaterialMode = mode;
     }
-    // NOTE: takes effect at once while tracking is enabled (§2.14.3).
+    // NOTE: takes effect at once while tracking is enabled (GL 2.1 §2.14.3).
     if (c->lighting().colorMaterialEnabled) applyColorMaterial(*c);
 }
 

@@ -10,7 +10,7 @@ namespace {
 
 using glm::dmat4;
 
-// Replaces or post-multiplies the current matrix (C = C · M, §2.11.2), products in double.
+// Replaces or post-multiplies the current matrix (C = C · M, GL 2.1 §2.11.2), products in double.
 void apply(const dmat4& m, bool load) {
     Context* c = ctxOutsideBeginEnd();
     if (!c) return;

@@ -111,7 +111,8 @@ struct DirectDraw {
     std::size_t first = 0;    // the program's first vertex
     std::size_t count = 0;
     // NOTE: Mesa applies edge flags to strips and fans under GL_LINE polygon mode; the spec does
-    // not (§2.6.2): for such modes the edge flag array is off and every edge is a boundary edge.
+    // not (GL 2.1 §2.6.2): for such modes the edge flag array is off and every edge is a boundary
+    // edge.
     bool ignoreEdgeFlags = false;
     bool programEdgeFlag = true;  // the program's current edge flag, the driver's after the draw
     const float* color = nullptr;            // count RGBA vectors, for vertices first … first + count − 1
@@ -160,8 +161,8 @@ struct DriverSync {
     GLenum frontFace = GL_CCW;
     GLenum shadeModel = GL_SMOOTH;
     bool normalize = false, rescaleNormal = false, colorSum = false;
-    // The current values (§2.7). The color is the one a forwarded glRasterPos samples (lit when
-    // lighting is on).
+    // The current values (GL 2.1 §2.7). The color is the one a forwarded glRasterPos samples (lit
+    // when lighting is on).
     glm::vec4 color{1.0f};
     glm::vec4 secondaryColor{0, 0, 0, 1};
     glm::vec3 normal{0, 0, 1};

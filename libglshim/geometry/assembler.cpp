@@ -1,5 +1,5 @@
 // Primitive assembly: GL 2.1 §2.6.1 decompositions, §2.14.1 face choice by window-space area
-// (§3.5.1 rule, zero area is back-facing), §2.14.7 Table 2.12 provoking vertices.
+// (GL 2.1 §3.5.1 rule, zero area is back-facing), §2.14.7 Table 2.12 provoking vertices.
 #include "geometry/assembler.hpp"
 
 #include <algorithm>
@@ -78,7 +78,7 @@ void Assembler::begin(const AssemblyState& s, backends::Backend* backend) {
     polygonTerms_ = 0;
 }
 
-// Window-space signed area of the polygon (§2.14.1 / §3.5.1), after clipping if it reaches
+// Window-space signed area of the polygon (GL 2.1 §2.14.1 / §3.5.1), after clipping if it reaches
 // behind the eye; > 0 is front (the sign is turned under CW).
 Assembler::Area Assembler::windowArea(const LitVertex* const* vs, std::size_t n) const {
     // Triangles and quads (nearly every call) stay on the stack; clipping and longer polygons
@@ -396,8 +396,8 @@ void Assembler::pushMain(const LitVertex& v) {
     }
 }
 
-// Two-sided: the face is the sign of the whole polygon's area (§2.14.1). The polygon is
-// convex (§2.6.1; the spec defines nothing else), so every triangle of its fan (v_k, v_k+1,
+// Two-sided: the face is the sign of the whole polygon's area (GL 2.1 §2.14.1). The polygon is
+// convex (GL 2.1 §2.6.1; the spec defines nothing else), so every triangle of its fan (v_k, v_k+1,
 // v_0) has that sign or no area, and the fan's areas add up to the polygon's, clipped parts
 // too: once the fan so far has an area beyond its rounding error, its sign is the polygon's
 // and the rest streams. Until then (the first triangles, unless they have no area or are all

@@ -59,8 +59,8 @@ private:
     void pushMain(const LitVertex& v);
     // A vertex of an adjacency mode's sequence: its main vertices go on in the base mode.
     void pushAdjacent(const LitVertex& v);
-    // Window-space signed area of a polygon (§2.14.1, after near/far clipping; its sign already
-    // turned by glFrontFace), with the sum of the magnitudes of its terms, which bounds its
+    // Window-space signed area of a polygon (GL 2.1 §2.14.1, after near/far clipping; its sign
+    // already turned by glFrontFace), with the sum of the magnitudes of its terms, which bounds its
     // rounding error; seen is false when nothing of it is in front of the eye.
     struct Area {
         double signedArea = 0.0, magnitude = 0.0;
@@ -79,7 +79,8 @@ private:
                       bool front, bool ea, bool eb, bool ec);
     // Appends one output vertex (after unshareSecondaryColor: its secondary color is its own).
     void emitVertex(const LitVertex& v, const LitVertex& provoking, bool front, bool edge);
-    // GL_POINTS: each vertex is its own primitive with its front colors (§2.14.1, Table 2.12).
+    // GL_POINTS: each vertex is its own primitive with its front colors (GL 2.1 §2.14.1,
+    // Table 2.12).
     template <bool Sequential, typename Index>
     void emitPoints(const LitView& v, std::size_t count, Index index);
     void flush();

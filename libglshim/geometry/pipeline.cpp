@@ -1,4 +1,4 @@
-// Geometry pipeline: batches of submitted vertices lit in bulk (GL 2.1 §2.14), then assembled (§2.6.1, §2.14.7).
+// Geometry pipeline: batches of submitted vertices lit in bulk (GL 2.1 §2.14), then assembled (GL 2.1 §2.6.1, §2.14.7).
 #include "geometry/pipeline.hpp"
 
 #include <algorithm>
@@ -197,7 +197,7 @@ void Pipeline::lightFresh(state::Context& c, const SoaView& in) {
         return r;
     };
     if (!c.lighting().lightingEnabled) {
-        // Lighting off: no lighting work, the vertex colors clamped (§2.14.6).
+        // Lighting off: no lighting work, the vertex colors clamped (GL 2.1 §2.14.6).
         auto clamped = [&](const Columns<4>& src, std::size_t base) {
             Columns<4> r;
             if (src.shared()) {
@@ -300,7 +300,8 @@ void Pipeline::useLitColors(const std::array<Columns<4>, 4>& colors) {
 
 // A constant normal (no normal array) with lights that ignore the vertex position (directional,
 // infinite viewer, affine modelview: eye w = object w) and no per-vertex color gives every vertex
-// the same colors, unless its w is 0 (the unlit result, §10): one vertex is lit for the batch.
+// the same colors, unless its w is 0 (the unlit result, spec notes §10): one vertex is lit for the
+// batch.
 bool Pipeline::lightOnce(state::Context& c, const SoaView& in) {
     const validate::LightingKey& key = prepared_.key();
     if (!in.normal.shared() || key.needEyePosition || !key.affineModelview) return false;
@@ -502,7 +503,8 @@ std::size_t directChunk(GLenum mode) {
     }
 }
 
-// Modes whose vertices' edge flags mark boundary edges (§2.6.2); strips and fans ignore them.
+// Modes whose vertices' edge flags mark boundary edges (GL 2.1 §2.6.2); strips and fans ignore
+// them.
 bool usesEdgeFlags(GLenum mode) { return mode == GL_TRIANGLES || mode == GL_QUADS || mode == GL_POLYGON; }
 
 // A draw of a mode that cannot be cut takes one color buffer for all of it: up to this many vertices (64 MiB).
@@ -530,8 +532,8 @@ std::uint64_t primitivesOf(GLenum mode, std::uint64_t n) {
 bool Pipeline::drawsDirect(const state::Context& c, GLenum mode, std::size_t count) const {
     if (active_ || reuseTag_ != 0 || !c.backendImpl || !c.backendImpl->drawsDirect()) return false;
     if (directChunk(mode) == 0 && count > kDirectWholeVertices) return false;
-    // A point is its own provoking vertex and takes its front colors (§2.14.1); lines take the
-    // front colors too. Triangles keep per-vertex colors only when smooth and one-sided.
+    // A point is its own provoking vertex and takes its front colors (GL 2.1 §2.14.1); lines take
+    // the front colors too. Triangles keep per-vertex colors only when smooth and one-sided.
     const bool smooth = c.lighting().shadeModel == GL_SMOOTH;
     switch (mode) {
         case GL_POINTS: return true;

@@ -71,7 +71,7 @@ public:
     // the pipeline keeps their extra attributes itself. `normals`: their normals too (the
     // driver generates texture coordinates from them).
     void beginImmediate(state::Context& c, GLenum mode, bool fromList, bool normals);
-    // One vertex of the open sequence at `position`, with the current values of c (§2.7).
+    // One vertex of the open sequence at `position`, with the current values of c (GL 2.1 §2.7).
     // Inline, for the immediate-mode entry points: geometry/pipeline_vertex.hpp.
     [[gnu::always_inline]] inline void vertex(state::Context& c, const glm::vec4& position);
     // Lights what is pending now, before a state change that must not reach those vertices

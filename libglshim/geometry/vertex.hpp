@@ -10,9 +10,9 @@
 
 namespace glshim::geometry {
 
-// The attributes besides the position a vertex takes from the current values (§2.7), as bits:
-// which ones a recorded vertex or an array sets, and which current values were written since the
-// pipeline last sampled them.
+// The attributes besides the position a vertex takes from the current values (GL 2.1 §2.7), as
+// bits: which ones a recorded vertex or an array sets, and which current values were written since
+// the pipeline last sampled them.
 enum VertexAttribBits : unsigned {
     kAttrNormal = 1u << 0,
     kAttrColor = 1u << 1,
@@ -28,7 +28,7 @@ inline constexpr unsigned kAttrUnitTexCoord1 = 1u << 6;
 inline constexpr unsigned kExtraAttribs = 0xFFu << 5;
 inline constexpr unsigned unitTexCoordBit(unsigned unit) { return kAttrUnitTexCoord1 << (unit - 1); }
 
-// The attributes a vertex takes when it is specified (§2.7: current values are sampled).
+// The attributes a vertex takes when it is specified (GL 2.1 §2.7: current values are sampled).
 struct VertexIn {
     glm::vec4 position{0, 0, 0, 1};
     glm::vec3 normal{0, 0, 1};

@@ -145,7 +145,7 @@ bool PreparedLighting::colorRead(const VertexBatch& batch) const {
 
 // NOTE: a per-vertex input the kernel read that is not finite (a position or normal component,
 // a color-material color) takes the reference evaluator for that vertex, so every path gives the
-// one answer the spec notes' §10 rules give (NaN clamps to 0, +Inf to 1), whatever the lanes would
+// one answer the spec notes §10 rules give (NaN clamps to 0, +Inf to 1), whatever the lanes would
 // have made of it. Inputs the key does not read decide nothing.
 void PreparedLighting::relightNonFinite(const VertexBatch& batch, const LitColors& out, std::size_t b,
                                         std::size_t e) const {

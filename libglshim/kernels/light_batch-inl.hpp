@@ -110,9 +110,9 @@ HWY_INLINE hn::Mask<D> NormalFloat(D d, hn::Vec<D> x) {
     return hn::And(AtLeastFloatMin(d, x), hn::Le(x, hn::Set(d, T(1.7e38f))));
 }
 
-// 1/√x for x > 0; 0 for x ≤ 0, NaN (so unit(0) = 0, §10) and +∞. Float lanes: the hardware
-// estimate and one Newton step (within a few ulp) where x is a normal float; other lanes, and
-// double lanes, divide by the square root. Each lane's result depends on that lane alone.
+// 1/√x for x > 0; 0 for x ≤ 0, NaN (so unit(0) = 0, spec notes §10) and +∞. Float lanes: the
+// hardware estimate and one Newton step (within a few ulp) where x is a normal float; other lanes,
+// and double lanes, divide by the square root. Each lane's result depends on that lane alone.
 // The estimate of 1/√x refined by one Newton step, for normal floats x (kEstimates targets).
 template <class D>
 HWY_INLINE hn::Vec<D> RsqrtRefined(D d, hn::Vec<D> x) {
@@ -137,10 +137,11 @@ HWY_INLINE hn::Vec<D> RsqrtOrZero(D d, hn::Vec<D> x, bool small = false) {
     }
 }
 
-// 1/x for an attenuation denominator x ≥ 0 (0 → +∞, the §10 saturation; NaN stays NaN). Float
-// lanes: the hardware estimate where x is a normal float, refined by one Newton step, except in
-// fast mode (the estimate alone: within 2^-11 relative, §3's fast bound); other lanes and double
-// lanes divide. normal: every lane of x is known to be a normal float (no check).
+// 1/x for an attenuation denominator x ≥ 0 (0 → +∞, the spec notes §10 saturation; NaN stays NaN).
+// Float lanes: the hardware estimate where x is a normal float, refined by one Newton step, except
+// in fast mode (the estimate alone: within 2^-11 relative, inside fast mode's 1e-3 bound, see
+// GLSHIM_PRECISION in the README); other lanes and double lanes divide. normal: every lane of x is
+// known to be a normal float (no check).
 template <class D>
 HWY_INLINE hn::Vec<D> Reciprocal(D d, hn::Vec<D> x, bool approximate, bool normal = false) {
     using T = hn::TFromD<D>;
@@ -157,7 +158,7 @@ HWY_INLINE hn::Vec<D> Reciprocal(D d, hn::Vec<D> x, bool approximate, bool norma
     }
 }
 
-// x^e for x ≥ 0 and e > 0 (the caller handles e = 0 → 1, §2.1.1): exp(e·ln x), 0 at x = 0.
+// x^e for x ≥ 0 and e > 0 (the caller handles e = 0 → 1, GL 2.1 §2.1.1): exp(e·ln x), 0 at x = 0.
 template <class D>
 HWY_INLINE hn::Vec<D> PowPositive(D d, hn::Vec<D> x, hn::TFromD<D> e) {
     using T = hn::TFromD<D>;
@@ -252,9 +253,9 @@ HWY_INLINE hn::Vec<D> Dot3(hn::Vec<D> ax, hn::Vec<D> ay, hn::Vec<D> az, hn::Vec<
     return hn::MulAdd(az, bz, hn::MulAdd(ay, by, hn::Mul(ax, bx)));
 }
 
-// Scales (x, y, z) to unit length (0 stays 0, §10). Float lanes: a squared length outside
-// float's normal range (|v| below ~1e-18 or above ~1e18, e.g. a denormal normal or a 1e30 light
-// distance) would underflow or overflow; those lanes are first divided by their largest
+// Scales (x, y, z) to unit length (0 stays 0, spec notes §10). Float lanes: a squared length
+// outside float's normal range (|v| below ~1e-18 or above ~1e18, e.g. a denormal normal or a 1e30
+// light distance) would underflow or overflow; those lanes are first divided by their largest
 // component (spec notes §7). Returns the length of the vector as given, for callers that need
 // the distance; *rangeOut (if given) tells whether every lane's squared length was in
 // [1e-36, 1e36] and took the estimate (so that length lies in about [1e-18, 1e18]).
@@ -302,7 +303,7 @@ HWY_INLINE hn::Vec<D> NormalizeInPlace(D d, hn::Vec<D>& x, hn::Vec<D>& y, hn::Ve
     }
 }
 
-// a·x with 0·∞ = 0 (§10), for lights whose attenuation may be infinite.
+// a·x with 0·∞ = 0 (spec notes §10), for lights whose attenuation may be infinite.
 template <class D>
 HWY_INLINE hn::Vec<D> MulSat(D d, hn::Vec<D> a, hn::Vec<D> x) {
     return hn::IfThenZeroElse(hn::Eq(x, hn::Zero(d)), hn::Mul(a, x));
@@ -392,7 +393,7 @@ HWY_INLINE hn::Vec<D> LightVector(D d, const validate::DerivedLightingT<hn::TFro
     auto bc = [d](T x) { return hn::Set(d, x); };
     constexpr int sides = kSides;
 
-    // The eye-space normal (§2.11.3): rescale is folded into the matrix.
+    // The eye-space normal (GL 2.1 §2.11.3): rescale is folded into the matrix.
     V nox, noy, noz;
     if (io.packedNormal) {
         LoadPacked3(d, io.in[kNx] + 3 * i, nox, noy, noz);
@@ -411,10 +412,10 @@ HWY_INLINE hn::Vec<D> LightVector(D d, const validate::DerivedLightingT<hn::TFro
     // Unit normals (or 0) make n·h a cosine of unit vectors: its powers cannot overflow.
     const bool unitNormals = key.normalMode == static_cast<std::uint8_t>(validate::NormalMode::Normalize);
     if (unitNormals) {
-        NormalizeInPlace(d, nx, ny, nz);  // zero stays zero (§10)
+        NormalizeInPlace(d, nx, ny, nz);  // zero stays zero (spec notes §10)
     }
 
-    // Eye-space vertex: eye w = 0 gives the unlit result (§10).
+    // Eye-space vertex: eye w = 0 gives the unlit result (spec notes §10).
     const T* m = g.modelview;
     const bool xyz = key.needEyePosition || !key.affineModelview;
     V ox = zero, oy = zero, oz = zero, ow;
@@ -482,7 +483,7 @@ HWY_INLINE hn::Vec<D> LightVector(D d, const validate::DerivedLightingT<hn::TFro
         return mode == a || mode == b;
     };
 
-    // The unlit color (eye w = 0, §10): emission + ambient material × scene ambient.
+    // The unlit color (eye w = 0, spec notes §10): emission + ambient material × scene ambient.
     auto unlitOf = [&](int s, int k) -> V {
         if constexpr (kCM) {
             const V c[3] = {cr, cg, cb};
@@ -540,23 +541,23 @@ HWY_INLINE hn::Vec<D> LightVector(D d, const validate::DerivedLightingT<hn::TFro
             py = dy;
             pz = dz;
             bool near = false;  // every distance ≤ ~1e18
-            const V dist = NormalizeInPlace(d, px, py, pz, &near);  // light at the vertex: VP = 0 (§10)
+            const V dist = NormalizeInPlace(d, px, py, pz, &near);  // light at the vertex: VP = 0 (spec notes §10)
             if (!lk.attenuationTrivial) {
                 const V denom = hn::MulAdd(hn::MulAdd(bc(L.k2), dist, bc(L.k1)), dist, bc(L.k0));
-                // denominator 0 → +∞ (§10 saturation)
+                // denominator 0 → +∞ (spec notes §10 saturation)
                 attSpot = Reciprocal(d, denom, approximate, near && lp.denominatorNormal);
                 scaled = true;
             }
             if (kind == validate::LightKind::Spot) {
                 // −(VP·ŝ) as VP·(−ŝ): the same value, one negation less.
                 const V sd = Dot3<D>(px, py, pz, bc(-L.spotDirection[0]), bc(-L.spotDirection[1]), bc(-L.spotDirection[2]));
-                const auto inside = hn::Ge(sd, bc(L.cosCutoff));  // unclamped, inclusive (§10)
+                const auto inside = hn::Ge(sd, bc(L.cosCutoff));  // unclamped, inclusive (spec notes §10)
                 // NOTE: no skip when no vertex of the vector is in the cone: on mixed data the
                 // branch mispredicts and costs more than the power (S4: 49 against 44 M/s).
                 // sd is a cosine of unit vectors (the spot direction is normalized once per draw).
-                // A cutoff lies in [0, 90] (§2.14.1), so inside the cone sd ≥ cos(cutoff) ≥ 0: an
-                // integer power needs no mask of its own there (0^e = 0), and the lanes outside
-                // (NaN included) are zeroed below.
+                // A cutoff lies in [0, 90] (GL 2.1 §2.14.1), so inside the cone
+                // sd ≥ cos(cutoff) ≥ 0: an integer power needs no mask of its own there (0^e = 0),
+                // and the lanes outside (NaN included) are zeroed below.
                 const V sp = lk.spotExponentZero ? one
                              : lp.spotInt        ? Squarings<D>(sd, lp.spotInt)
                                                  : Pow(d, sd, L.spotExponent, 0u, true);
@@ -596,10 +597,10 @@ HWY_INLINE hn::Vec<D> LightVector(D d, const validate::DerivedLightingT<hn::TFro
                 }
             }
         }
-        // Which side each vertex lights (eq. 2.2; the back side uses −n, §1.6), and the specular
-        // powers: a vertex has n·VP > 0 for the front or < 0 for the back, never both, so with one
-        // shininess a single power per vertex serves both sides. A side that no vertex of the vector
-        // faces needs no power of its own (its specular is 0 whatever the power).
+        // Which side each vertex lights (eq. 2.2; the back side uses −n, spec notes §1.6), and the
+        // specular powers: a vertex has n·VP > 0 for the front or < 0 for the back, never both, so
+        // with one shininess a single power per vertex serves both sides. A side that no vertex of
+        // the vector faces needs no power of its own (its specular is 0 whatever the power).
         hn::Mask<D> facing[2];
         const bool* sideSpec = lp.spec;
         V spec[2] = {zero, zero};
@@ -691,7 +692,7 @@ HWY_INLINE hn::Vec<D> LightVector(D d, const validate::DerivedLightingT<hn::TFro
                     if (tracks(s, ColorMaterialMode::Specular, ColorMaterialMode::Specular)) spc = hn::Mul(spc, cols[k]);
                 }
                 if (saturating) {
-                    // 0·∞ = 0 (§10): the factor multiplies each term's sum, saturating.
+                    // 0·∞ = 0 (spec notes §10): the factor multiplies each term's sum, saturating.
                     const V ad = hn::MulAdd(diff, dif, amb);
                     const V sp = hasSpec ? hn::Mul(spec[s], spc) : zero;
                     if (key.separateSpecular) {

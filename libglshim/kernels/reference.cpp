@@ -27,13 +27,13 @@ double length(const dvec3& v) {
 
 double dotPlus(const dvec3& a, const dvec3& b) { return std::fmax(glm::dot(a, b), 0.0); }
 
-// a·x with 0·∞ = 0: the attenuation-saturation rule of §10, used for every product of the
-// equation that may meet an infinity (att, an overflowed power, an infinite color).
+// a·x with 0·∞ = 0: the attenuation-saturation rule of spec notes §10, used for every product of
+// the equation that may meet an infinity (att, an overflowed power, an infinite color).
 double mul0(double a, double x) { return (a == 0.0 || x == 0.0) ? 0.0 : a * x; }
 dvec3 mul0(double a, const dvec3& x) { return {mul0(a, x.x), mul0(a, x.y), mul0(a, x.z)}; }
 dvec3 mul0(const dvec3& a, const dvec3& x) { return {mul0(a.x, x.x), mul0(a.y, x.y), mul0(a.z, x.z)}; }
 
-// Clamp to [0,1] with NaN → 0 (§2.14.6, §10).
+// Clamp to [0,1] with NaN → 0 (GL 2.1 §2.14.6, spec notes §10).
 float clamp01(double v) {
     if (!(v > 0.0)) return 0.0f;  // also NaN
     if (v >= 1.0) return 1.0f;
@@ -69,13 +69,13 @@ Side lightSide(const state::LightingGroup& g, const state::Material& m, const dv
         const state::Light& L = g.lights[static_cast<std::size_t>(i)];
         const dvec4 P(L.position);
 
-        // VP_i = dir(V → P_pli) (§1.2); V is already dehomogenized.
+        // VP_i = dir(V → P_pli) (spec notes §1.2); V is already dehomogenized.
         dvec3 VP;
         double dist = 0.0;
         if (P.w != 0.0) {
             const dvec3 d = dvec3(P) / P.w - V;
             dist = length(d);
-            VP = unit(d);  // a light exactly at the vertex gives VP = 0 (§10)
+            VP = unit(d);  // a light exactly at the vertex gives VP = 0 (spec notes §10)
         } else {
             VP = unit(dvec3(P));
         }
@@ -85,10 +85,10 @@ Side lightSide(const state::LightingGroup& g, const state::Material& m, const dv
         if (P.w != 0.0) {
             const double denom = L.constantAttenuation + L.linearAttenuation * dist +
                                  L.quadraticAttenuation * dist * dist;
-            att = denom == 0.0 ? HUGE_VAL : 1.0 / denom;  // 0 → saturate (§10)
+            att = denom == 0.0 ? HUGE_VAL : 1.0 / denom;  // 0 → saturate (spec notes §10)
         }
 
-        // spot_i (eq. 2.5), unclamped cone test, inclusive, cos exact at 90 (§10).
+        // spot_i (eq. 2.5), unclamped cone test, inclusive, cos exact at 90 (spec notes §10).
         double spot = 1.0;
         if (L.spotCutoff != 180.0f) {
             const dvec3 PV = -VP;
@@ -124,7 +124,7 @@ Side lightSide(const state::LightingGroup& g, const state::Material& m, const dv
     }
     out.primary = pri;
     out.secondary = sec;
-    out.alpha = m.diffuse.a;  // §1.5: alpha of d_cm only
+    out.alpha = m.diffuse.a;  // spec notes §1.5: alpha of d_cm only
     return out;
 }
 
@@ -156,7 +156,8 @@ void lightReference(const ReferenceInputs& in, const VertexBatch& batch, const L
     const state::LightingGroup& g = *in.lighting;
     const dmat4 M(in.modelview);
 
-    // Normals go through the inverse transpose (§2.11.3); a singular M uses the identity (§10).
+    // Normals go through the inverse transpose (GL 2.1 §2.11.3); a singular M uses the identity
+    // (spec notes §10).
     const validate::NormalTransform nt = validate::normalTransform(M, in.rescaleNormalEnabled);
     const dmat4& inv = nt.inverse;
     const double rescale = nt.rescale;
@@ -169,7 +170,7 @@ void lightReference(const ReferenceInputs& in, const VertexBatch& batch, const L
                                                : in.currentColor;
 
         if (!g.lightingEnabled) {
-            // Lighting off: the current colors, clamped (§2.14.6).
+            // Lighting off: the current colors, clamped (GL 2.1 §2.14.6).
             const dvec3 p = rgb(color), s = rgb(in.currentSecondaryColor);
             store(out.frontPrimary, i, p, color.a);
             store(out.backPrimary, i, p, color.a);
@@ -187,11 +188,11 @@ void lightReference(const ReferenceInputs& in, const VertexBatch& batch, const L
         // n' = n · M_u⁻¹ (row vector), i.e. the transpose of the inverse times n.
         dvec3 n(glm::dot(nObj, dvec3(inv[0])), glm::dot(nObj, dvec3(inv[1])), glm::dot(nObj, dvec3(inv[2])));
         n *= rescale;
-        if (in.normalizeEnabled) n = unit(n);  // a zero normal stays zero (§10)
+        if (in.normalizeEnabled) n = unit(n);  // a zero normal stays zero (spec notes §10)
 
         Side front, back;
         if (Ve.w == 0.0) {
-            // Undefined in the spec; §10: the unlit result, emission + scene ambient.
+            // Undefined in the spec; spec notes §10: the unlit result, emission + scene ambient.
             for (int s = 0; s < 2; ++s) {
                 Side& side = s == 0 ? front : back;
                 side.primary = rgb(mat[s].emission) + mul0(rgb(mat[s].ambient), rgb(g.modelAmbient));

@@ -36,7 +36,7 @@ struct ArrayState {
     GLenum type = GL_FLOAT;
     GLsizei stride = 0;             // as specified; 0 means tightly packed
     const void* pointer = nullptr;  // a client address, or an offset into `buffer`
-    GLuint buffer = 0;              // ARRAY_BUFFER_BINDING when the pointer was specified (§2.9.1)
+    GLuint buffer = 0;              // ARRAY_BUFFER_BINDING when the pointer was specified (GL 2.1 §2.9.1)
     // NOTE: glshim guard: `buffer` was deleted, so `pointer` is an offset into nothing. GL would
     // read it as a client address; glshim refuses to draw from it (GL_INVALID_OPERATION) until
     // the pointer is specified again.
@@ -92,7 +92,7 @@ inline unsigned staleBit(int kind, GLuint texUnit) {
 }
 inline constexpr unsigned kAllArraysStale = ~0u;
 
-// GL_CLIENT_PIXEL_STORE_BIT, the parts glshim owns: the pixel buffer object bindings (§2.9).
+// GL_CLIENT_PIXEL_STORE_BIT, the parts glshim owns: the pixel buffer object bindings (GL 2.1 §2.9).
 struct PixelStoreGroup {
     GLuint packBuffer = 0;    // PIXEL_PACK_BUFFER_BINDING
     GLuint unpackBuffer = 0;  // PIXEL_UNPACK_BUFFER_BINDING
@@ -119,7 +119,8 @@ struct ClientArrays {
     // glshim's copy is read back where it changed (api::refreshArrays).
     unsigned staleArrays = kAllArraysStale;
     PixelStoreGroup pixelStore;
-    // Buffer objects of this context: a name becomes an object when it is first bound (§2.9).
+    // Buffer objects of this context: a name becomes an object when it is first bound
+    // (GL 2.1 §2.9).
     std::map<GLuint, BufferObject> buffers;
     std::set<GLuint> reservedNames;  // returned by glGenBuffers and not yet bound
     GLuint nextName = 1;             // where glGenBuffers starts looking

@@ -196,7 +196,7 @@ struct Context {
         current.normal = v;
         currentWritten |= geometry::kAttrNormal;
     }
-    // The color alone; api::setCurrentColor also applies color material (§2.14.3).
+    // The color alone; api::setCurrentColor also applies color material (GL 2.1 §2.14.3).
     void writeColor(const glm::vec4& v) {
         current.color = v;
         currentWritten |= geometry::kAttrColor;

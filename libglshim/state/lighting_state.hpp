@@ -87,7 +87,7 @@ inline bool sameBits(const LightingGroup& a, const LightingGroup& b) {
            a.lightingEnabled == b.lightingEnabled && a.shadeModel == b.shadeModel;
 }
 
-// Which material properties of which faces color material replaces (spec §3), as masks per
+// Which material properties of which faces color material replaces (spec notes §3), as masks per
 // face ([0] front, [1] back). Zero masks when tracking is disabled.
 struct ColorMaterialMasks {
     unsigned face[2] = {0, 0};

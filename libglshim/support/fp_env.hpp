@@ -11,12 +11,12 @@ namespace glshim::support {
 
 // NOTE: glshim's arithmetic on hostile values leans on IEEE non-stop semantics: the evaluator and
 // the kernels let 1/0, 0·∞, ∞−∞, overflow and NaN comparisons happen and define the outcome
-// afterwards (§10: NaN clamps to 0, +∞ to 1). A program that unmasked traps (feenableexcept,
-// _MM_SET_EXCEPTION_MASK) would get SIGFPE inside a GL call instead. While a NonStopFloatingPoint
-// is alive the traps are held (C99 7.6.4.2, feholdexcept); on exit the caller's environment is
-// put back exactly, flags included, so glshim's internal exceptions neither trap nor leak into
-// the caller's sticky flags, and the results are those of the default environment. With no trap
-// unmasked (the normal case) it costs one read of the control registers.
+// afterwards (spec notes §10: NaN clamps to 0, +∞ to 1). A program that unmasked traps
+// (feenableexcept, _MM_SET_EXCEPTION_MASK) would get SIGFPE inside a GL call instead. While a
+// NonStopFloatingPoint is alive the traps are held (C99 7.6.4.2, feholdexcept); on exit the
+// caller's environment is put back exactly, flags included, so glshim's internal exceptions neither
+// trap nor leak into the caller's sticky flags, and the results are those of the default
+// environment. With no trap unmasked (the normal case) it costs one read of the control registers.
 class NonStopFloatingPoint {
 public:
     NonStopFloatingPoint() noexcept : held_(trapsUnmasked()) {

@@ -62,7 +62,8 @@ bool deriveLighting(const LightingInputs& in, bool hasColor, bool fast, DerivedL
     LightingKey& key = out.key;
     key.fast = fast;
 
-    // Modelview and the normal matrix exactly as the reference builds them (§2.11.3, §10).
+    // Modelview and the normal matrix exactly as the reference builds them (GL 2.1 §2.11.3,
+    // spec notes §10).
     const glm::dmat4 M(in.modelview);
     for (int c = 0; c < 4; ++c)
         for (int r = 0; r < 4; ++r) {
@@ -142,7 +143,8 @@ bool deriveLighting(const LightingInputs& in, bool hasColor, bool fast, DerivedL
             dl.k1 = L.linearAttenuation;
             dl.k2 = L.quadraticAttenuation;
             lk.attenuationTrivial = dl.k0 == 1.0 && dl.k1 == 0.0 && dl.k2 == 0.0;
-            // float lanes turn 1/denormal into ∞ where double does not: use the §10 rules then too.
+            // float lanes turn 1/denormal into ∞ where double does not: use the spec notes §10
+            // rules then too.
             lk.attenuationMayBeInfinite = fast ? dl.k0 < 1e-30 : dl.k0 == 0.0;
             if (L.spotCutoff != 180.0f) {
                 lk.kind = static_cast<std::uint8_t>(LightKind::Spot);
@@ -182,8 +184,8 @@ bool deriveLighting(const LightingInputs& in, bool hasColor, bool fast, DerivedL
         key.lights[key.lightCount] = lk;
         ++key.lightCount;
     }
-    // The viewer's position enters only the half vector (§2.14.1): without a specular term the
-    // key is that of the infinite viewer, and no vertex pays for a direction to the eye.
+    // The viewer's position enters only the half vector (GL 2.1 §2.14.1): without a specular term
+    // the key is that of the infinite viewer, and no vertex pays for a direction to the eye.
     key.localViewer = g.localViewer && anySpecular;
     if (key.localViewer) key.needEyePosition = true;
     for (int s = 0; s < 2; ++s) set3(out.base[s], base[s]);

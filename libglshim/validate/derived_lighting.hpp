@@ -17,7 +17,7 @@ struct DerivedLightT {
     T halfVector[3] = {0, 0, 0};  // directional, infinite viewer: unit(VP + (0,0,1))
     T k0 = 1, k1 = 0, k2 = 0;
     T spotDirection[3] = {0, 0, 0};  // unit(ŝ), zero stays zero
-    T cosCutoff = -1;                // in double, 90 → 0 exactly (§10)
+    T cosCutoff = -1;                // in double, 90 → 0 exactly (spec notes §10)
     T spotExponent = 0;
     // Per side: light × material products (a_cm*a_cli, d_cm*d_cli, s_cm*s_cli); with color
     // material the light colors alone (the material factor comes per vertex). A directional

@@ -14,7 +14,7 @@ enum class ColorMaterialMode : std::uint8_t { None = 0, Emission, Ambient, Diffu
 struct LightKey {
     std::uint8_t kind = 0;  // LightKind
     std::uint8_t attenuationTrivial : 1 = 0;  // (k0,k1,k2) = (1,0,0) or directional: no distance
-    std::uint8_t attenuationMayBeInfinite : 1 = 0;  // k0 == 0: §10 saturation rules needed
+    std::uint8_t attenuationMayBeInfinite : 1 = 0;  // k0 == 0: spec notes §10 saturation rules needed
     std::uint8_t specularActive : 1 = 0;   // some side has a non-zero light × material specular
     std::uint8_t spotExponentZero : 1 = 0;  // 0^0 = 1: no power for the spot
     std::uint8_t reserved : 2 = 0;

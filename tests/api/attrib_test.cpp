@@ -1,4 +1,4 @@
-// glPushAttrib/glPopAttrib: each group restores exactly its state, stack limits, §10 color-material rule (spec §4, §10).
+// glPushAttrib/glPopAttrib: each group restores exactly its state, stack limits, spec notes §10 color-material rule (spec notes §4, §10).
 #include <GL/gl.h>
 #include <GL/glext.h>
 #include <gtest/gtest.h>
@@ -55,8 +55,8 @@ bool unspecifiedAfterPop(const Field& f, GLbitfield bit) {
     // Table 6.14 also puts CULL_FACE there: do not insist either way.
     if ((bit & GL_POLYGON_BIT) && !(bit & GL_ENABLE_BIT) && f.name == "enabled.CULL_FACE") return true;
     // Popping CURRENT_BIT restores the current color while variant 2 tracks it into the back
-    // emission; whether a restored current color re-drives tracking is not fixed (§3, §10 only
-    // settles LIGHTING_BIT).
+    // emission; whether a restored current color re-drives tracking is not fixed
+    // (spec notes §3, §10 only settles LIGHTING_BIT).
     if ((bit & GL_CURRENT_BIT) && !(bit & GL_LIGHTING_BIT) && f.name == "material.BACK.EMISSION") return true;
     return false;
 }
@@ -271,7 +271,8 @@ TEST_F(AttribStackTest, NestedPushesPopInLastInFirstOutOrder) {
 }
 
 TEST_F(AttribStackTest, LightingBitRestoresColorControlAndLightModel) {
-    // The glPushAttrib man page omits COLOR_CONTROL; the state table and this project include it (§4).
+    // The glPushAttrib man page omits COLOR_CONTROL; the state table and this project include it
+    // (spec notes §4).
     glLightModeli(GL_LIGHT_MODEL_COLOR_CONTROL, GL_SEPARATE_SPECULAR_COLOR);
     glPushAttrib(GL_LIGHTING_BIT);
     glLightModeli(GL_LIGHT_MODEL_COLOR_CONTROL, GL_SINGLE_COLOR);
@@ -293,7 +294,8 @@ TEST_F(AttribStackTest, CurrentBitRestoresTextureCoordinates) {
     expectNoError("texcoord");
 }
 
-// §10: with tracking on, the popped material wins over the current color until the next glColor.
+// spec notes §10: with tracking on, the popped material wins over the current color until the next
+// glColor.
 TEST_F(AttribStackTest, Rule10_PopLightingWithColorMaterialTrackingPoppedMaterialWinsUntilNextColor) {
     const std::array<GLfloat, 4> c1{0.1f, 0.2f, 0.3f, 0.4f};
     const std::array<GLfloat, 4> c2{0.5f, 0.6f, 0.7f, 0.8f};
@@ -329,7 +331,8 @@ TEST_F(AttribStackTest, Rule10_PopLightingWithColorMaterialTrackingPoppedMateria
     expectNoError("after");
 }
 
-// The same §10 rule through ALL_ATTRIB_BITS, where the current color is restored as well.
+// The same spec notes §10 rule through ALL_ATTRIB_BITS, where the current color is restored as
+// well.
 TEST_F(AttribStackTest, Rule10_PopAllBitsWithTrackingRestoresMaterialAndColor) {
     const std::array<GLfloat, 4> c1{0.1f, 0.2f, 0.3f, 0.4f};
     const std::array<GLfloat, 4> c2{0.5f, 0.6f, 0.7f, 0.8f};
@@ -345,8 +348,8 @@ TEST_F(AttribStackTest, Rule10_PopAllBitsWithTrackingRestoresMaterialAndColor) {
     EXPECT_EQ(material(GL_FRONT, GL_AMBIENT), (std::array<GLfloat, 4>{0.2f, 0.2f, 0.2f, 1.0f}));
 }
 
-// Spec §10 lists as a Mesa deviation: glPopAttrib(GL_LIGHTING_BIT) does not restore the material
-// when a light parameter was also changed after the push. glshim restores both.
+// Spec notes §10 lists as a Mesa deviation: glPopAttrib(GL_LIGHTING_BIT) does not restore the
+// material when a light parameter was also changed after the push. glshim restores both.
 TEST_F(AttribStackTest, MesaDeviation_PopLightingRestoresMaterialEvenWhenLightAlsoChanged) {
     const std::array<GLfloat, 4> savedEmission{0.1f, 0.2f, 0.3f, 1.0f};
     const std::array<GLfloat, 4> savedDiffuse{0.4f, 0.5f, 0.6f, 1.0f};

@@ -1,4 +1,4 @@
-// Begin/End bookkeeping: illegal commands inside raise INVALID_OPERATION and change nothing, legal ones work (spec §5.4).
+// Begin/End bookkeeping: illegal commands inside raise INVALID_OPERATION and change nothing, legal ones work (spec notes §5.4).
 #include <GL/gl.h>
 #include <GL/glext.h>
 #include <gtest/gtest.h>
@@ -348,7 +348,8 @@ TEST_F(BeginEndTest, CurrentTextureCoordinatesAndEdgeFlagSetInside) {
     EXPECT_EQ(errorName(glGetError()), errorName(GL_NO_ERROR));
 }
 
-// §4: materials set inside Begin/End are lighting state; the last value set is what a query sees.
+// spec notes §4: materials set inside Begin/End are lighting state; the last value set is what a
+// query sees.
 TEST_F(BeginEndTest, MaterialInsideChangesMaterialAndLastValueWins) {
     StateSnapshot expected = captureState();
     const GLfloat first[4] = {0.1f, 0.2f, 0.3f, 0.4f};

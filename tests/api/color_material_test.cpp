@@ -1,4 +1,4 @@
-// Color material tracking: what enable, glColorMaterial, glColor and glMaterial do, and the lit result per mode (spec §3, §1.3).
+// Color material tracking: what enable, glColorMaterial, glColor and glMaterial do, and the lit result per mode (spec notes §3, §1.3).
 #include <GL/gl.h>
 #include <GL/glext.h>
 #include <gtest/gtest.h>
@@ -44,7 +44,7 @@ std::string fieldName(GLenum side, GLenum prop) {
 }
 std::vector<double> toValues(const Color& c) { return {c[0], c[1], c[2], c[3]}; }
 
-// Whether (face, mode) tracks property prop of side (GL_FRONT or GL_BACK) (spec §3).
+// Whether (face, mode) tracks property prop of side (GL_FRONT or GL_BACK) (spec notes §3).
 bool tracks(GLenum face, GLenum mode, GLenum side, GLenum prop) {
     const bool faceHit = face == GL_FRONT_AND_BACK || face == side;
     const bool modeHit = mode == prop || (mode == GL_AMBIENT_AND_DIFFUSE && (prop == GL_AMBIENT || prop == GL_DIFFUSE));
@@ -264,7 +264,8 @@ TEST_F(ColorMaterialTrackingTest, ShininessAndColorIndexesAreNeverTracked) {
     expectNoError("untracked");
 }
 
-// §3: a glColor between Begin and End changes the tracked material per vertex; the last one stays.
+// spec notes §3: a glColor between Begin and End changes the tracked material per vertex; the last
+// one stays.
 TEST_F(ColorMaterialTrackingTest, ColorInsideBeginEndTracksAndMaterialOnTrackedIgnored) {
     glColorMaterial(GL_FRONT, GL_DIFFUSE);
     glEnable(GL_COLOR_MATERIAL);
@@ -310,8 +311,9 @@ Material sceneMaterial(GLenum side) {
     return m;
 }
 
-// §1.3 for one directional light along +z (VP = (0,0,1)), non-local viewer (h = VP + (0,0,1)),
-// single color, n already the side's normal. Clamped to [0,1]; alpha from the diffuse material.
+// spec notes §1.3 for one directional light along +z (VP = (0,0,1)), non-local viewer
+// (h = VP + (0,0,1)), single color, n already the side's normal. Clamped to [0,1]; alpha from the
+// diffuse material.
 Color litColor(const Material& m, const std::array<double, 3>& n) {
     const std::array<double, 3> vp{0, 0, 1};
     std::array<double, 3> h{vp[0], vp[1], vp[2] + 1.0};

@@ -1,4 +1,4 @@
-// Every GL error of spec §5.2-5.4 and the §10 error rules: exact code, no state change, outputs untouched (GL 2.1 §2.5).
+// Every GL error of spec notes §5.2-5.4 and the spec notes §10 error rules: exact code, no state change, outputs untouched (GL 2.1 §2.5).
 #include <GL/gl.h>
 #include <GL/glext.h>
 #include <gtest/gtest.h>
@@ -170,7 +170,7 @@ const char* faceName(GLenum f) { return f == GL_FRONT ? "FRONT" : f == GL_BACK ?
 
 constexpr std::array<GLenum, 3> kSetFaces{GL_FRONT, GL_BACK, GL_FRONT_AND_BACK};
 
-// Values outside a parameter's range (§5.3), and the forms that can express them.
+// Values outside a parameter's range (spec notes §5.3), and the forms that can express them.
 struct BadValue {
     double value;
     bool floatForms;
@@ -224,7 +224,7 @@ std::vector<ErrorCase> lightCases() {
                                        {GL_LIGHT0 - 1, "LIGHT0Minus1"},
                                        {0, "Zero"},
                                        {GL_FRONT, "FRONT"}};
-    // §5.2: light not LIGHT0..LIGHT7 (value 1 is legal for every pname).
+    // spec notes §5.2: light not LIGHT0..LIGHT7 (value 1 is legal for every pname).
     for (const Named& l : badLights)
         for (const PnameInfo& p : kLightPnames)
             for (Form f : kAllForms) {
@@ -235,7 +235,7 @@ std::vector<ErrorCase> lightCases() {
                                      return noOutputs();
                                  }});
             }
-    // §5.2: pname not one of the 10 light parameters.
+    // spec notes §5.2: pname not one of the 10 light parameters.
     const std::vector<Named> badPnames{{GL_SHININESS, "SHININESS"},
                                        {GL_EMISSION, "EMISSION"},
                                        {GL_AMBIENT_AND_DIFFUSE, "AMBIENT_AND_DIFFUSE"},
@@ -250,7 +250,7 @@ std::vector<ErrorCase> lightCases() {
                                  callLight(f, GL_LIGHT1, p.value, 1.0);
                                  return noOutputs();
                              }});
-    // §5.2 / §10: the scalar forms with a multi-valued pname.
+    // spec notes §5.2 / §10: the scalar forms with a multi-valued pname.
     for (GLenum light : {GLenum{GL_LIGHT0}, GLenum{GL_LIGHT7}})
         for (const PnameInfo& p : kLightPnames) {
             if (!isVectorLightPname(p.pname)) continue;
@@ -262,7 +262,7 @@ std::vector<ErrorCase> lightCases() {
                                      return noOutputs();
                                  }});
         }
-    // §10: NULL to a v-form.
+    // spec notes §10: NULL to a v-form.
     for (GLenum light : {GLenum{GL_LIGHT0}, GLenum{GL_LIGHT5}})
         for (const PnameInfo& p : kLightPnames)
             for (Form f : kVectorForms)
@@ -271,7 +271,7 @@ std::vector<ErrorCase> lightCases() {
                                      callLight(f, light, p.pname, 0.0, true);
                                      return noOutputs();
                                  }});
-    // §5.3: out-of-range values of the ranged parameters.
+    // spec notes §5.3: out-of-range values of the ranged parameters.
     for (const PnameInfo& p : kLightPnames) {
         if (isVectorLightPname(p.pname)) continue;
         for (const BadValue& b : badValuesFor(p.pname))
@@ -396,7 +396,8 @@ std::vector<ErrorCase> materialCases() {
                                      return noOutputs();
                                  }});
             }
-    // glMaterial is legal between Begin and End (§5.4), so its own errors are still reported there.
+    // glMaterial is legal between Begin and End (spec notes §5.4), so its own errors are still
+    // reported there.
     auto inside = [&](std::string name, GLenum expected, Call call) {
         cases.push_back({"InsideBeginEnd_" + name, expected, std::move(call), nullptr, true});
     };
@@ -592,7 +593,7 @@ std::vector<ErrorCase> enumCommandCases() {
     return cases;
 }
 
-// NULL to the v-form setters of the current values and matrices (§10).
+// NULL to the v-form setters of the current values and matrices (spec notes §10).
 std::vector<ErrorCase> nullSetterCases() {
     std::vector<ErrorCase> cases;
     auto add = [&](const char* name, std::function<void()> f, bool inside = false) {
@@ -798,7 +799,7 @@ std::vector<ErrorCase> allCases() {
     return all;
 }
 
-// Guards the tables themselves: every pname x every form of every §5 rule is present.
+// Guards the tables themselves: every pname x every form of every spec notes §5 rule is present.
 TEST(ErrorTables, CoverEveryPnameAndFormAndPrintCount) {
     const std::vector<ErrorCase> all = allCases();
     std::set<std::string> names;
@@ -844,7 +845,8 @@ TEST(ErrorTables, CoverEveryPnameAndFormAndPrintCount) {
     EXPECT_GT(all.size(), 600u);
 }
 
-// --- Accepted boundary values (§5.3, §10: NaN stored as given, Inf only for attenuations) -------
+// --- Accepted boundary values -------------------------------------------------------------------
+// (spec notes §5.3, §10: NaN stored as given, Inf only for attenuations)
 
 struct AcceptCase {
     std::string name;
@@ -915,7 +917,7 @@ TEST_P(AcceptedValueTest, NoErrorAndStoredAsGiven) {
 INSTANTIATE_TEST_SUITE_P(Boundaries, AcceptedValueTest, ::testing::ValuesIn(acceptCases()),
                          acceptName);
 
-// --- First error sticks (§5.1) -----------------------------------------------------------------
+// --- First error sticks (spec notes §5.1) ------------------------------------------------------
 
 TEST_F(ErrorsTest, FirstErrorSticksThenCleared) {
     glLightf(GL_LIGHT0, GL_SPOT_EXPONENT, -1.0f);  // INVALID_VALUE
@@ -971,7 +973,7 @@ TEST_F(ErrorsTest, NoErrorInitiallyAndAfterValidCommands) {
     EXPECT_EQ(errorName(glGetError()), errorName(GL_NO_ERROR));
 }
 
-// --- NaN and Inf (§10): what the getters return for accepted non-finite values ---------------
+// --- NaN and Inf (spec notes §10): what the getters return for accepted non-finite values ----
 
 TEST_F(ErrorsTest, Rule10_NaNSpotExponentReadsBackNaNAndIntegerZero) {
     glLightf(GL_LIGHT2, GL_SPOT_EXPONENT, kNaN);
@@ -1014,7 +1016,7 @@ TEST_F(ErrorsTest, Rule10_InfAttenuationAcceptedInfExponentCutoffShininessReject
     EXPECT_EQ(errorName(glGetError()), errorName(GL_INVALID_VALUE));
 }
 
-// COLOR_CONTROL compares the converted value with the enum (§5.5), in every form.
+// COLOR_CONTROL compares the converted value with the enum (spec notes §5.5), in every form.
 TEST_F(ErrorsTest, ColorControlAcceptsBothEnumsThroughEveryForm) {
     for (Form f : kAllForms)
         for (GLenum value : {GLenum{GL_SEPARATE_SPECULAR_COLOR}, GLenum{GL_SINGLE_COLOR}}) {

@@ -1,4 +1,4 @@
-// Initial value of every lighting, transform, viewport and current state variable through every glGet form that applies (spec §4, §5.6; GL 2.1 Tables 6.5-6.14).
+// Initial value of every lighting, transform, viewport and current state variable through every glGet form that applies (spec notes §4, §5.6; GL 2.1 Tables 6.5-6.14).
 #include <GL/gl.h>
 #include <GL/glext.h>
 #include <gtest/gtest.h>
@@ -123,8 +123,8 @@ TEST_F(InitialState, GetBooleanvMatchesSpecTable) {
     }
 }
 
-// §10: integer output of float state rounds to nearest; colors, the normal and the depth range use
-// the linear [-1,1] -> integer map.
+// spec notes §10: integer output of float state rounds to nearest; colors, the normal and the depth
+// range use the linear [-1,1] -> integer map.
 TEST_F(InitialState, Rule10_GetIntegervMatchesSpecTableWithConversions) {
     for (const GetEntry& e : getTable()) {
         SCOPED_TRACE(e.name);
@@ -158,7 +158,8 @@ TEST_F(InitialState, GetDoublevMatchesSpecTable) {
     }
 }
 
-// Enums read through GetFloatv are their numeric value (§5.6), e.g. SINGLE_COLOR -> 33273.0.
+// Enums read through GetFloatv are their numeric value (spec notes §5.6), e.g.
+// SINGLE_COLOR -> 33273.0.
 TEST_F(InitialState, EnumStateReadsAsNumericValueThroughGetFloatv) {
     EXPECT_EQ(getFloatv(GL_LIGHT_MODEL_COLOR_CONTROL, 1)[0], 33273.0f);
     EXPECT_EQ(getFloatv(GL_SHADE_MODEL, 1)[0], static_cast<float>(0x1D01));

@@ -306,7 +306,7 @@ TEST_F(MatrixModeQuery, Rule10_GetIntegervRoundsMatrixEntriesHalfUpAndClamps) {
         for (std::size_t c = 0; c < 4; ++c) EXPECT_EQ(ti[r * 4 + c], want[c * 4 + r]);
 }
 
-// §10: NaN reads as integer 0 and boolean TRUE; infinities clamp to INT_MAX / INT_MIN.
+// spec notes §10: NaN reads as integer 0 and boolean TRUE; infinities clamp to INT_MAX / INT_MIN.
 TEST_F(MatrixModeQuery, Rule10_NaNAndInfinityMatrixEntriesConvert) {
     const float nan = std::numeric_limits<float>::quiet_NaN();
     const float inf = std::numeric_limits<float>::infinity();
@@ -332,8 +332,8 @@ TEST_F(MatrixModeQuery, Rule10_NaNAndInfinityMatrixEntriesConvert) {
 }
 
 // ---------------------------------------------------------------------------------------------
-// Viewport (§2.11.1): any x, y; width and height clamped to MAX_VIEWPORT_DIMS; negative size is
-// INVALID_VALUE. Depth range: both values clamped to [0, 1]; near > far is legal.
+// Viewport (GL 2.1 §2.11.1): any x, y; width and height clamped to MAX_VIEWPORT_DIMS; negative size
+// is INVALID_VALUE. Depth range: both values clamped to [0, 1]; near > far is legal.
 
 using ViewportQuery = ContextTest;
 
@@ -392,7 +392,7 @@ void expectDepthRange(double n, double f) {
     for (std::size_t k = 0; k < 2; ++k) {
         EXPECT_TRUE(floatClose(gf[k], want[k])) << "GetFloatv " << k;
         EXPECT_TRUE(floatClose(gd[k], want[k])) << "GetDoublev " << k;
-        // The depth range is returned through the color map (§6.1.2): 1 -> INT_MAX.
+        // The depth range is returned through the color map (GL 2.1 §6.1.2): 1 -> INT_MAX.
         EXPECT_EQ(gi[k], expectedColorInt(static_cast<double>(gf[k]))) << "GetIntegerv " << k;
         EXPECT_EQ(static_cast<int>(gb[k]), static_cast<int>(expectedBool(want[k]))) << "GetBooleanv " << k;
     }

@@ -1,4 +1,4 @@
-// Shared helpers of the API query tests: the binding glGet conversions (spec §5.5, §5.6, §10), spec §4 initial values, a double 4x4 matrix (GL 2.1 §2.11.2) and guarded glGet wrappers.
+// Shared helpers of the API query tests: the binding glGet conversions (spec notes §5.5, §5.6, §10), spec notes §4 initial values, a double 4x4 matrix (GL 2.1 §2.11.2) and guarded glGet wrappers.
 #pragma once
 
 #include <GL/gl.h>
@@ -17,7 +17,8 @@
 namespace glshim::test {
 
 // ---------------------------------------------------------------------------------------------
-// Conversions, written from the spec text (§5.5, §5.6) and the binding rules of the common brief.
+// Conversions, written from the spec text (spec notes §5.5, §5.6) and the binding rules of the
+// common brief.
 
 inline constexpr double kTwo32Minus1 = 4294967295.0;
 
@@ -147,7 +148,7 @@ inline std::string glErrorName(GLenum e) {
 #define GLSHIM_EXPECT_NO_GL_ERROR() GLSHIM_EXPECT_GL_ERROR(GL_NO_ERROR)
 
 // ---------------------------------------------------------------------------------------------
-// Spec §4 initial values of per-light and per-face state.
+// Spec notes §4 initial values of per-light and per-face state.
 
 struct ParamSpec {
     GLenum pname;
@@ -285,7 +286,7 @@ inline Vec4 operator*(const Mat4& a, const Vec4& v) {
     return r;
 }
 
-// The upper-left 3x3 of a applied to d (how spot directions are transformed, §2.14.2).
+// The upper-left 3x3 of a applied to d (how spot directions are transformed, GL 2.1 §2.14.2).
 inline std::array<double, 3> upper3x3Times(const Mat4& a, const std::array<double, 3>& d) {
     std::array<double, 3> r{};
     for (int i = 0; i < 3; ++i) {
@@ -312,7 +313,7 @@ inline Mat4 scaleMatrix(double x, double y, double z) {
     return r;
 }
 
-// §2.11.2: R = u u^T + cos(theta) (I - u u^T) + sin(theta) S, u = (x,y,z)/|(x,y,z)|.
+// GL 2.1 §2.11.2: R = u u^T + cos(theta) (I - u u^T) + sin(theta) S, u = (x,y,z)/|(x,y,z)|.
 inline Mat4 rotationMatrix(double angleDegrees, double x, double y, double z) {
     const double len = std::sqrt(x * x + y * y + z * z);
     const double u[3] = {x / len, y / len, z / len};

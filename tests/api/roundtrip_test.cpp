@@ -1,4 +1,4 @@
-// Set/get round trips of lights, materials, the light model and current color/secondary color/normal, with the integer conversions and eye-space snapshots (spec §2.1, §2.2, §5.5, §5.6, §10).
+// Set/get round trips of lights, materials, the light model and current color/secondary color/normal, with the integer conversions and eye-space snapshots (spec notes §2.1, §2.2, §5.5, §5.6, §10).
 #include <GL/gl.h>
 #include <GL/glext.h>
 #include <gtest/gtest.h>
@@ -27,7 +27,7 @@ const std::array<std::array<GLint, 4>, 3> kIntColors = {{
 }};
 
 // Checks a float color read back against the expected double and its integer form against the
-// §5.6 color rule applied to the float the library returned.
+// spec notes §5.6 color rule applied to the float the library returned.
 void expectColorQueries(const std::vector<GLfloat>& gotF, const std::vector<GLint>& gotI,
                         const std::vector<double>& want) {
     ASSERT_EQ(gotF.size(), want.size());
@@ -55,7 +55,7 @@ std::vector<double> intColorsToDoubles(const std::array<GLint, 4>& c, std::size_
 }
 
 // ---------------------------------------------------------------------------------------------
-// Lights (§8 command reference; every light, every pname, every setter and getter form).
+// Lights (spec notes §8 command reference; every light, every pname, every setter and getter form).
 
 class LightRoundTrip : public ContextTest, public ::testing::WithParamInterface<int> {
 protected:
@@ -127,7 +127,8 @@ TEST_P(LightRoundTrip, ColorPnamesThroughLightfvStoredUnclamped) {
         {{GL_AMBIENT, "GL_AMBIENT"}, {GL_DIFFUSE, "GL_DIFFUSE"}, {GL_SPECULAR, "GL_SPECULAR"}}};
     for (const auto& [pname, name] : pnames) {
         SCOPED_TRACE(name);
-        // Colors are never range-checked or clamped on input (§5.5); the integer getter clamps.
+        // Colors are never range-checked or clamped on input (spec notes §5.5); the integer getter
+        // clamps.
         const GLfloat v[4] = {0.25f, -0.5f, 1.5f, 0.75f};
         glLightfv(light(), pname, v);
         expectLight(pname, 4, {0.25, -0.5, 1.5, 0.75}, IntRule::kColor);
@@ -183,8 +184,8 @@ TEST_P(LightRoundTrip, PositionAndSpotDirectionUnderIdentity) {
     expectOtherLightUntouched(GL_SPOT_DIRECTION, 3);
 }
 
-// §10: NaN passes the range checks and is stored as given; its integer form is 0. +Inf is a legal
-// attenuation and reads back as INT_MAX.
+// spec notes §10: NaN passes the range checks and is stored as given; its integer form is 0. +Inf
+// is a legal attenuation and reads back as INT_MAX.
 TEST_P(LightRoundTrip, Rule10_NaNAndInfinityAreStoredAndConvertToIntegers) {
     const float nan = std::numeric_limits<float>::quiet_NaN();
     const float inf = std::numeric_limits<float>::infinity();
@@ -201,8 +202,8 @@ INSTANTIATE_TEST_SUITE_P(AllLights, LightRoundTrip, ::testing::Range(0, 8),
                          [](const ::testing::TestParamInfo<int>& param) { return "Light" + std::to_string(param.param); });
 
 // ---------------------------------------------------------------------------------------------
-// Eye-space snapshots (§2.1, §2.2): POSITION = M*P (4 components, not divided), SPOT_DIRECTION =
-// M_upper3x3 * d (unnormalized), both fixed at call time.
+// Eye-space snapshots (spec notes §2.1, §2.2): POSITION = M*P (4 components, not divided),
+// SPOT_DIRECTION = M_upper3x3 * d (unnormalized), both fixed at call time.
 
 class EyeSpaceRoundTrip : public ContextTest {
 protected:
@@ -423,8 +424,8 @@ INSTANTIATE_TEST_SUITE_P(AllFaces, MaterialRoundTrip,
                          });
 
 // ---------------------------------------------------------------------------------------------
-// Light model (§5.5: AMBIENT uses the color map, booleans are "non-zero is TRUE", COLOR_CONTROL
-// compares the converted value with the enum).
+// Light model (spec notes §5.5: AMBIENT uses the color map, booleans are "non-zero is TRUE",
+// COLOR_CONTROL compares the converted value with the enum).
 
 using LightModelRoundTrip = ContextTest;
 
@@ -450,7 +451,8 @@ TEST_F(LightModelRoundTrip, AmbientThroughLightModelfv) {
     GLSHIM_EXPECT_NO_GL_ERROR();
 }
 
-// §10 / §5.6: GetBooleanv is TRUE for any non-zero value, NaN included; colors are never clamped.
+// spec notes §10 / §5.6: GetBooleanv is TRUE for any non-zero value, NaN included; colors are never
+// clamped.
 TEST_F(LightModelRoundTrip, Rule10_NaNAmbientIsStoredAndReadsTrueAsBoolean) {
     const float nan = std::numeric_limits<float>::quiet_NaN();
     const GLfloat v[4] = {nan, 0.0f, -0.0f, 1.0f};
@@ -660,7 +662,7 @@ TEST_F(CurrentRoundTrip, EverySecondaryColorVariantConvertsAndKeepsAlphaOne) {
 
 TEST_F(CurrentRoundTrip, EveryNormalVariantConvertsAndIsStoredUnnormalized) {
     runCurrentCases(normalCases(), GL_CURRENT_NORMAL, [] { glNormal3f(0.3f, 0.3f, 0.3f); });
-    // A non-unit normal is returned exactly as given (§2.3).
+    // A non-unit normal is returned exactly as given (spec notes §2.3).
     glNormal3f(3.0f, -4.0f, 12.0f);
     EXPECT_EQ(getFloatv(GL_CURRENT_NORMAL, 3), (std::vector<GLfloat>{3.0f, -4.0f, 12.0f}));
     EXPECT_EQ(getDoublev(GL_CURRENT_NORMAL, 3), (std::vector<GLdouble>{3.0, -4.0, 12.0}));

@@ -1,4 +1,4 @@
-// Captures all queryable glshim state through the public GL getters, for "nothing changed" checks (spec §4, §5.1).
+// Captures all queryable glshim state through the public GL getters, for "nothing changed" checks (spec notes §4, §5.1).
 #pragma once
 
 #include <GL/gl.h>
@@ -26,7 +26,7 @@ struct PnameInfo {
     int count;
 };
 
-// The 10 light parameters of §2.14.2 / §8, vector ones first.
+// The 10 light parameters of GL 2.1 §2.14.2 / spec notes §8, vector ones first.
 inline constexpr std::array<PnameInfo, 10> kLightPnames{{
     {GL_AMBIENT, "AMBIENT", 4},
     {GL_DIFFUSE, "DIFFUSE", 4},

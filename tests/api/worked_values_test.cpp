@@ -1,4 +1,4 @@
-// The worked values of spec §1.8 (items 1-3 and the two-sided back color), lit through glshimLightVertices with the state set by GL calls.
+// The worked values of spec notes §1.8 (items 1-3 and the two-sided back color), lit through glshimLightVertices with the state set by GL calls.
 #include <GL/gl.h>
 #include <GL/glext.h>
 #include <gtest/gtest.h>
@@ -47,7 +47,7 @@ constexpr std::array<double, 4> kNoSecondary = {0.0, 0.0, 0.0, 1.0};
 
 using WorkedValues = ContextTest;
 
-// §1.8 item 1: default state plus LIGHT0, a directional white light along +z.
+// spec notes §1.8 item 1: default state plus LIGHT0, a directional white light along +z.
 TEST_F(WorkedValues, Item1_DefaultLight0GivesPoint84FacingAndPoint04Away) {
     glEnable(GL_LIGHTING);
     glEnable(GL_LIGHT0);
@@ -67,7 +67,8 @@ TEST_F(WorkedValues, Item1_DefaultLight0GivesPoint84FacingAndPoint04Away) {
     }
 }
 
-// §1.8 item 1, two-sided: the back color uses -n and the back material (equal to the front here).
+// spec notes §1.8 item 1, two-sided: the back color uses -n and the back material (equal to the
+// front here).
 TEST_F(WorkedValues, Item1_TwoSidedBackColorOfAwayFacingVertexIsPoint84) {
     glEnable(GL_LIGHTING);
     glEnable(GL_LIGHT0);
@@ -81,7 +82,8 @@ TEST_F(WorkedValues, Item1_TwoSidedBackColorOfAwayFacingVertexIsPoint84) {
     expectRgba(lit.backSecondary, 0, kNoSecondary, "back secondary");
 }
 
-// §1.8 item 2: LIGHT1 alone, a positional spot with attenuation, under an identity modelview.
+// spec notes §1.8 item 2: LIGHT1 alone, a positional spot with attenuation, under an identity
+// modelview.
 TEST_F(WorkedValues, Item2_SpotWithAttenuation) {
     glEnable(GL_LIGHTING);
     glEnable(GL_LIGHT1);
@@ -108,7 +110,7 @@ TEST_F(WorkedValues, Item2_SpotWithAttenuation) {
     for (std::size_t v = 0; v < 3; ++v) expectRgba(lit.frontSecondary, v, kNoSecondary, "secondary");
 }
 
-// §1.8 item 3: ANGLE's LightsTest lit mesh, recomputed with the spec equations.
+// spec notes §1.8 item 3: ANGLE's LightsTest lit mesh, recomputed with the spec equations.
 class WorkedValuesItem3 : public ContextTest {
 protected:
     void SetUp() override {
@@ -154,8 +156,8 @@ TEST_F(WorkedValuesItem3, LitQuadVertexColors) {
     for (std::size_t v = 0; v < 4; ++v) expectRgba(lit.frontSecondary, v, kNoSecondary, "secondary");
 }
 
-// The same scene with SEPARATE_SPECULAR_COLOR: §1.3 moves the specular term (here the 0.768536
-// blue) into the secondary color and leaves the rest of the primary as it was.
+// The same scene with SEPARATE_SPECULAR_COLOR: spec notes §1.3 moves the specular term (here the
+// 0.768536 blue) into the secondary color and leaves the rest of the primary as it was.
 TEST_F(WorkedValuesItem3, SeparateSpecularMovesSpecularIntoSecondary) {
     glLightModeli(GL_LIGHT_MODEL_COLOR_CONTROL, GL_SEPARATE_SPECULAR_COLOR);
     GLSHIM_EXPECT_NO_GL_ERROR();

@@ -68,7 +68,8 @@ TEST_F(ConstantNormal, LocalViewerLightsEveryVertex) {
     EXPECT_EQ(drawAndCompare(makeVertices(300), 0), 300u);
 }
 
-// §10: a vertex whose eye-space w is 0 gets the unlit result, so it is not like the others.
+// spec notes §10: a vertex whose eye-space w is 0 gets the unlit result, so it is not like the
+// others.
 TEST_F(ConstantNormal, AVertexWithWZeroLightsEveryVertex) {
     directionalScene(false);
     std::vector<Vtx> vs = makeVertices(300);

@@ -1,4 +1,4 @@
-// glInterleavedArrays: all 14 formats of GL 2.1 Table 2.5, with and without a stride, and the enables it sets (§2.8).
+// glInterleavedArrays: all 14 formats of GL 2.1 Table 2.5, with and without a stride, and the enables it sets (GL 2.1 §2.8).
 #include "array_fixture.hpp"
 
 namespace glshim::test {

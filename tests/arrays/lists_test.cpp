@@ -127,7 +127,7 @@ TEST_F(ArrayLists, ArrayElementOutsideBeginEndSetsCurrentValues) {
     EXPECT_EQ(cur[3], 0.8f);
 }
 
-// Client-state commands execute immediately and are not compiled (§5.4).
+// Client-state commands execute immediately and are not compiled (GL 2.1 §5.4).
 TEST_F(ArrayLists, ClientStateCommandsAreNotCompiled) {
     const float pos[6] = {0, 0, 1, 0, 0, 1};
     const GLuint list = glGenLists(1);

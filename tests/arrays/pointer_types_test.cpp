@@ -1,4 +1,4 @@
-// Every legal size, type and stride of the array pointer commands (GL 2.1 Table 2.4), values converted as §2.8 / Table 2.9 say.
+// Every legal size, type and stride of the array pointer commands (GL 2.1 Table 2.4), values converted as GL 2.1 §2.8 / Table 2.9 say.
 #include <climits>
 #include <type_traits>
 

@@ -13,7 +13,7 @@ namespace {
 
 constexpr int kSize = 32;
 
-// Light 0 with diffuse d lights a facing quad to 0.2·0.2 + 0.8·d (spec §1.8 item 1 scaled).
+// Light 0 with diffuse d lights a facing quad to 0.2·0.2 + 0.8·d (spec notes §1.8 item 1 scaled).
 int expectedByte(float d) { return static_cast<int>(255.0 * (0.04 + 0.8 * d) + 0.5); }
 
 void setUpLighting(float diffuse) {

@@ -235,7 +235,7 @@ TEST(DirectDraw, UnlitColorsAreClampedAsAssemblyClampsThem) {
     }
 }
 
-// Strips and fans ignore edge flags (§2.6.2), the current one included: every edge of their
+// Strips and fans ignore edge flags (GL 2.1 §2.6.2), the current one included: every edge of their
 // outlines is drawn, as glshim's assembly draws them.
 TEST(DirectDraw, StripOutlinesIgnoreTheCurrentEdgeFlag) {
     const Scene s = scene(12);

@@ -1,4 +1,4 @@
-// The benchmark scenes S1–S5 (issue 6), as plain data plus GL 1.x calls to set them (spec §1, §2.1).
+// The benchmark scenes S1–S5 (issue 6), as plain data plus GL 1.x calls to set them (spec notes §1, §2.1).
 // Lights are given in eye space (set under an identity modelview); vertices are lit under `modelview`.
 #pragma once
 

@@ -1,4 +1,5 @@
-// Deterministic random GL 1.x lighting scenes and a GL-agnostic loader for them (spec §1-§3, §10).
+// Deterministic random GL 1.x lighting scenes and a GL-agnostic loader for them
+// (spec notes §1-§3, §10).
 //
 // Header-only, C++20, no glshim includes: the same scenes drive the kernel tests (glshim against a
 // double transcription) and the Mesa comparison (glshim against OSMesa). Everything a scene holds
@@ -60,7 +61,7 @@ struct Scene {
     // `lighting` to know whether a feature influenced the result).
     bool hasVertexW = false;          // some vertex w != 1 (w == 0 included)
     bool hasVertexWNegative = false;  // some vertex w < 0
-    bool hasVertexWZero = false;      // some vertex w == 0 (eye w == 0: the §10 unlit rule)
+    bool hasVertexWZero = false;      // some vertex w == 0 (eye w == 0: the spec notes §10 unlit rule)
     bool hasZeroNormal = false;       // some normal is exactly (0,0,0)
     bool hasLightAtVertex = false;    // an enabled positional light is exactly at a vertex (eye space)
     bool hasZeroAttenuationDenominator = false;  // enabled positional light with k0=k1=k2=0, or k0=0 at a vertex
@@ -732,8 +733,9 @@ inline Scene randomScene(uint32_t seed, const Options& opt = {}) {
     return s;
 }
 
-// GL's initial lighting state (spec §4) as a Scene with no vertices: LIGHT0 white diffuse/specular,
-// all lights disabled, identity matrices, current color white. A base for hand-built scenes.
+// GL's initial lighting state (spec notes §4) as a Scene with no vertices: LIGHT0 white
+// diffuse/specular, all lights disabled, identity matrices, current color white. A base for
+// hand-built scenes.
 inline Scene defaultScene() {
     Scene s;
     for (int i = 0; i < 8; ++i) {
@@ -809,7 +811,7 @@ inline void applyScene(const Scene& s) {
     glColor4fv(s.currentColor);
     glSecondaryColor3fv(s.currentSecondary);
     glColorMaterial(static_cast<GLenum>(s.colorMaterialFace), static_cast<GLenum>(s.colorMaterialMode));
-    // Enabling copies the current color into the tracked properties (§3).
+    // Enabling copies the current color into the tracked properties (spec notes §3).
     if (s.colorMaterial)
         glEnable(GL_COLOR_MATERIAL);
     else

@@ -14,7 +14,7 @@
 #   demo_pixels.<demo>-<state>-<variant>    the pixel checks of design/demos.md
 #   glut_selftest                           the headless GLUT's loop contract
 # The reference is Mesa except for the states tests/demos/deviations.txt lists (a Mesa deviation
-# of spec §10): those compare against the spec reference evaluator's render instead (today the
+# of spec notes §10): those compare against the spec reference evaluator's render instead (today the
 # list is empty; the file records why).
 find_package(PNG REQUIRED)   # libpng-dev
 

@@ -1,4 +1,4 @@
-// Decoding fuzzer bytes into GL arguments: integers, "interesting" floats (spec §7, §10 edge values) and enums drawn from valid-and-invalid tables.
+// Decoding fuzzer bytes into GL arguments: integers, "interesting" floats (spec notes §7, §10 edge values) and enums drawn from valid-and-invalid tables.
 #pragma once
 
 #include <GL/gl.h>

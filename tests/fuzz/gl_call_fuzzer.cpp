@@ -1,4 +1,4 @@
-// libFuzzer target: input bytes become GL 1.x call sequences (lighting, materials, matrices, Begin/End, client arrays and buffer objects, display lists, attribute stacks) on a capture context; after every call the glGet answers and errors must match an independent model (state_model.hpp) and every lit color must be finite in [0,1] (spec §10). Calls run with FP traps unmasked.
+// libFuzzer target: input bytes become GL 1.x call sequences (lighting, materials, matrices, Begin/End, client arrays and buffer objects, display lists, attribute stacks) on a capture context; after every call the glGet answers and errors must match an independent model (state_model.hpp) and every lit color must be finite in [0,1] (spec notes §10). Calls run with FP traps unmasked.
 #include <GL/gl.h>
 #include <GL/glext.h>
 
@@ -39,7 +39,7 @@ const char* gOpName = "";
     std::abort();
 }
 
-// Library calls run with traps unmasked (spec §10: never an FP trap); the harness's own
+// Library calls run with traps unmasked (spec notes §10: never an FP trap); the harness's own
 // arithmetic on NaN and ∞ runs without.
 // GLSHIM_FUZZ_TRACE=1: every call issued, with the error the model expects (to read an input).
 bool trace() {
@@ -413,7 +413,7 @@ private:
     // ---- Issuing a call ----------------------------------------------------------------
 
     // The pointer an array command receives: a client address in gBuffer, or an offset into
-    // the bound ARRAY_BUFFER (§2.9.1); form 1: NULL.
+    // the bound ARRAY_BUFFER (GL 2.1 §2.9.1); form 1: NULL.
     std::uintptr_t arrayPointerValue(const Op& op) const {
         if (op.form) return 0;
         if (model_.client.arrayBuffer) return op.u[0];
@@ -1000,7 +1000,7 @@ private:
             });
             expectClose("light position", i, pos, L.position.data(), 4, L.positionUnknown);
             expectClose("spot direction", i, dir, L.spotDirection.data(), 3, L.directionUnknown);
-            GLint ivalue = 0;  // one integer form per light: rounded to nearest (§5.6)
+            GLint ivalue = 0;  // one integer form per light: rounded to nearest (spec notes §5.6)
             gl([&] { glGetLightiv(id, GL_SPOT_CUTOFF, &ivalue); });
             const double c = L.cutoff;
             const GLint wantI = std::isnan(c) ? 0 : static_cast<GLint>(std::floor(c + 0.5));

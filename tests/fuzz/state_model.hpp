@@ -1,4 +1,4 @@
-// An independent model of the GL state the fuzzer's calls touch, written from the spec notes (§2-§5, §10) and the decided semantics, not from glshim's code: what every glGet must answer and which error each call raises.
+// An independent model of the GL state the fuzzer's calls touch, written from spec notes §2-§5 and §10 and from the decided semantics, not from glshim's code: what every glGet must answer and which error each call raises.
 #pragma once
 
 #include <GL/gl.h>
@@ -51,14 +51,15 @@ struct Op {
     std::uint32_t u[3] = {0, 0, 0};
     std::vector<std::uint32_t> offsets;  // CallLists: the offsets read from the caller's array now
     std::uintptr_t ptr = 0;              // ArrayPointer: the pointer passed
-    // Draws and glArrayElement compiled into a list are dereferenced then (§5.4): what was found.
+    // Draws and glArrayElement compiled into a list are dereferenced then (GL 2.1 §5.4): what was
+    // found.
     GLenum recordedError = GL_NO_ERROR;
     bool recordedDraw = false;  // geometry (or an element) was recorded
     unsigned recordedAttribs = 0;
     bool recordedVertex = false;
 };
 
-// Ops recorded into a display list; the rest execute at once even while compiling (§5.4).
+// Ops recorded into a display list; the rest execute at once even while compiling (GL 2.1 §5.4).
 inline bool isCompiled(OpKind k) {
     switch (k) {
         case OpKind::NewList: case OpKind::EndList: case OpKind::DeleteLists: case OpKind::GenLists:
@@ -93,7 +94,7 @@ struct MaterialM {
     bool unknown[4] = {false, false, false, false};  // ambient, diffuse, specular, emission
 };
 
-// GL_LIGHTING_BIT (spec §4): everything, the lighting enables included.
+// GL_LIGHTING_BIT (spec notes §4): everything, the lighting enables included.
 struct LightingM {
     LightM lights[kMaxLights];
     bool lightEnabled[kMaxLights] = {};
@@ -120,7 +121,7 @@ struct CurrentM {
     Vec4 color{1, 1, 1, 1}, secondary{0, 0, 0, 1}, texCoord{0, 0, 0, 1};
     std::array<float, 3> normal{0, 0, 1};
     bool edgeFlag = true;
-    // Indeterminate after array draws (§2.8): read back from glshim.
+    // Indeterminate after array draws (GL 2.1 §2.8): read back from glshim.
     bool colorUnknown = false, secondaryUnknown = false, normalUnknown = false, texUnknown = false,
          edgeUnknown = false;
 };
@@ -224,13 +225,13 @@ struct Model {
     bool compilingNow() const { return compiling && callDepth == 0; }
 };
 
-// ---- Conversions of Table 2.9 and §6.1.2 ----------------------------------------------------
+// ---- Conversions of GL 2.1 Table 2.9 and §6.1.2 ---------------------------------------------
 
 inline float intColor(std::int32_t c) { return static_cast<float>((2.0 * c + 1.0) / 4294967295.0); }
 inline float byteColor(std::int8_t c) { return static_cast<float>((2.0 * c + 1.0) / 255.0); }
 inline float ubyteColor(std::uint8_t c) { return static_cast<float>(c / 255.0); }
 
-// ---- Matrices (§2.11.2): products in double of the stored floats, stored as float -----------
+// ---- Matrices (GL 2.1 §2.11.2): products in double of the stored floats, stored as float ----
 
 using DMat = std::array<double, 16>;
 
@@ -282,7 +283,8 @@ inline DMat rotationD(double angle, double x, double y, double z) {
             0,                 0,                 0,                 1};
 }
 
-// ---- The model's reaction to each call (errors per §2.5/§5, state per §2-§4 and §10) --------
+// ---- The model's reaction to each call ------------------------------------------------------
+// (errors per GL 2.1 §2.5 / spec notes §5, state per spec notes §2-§4 and §10)
 
 class Semantics {
 public:
@@ -357,7 +359,7 @@ public:
         return walk(name, m_.callDepth, budget, count, base, baseKnown, inside);
     }
 
-    // A draw's outcome from the arrays as they are now    // A draw's outcome from the arrays as they are now (§2.8, §2.9 and glshim's guards): the
+    // A draw's outcome from the arrays as they are now (GL 2.1 §2.8, §2.9 and glshim's guards): the
     // error, or none with `reads` telling whether vertex data is read at all.
     struct DrawCheck {
         GLenum error = GL_NO_ERROR;
@@ -452,7 +454,7 @@ private:
         m_.compiling->push_back(r);
     }
 
-    // Errors of a draw as issued now (§2.6.3, §2.8, §2.9; glshim guards for negative firsts,
+    // Errors of a draw as issued now (GL 2.1 §2.6.3, §2.8, §2.9; glshim guards for negative firsts,
     // NULL client pointers and reads past a buffer object).
     DrawCheck drawCheck(const Op& op) const {
         DrawCheck r;
@@ -513,7 +515,7 @@ private:
         return s;
     }
 
-    // The attributes an array draw or element leaves indeterminate (§2.8) or sets.
+    // The attributes an array draw or element leaves indeterminate (GL 2.1 §2.8) or sets.
     void attribsTouched(unsigned attribs) {
         if (attribs & (1u << kNormalA)) m_.cur.normalUnknown = true;
         if (attribs & (1u << kColorA)) {
@@ -525,7 +527,7 @@ private:
         if (attribs & (1u << kEdgeA)) m_.cur.edgeUnknown = true;
     }
 
-    // §3: the tracked properties of the tracked faces become the current color.
+    // spec notes §3: the tracked properties of the tracked faces become the current color.
     void colorMaterialFollows() {
         if (!m_.L.cmEnabled) return;
         const bool faces[2] = {m_.L.cmFace != GL_BACK, m_.L.cmFace != GL_FRONT};
@@ -572,7 +574,7 @@ private:
                 if (!faceOk || !modeOk) return m.setError(GL_INVALID_ENUM);
                 m.L.cmFace = face;
                 m.L.cmMode = mode;
-                colorMaterialFollows();  // takes effect at once while tracking (§3)
+                colorMaterialFollows();  // takes effect at once while tracking (spec notes §3)
                 return;
             }
             case OpKind::ShadeModel:
@@ -714,9 +716,9 @@ private:
                 m.cur.edgeUnknown = false;
                 return;
             case OpKind::Rect:
-                // §2.6.3: not allowed between Begin and End: an error, ignored. A list keeps the
-                // glRect itself (§5.4), which fails the same way when the list runs inside a
-                // primitive (its Begin(POLYGON) … End never closes the open one).
+                // GL 2.1 §2.6.3: not allowed between Begin and End: an error, ignored. A list keeps
+                // the glRect itself (GL 2.1 §5.4), which fails the same way when the list runs
+                // inside a primitive (its Begin(POLYGON) … End never closes the open one).
                 if (!in) return;  // Begin(POLYGON) … End: no state left behind
                 m.setError(GL_INVALID_OPERATION);
                 return;
@@ -731,7 +733,7 @@ private:
                 return;
             case OpKind::EndList:
                 if (in || !m.compiling) return m.setError(GL_INVALID_OPERATION);
-                m.lists[m.compilingName] = m.compiling;  // replaced only now (§5.4)
+                m.lists[m.compilingName] = m.compiling;  // replaced only now (GL 2.1 §5.4)
                 m.compiling.reset();
                 m.compilingName = 0;
                 m.compilingMode = 0;
@@ -767,7 +769,7 @@ private:
                 }
                 const DrawCheck d = drawCheck(op);
                 if (d.error) return m.setError(d.error);
-                if (d.reads) attribsTouched(d.attribs);  // indeterminate after the draw (§2.8)
+                if (d.reads) attribsTouched(d.attribs);  // indeterminate after the draw (GL 2.1 §2.8)
                 return;
             }
             case OpKind::ArrayElement: {
@@ -818,7 +820,7 @@ private:
                 GLuint* b = binding(op.e[0]);
                 if (!b) return m.setError(GL_INVALID_ENUM);
                 if (op.u[0] != 0 && !m.buffers.count(op.u[0])) {
-                    m.buffers[op.u[0]] = BufferM{};  // binding an unused name creates it (§2.9)
+                    m.buffers[op.u[0]] = BufferM{};  // binding an unused name creates it (GL 2.1 §2.9)
                     m.reservedBuffers.erase(op.u[0]);
                 }
                 *b = op.u[0];
@@ -876,8 +878,8 @@ private:
                 if (name == 0) return;
                 m.reservedBuffers.erase(name);
                 if (!m.buffers.erase(name)) return;
-                // §2.9.1: bindings revert to 0; arrays that sourced it point at nothing (a glshim
-                // guard makes drawing from them INVALID_OPERATION); saved client state too.
+                // GL 2.1 §2.9.1: bindings revert to 0; arrays that sourced it point at nothing (a
+                // glshim guard makes drawing from them INVALID_OPERATION); saved client state too.
                 auto scrub = [name](ClientM& c) {
                     for (GLuint* b : {&c.arrayBuffer, &c.elementBuffer, &c.packBuffer, &c.unpackBuffer})
                         if (*b == name) *b = 0;
@@ -985,7 +987,7 @@ private:
     }
 
     void callList(GLuint name) {
-        if (m_.callDepth >= kMaxListNesting) return;  // deeper calls are ignored (§5.4)
+        if (m_.callDepth >= kMaxListNesting) return;  // deeper calls are ignored (GL 2.1 §5.4)
         const auto it = m_.lists.find(name);
         if (it == m_.lists.end()) return;
         const std::shared_ptr<const List> keep = it->second;
@@ -1034,7 +1036,8 @@ private:
             case GL_DIFFUSE: L.diffuse = {v[0], v[1], v[2], v[3]}; return;
             case GL_SPECULAR: L.specular = {v[0], v[1], v[2], v[3]}; return;
             case GL_POSITION: {
-                // §2.1: M·P with the modelview of this moment, all four components, not divided.
+                // spec notes §2.1: M·P with the modelview of this moment, all four components, not
+                // divided.
                 const MatEntry& mv = m_.stacks[0].back();
                 const DMat M = toD(mv.m);
                 for (int r = 0; r < 4; ++r) {
@@ -1046,7 +1049,7 @@ private:
                 return;
             }
             case GL_SPOT_DIRECTION: {
-                // §2.2: the upper 3×3 of the modelview, stored unnormalized.
+                // spec notes §2.2: the upper 3×3 of the modelview, stored unnormalized.
                 const MatEntry& mv = m_.stacks[0].back();
                 const DMat M = toD(mv.m);
                 for (int r = 0; r < 3; ++r) {
@@ -1076,7 +1079,7 @@ private:
     }
 
     void material(const Op& op) {
-        // Legal between Begin and End (§2.6.3).
+        // Legal between Begin and End (GL 2.1 §2.6.3).
         const GLenum face = op.e[0], pname = op.e[1];
         const unsigned faces = face == GL_FRONT ? 1u : face == GL_BACK ? 2u : face == GL_FRONT_AND_BACK ? 3u : 0u;
         const bool scalar = op.form == 1 || op.form == 3;
@@ -1169,7 +1172,7 @@ private:
         if (bool* owned = ownedEnable(cap)) {
             const bool was = *owned;
             *owned = on;
-            if (cap == GL_COLOR_MATERIAL && on && !was) colorMaterialFollows();  // §3: at once
+            if (cap == GL_COLOR_MATERIAL && on && !was) colorMaterialFollows();  // spec notes §3: at once
             return;
         }
         if (!isRecordedCap(cap)) return m_.setError(GL_INVALID_ENUM);
@@ -1216,7 +1219,7 @@ private:
         const AttribM e = m_.attribStack.back();
         m_.attribStack.pop_back();
         // The enables first (re-enabling tracking copies the current color, as glEnable does),
-        // then the lighting group: with tracking on, the popped material wins (§10).
+        // then the lighting group: with tracking on, the popped material wins (spec notes §10).
         if (e.mask & GL_ENABLE_BIT) {
             const bool cmWas = m_.L.cmEnabled;
             m_.L.lightingEnabled = e.lightingE;

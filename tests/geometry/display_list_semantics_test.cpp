@@ -913,7 +913,7 @@ TEST_F(ListTest, AttributesSetByAListCalledInsideARecordedBeginEndApplyInCommand
 }
 
 // A list may end with an open glBegin: the primitive continues with the commands after the
-// call (§5.4: the commands run as if issued directly).
+// call (GL 2.1 §5.4: the commands run as if issued directly).
 TEST_F(ListTest, AListEndingInsideBeginEndLeavesThePrimitiveOpen) {
     glNewList(1, GL_COMPILE);
     glBegin(GL_TRIANGLES);

@@ -335,8 +335,8 @@ TEST_P(SameGeometryTest, YieldsTheSameLitPrimitivesAndStateAsImmediateMode) {
             break;
         }
         case Path::BeginAndEndInSeparateLists: {
-            // A list may hold a glBegin whose glEnd comes later, from another list (§5.4: the
-            // commands execute in order as if called directly).
+            // A list may hold a glBegin whose glEnd comes later, from another list (GL 2.1 §5.4:
+            // the commands execute in order as if called directly).
             for (std::size_t m = 0; m < kAllModes.size(); ++m) {
                 const auto halves = splitBeforeVertex(richScript(kAllModes[m]), 4);
                 glNewList(base + 1 + static_cast<GLuint>(2 * m), GL_COMPILE);

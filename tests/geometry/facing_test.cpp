@@ -314,8 +314,8 @@ double eyeOrientation(const std::vector<Vec4>& poly) {
 // A long convex polygon takes its face from the whole polygon on every triangle, also when its
 // first vertices lie on one line (the first triangles of its fan have no area) or when it
 // starts with triangles that are entirely off the near plane's visible side. glshim streams
-// such a polygon once the fan so far has an area (its sign is the polygon's, §2.6.1: polygons
-// are convex); this checks the face each triangle gets against the whole polygon's.
+// such a polygon once the fan so far has an area (its sign is the polygon's, GL 2.1 §2.6.1:
+// polygons are convex); this checks the face each triangle gets against the whole polygon's.
 TEST_F(FaceSelectionTest, LongPolygonsTakeTheWholePolygonsFaceOnEveryTriangle) {
     // Half a disc: 200 vertices along its straight edge, then 2000 around its arc, CCW.
     Shape halfDisc;

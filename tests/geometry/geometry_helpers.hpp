@@ -290,7 +290,7 @@ inline const char* modeName(GLenum m) {
 
 // ---- Checking assembled output against the spec ---------------------------------------------
 
-// Window coordinates of an object-space point (§2.11, §2.12), in double.
+// Window coordinates of an object-space point (GL 2.1 §2.11, §2.12), in double.
 inline glm::dvec2 toWindow(const glm::dmat4& mvp, const std::array<double, 4>& vp, const Vec4& p) {
     const glm::dvec4 c = mvp * glm::dvec4(p[0], p[1], p[2], p[3]);
     return {(c.x / c.w + 1.0) * 0.5 * vp[2] + vp[0], (c.y / c.w + 1.0) * 0.5 * vp[3] + vp[1]};

@@ -515,7 +515,7 @@ TEST_F(ImmediateTest, EveryGlNormalFormAppliesPerVertex) {
 }
 
 // Unlit, each vertex takes the current color and secondary color it was specified with,
-// clamped to [0,1] (§2.14.6); every glColor form converts as for GL_CURRENT_COLOR.
+// clamped to [0,1] (GL 2.1 §2.14.6); every glColor form converts as for GL_CURRENT_COLOR.
 TEST_F(ImmediateTest, UnlitVerticesTakeTheirClampedCurrentColors) {
     const GLubyte ub[4] = {255, 128, 0, 64};
     const GLushort us[3] = {65535, 0, 32768};

@@ -1,4 +1,4 @@
-// Independent double-precision transcription of spec §1.2-1.6, §2.1-2.3 and §3 plus the §10 rules, evaluated on a Scene.
+// Independent double-precision transcription of spec notes §1.2-1.6, §2.1-2.3 and §3 plus the spec notes §10 rules, evaluated on a Scene.
 //
 // Written from /work/shared/spec/lighting.md only, as a second oracle next to the library's own
 // reference evaluator. It starts from the object-space values a Scene holds and redoes every
@@ -28,8 +28,8 @@ struct VertexColors {
     bool nearDiscontinuity = false;
 };
 
-// Counts of the §10 situations the evaluation actually went through (front side), so a test can
-// show that random scenes exercised them.
+// Counts of the spec notes §10 situations the evaluation actually went through (front side), so a
+// test can show that random scenes exercised them.
 struct Events {
     long vertices = 0, litVertices = 0, eyeWZero = 0, vertexWNotOne = 0;
     long lightTerms = 0, fZero = 0, fOne = 0;
@@ -46,7 +46,8 @@ namespace detail {
 
 inline double dot(const Vec3& a, const Vec3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
 inline double length(const Vec3& a) { return std::sqrt(dot(a, a)); }
-// unit(x) = x/|x|; the zero vector has no direction and stays zero (§10: VP = 0 at the light).
+// unit(x) = x/|x|; the zero vector has no direction and stays zero (spec notes §10: VP = 0 at the
+// light).
 inline Vec3 unit(const Vec3& a) {
     const double l = length(a);
     if (l == 0.0) return {0.0, 0.0, 0.0};
@@ -54,19 +55,19 @@ inline Vec3 unit(const Vec3& a) {
 }
 inline double dotPlus(const Vec3& a, const Vec3& b) { return std::max(dot(a, b), 0.0); }
 
-// x^e with the §2.1.1 identity 0^0 = 1 made explicit (x >= 0 here).
+// x^e with the GL 2.1 §2.1.1 identity 0^0 = 1 made explicit (x >= 0 here).
 inline double powSpec(double x, double e) {
     if (e == 0.0) return 1.0;
     return std::pow(x, e);
 }
 
-// a*b where either factor being exactly 0 gives 0 even against +Inf (§10: 0 * Inf = 0).
+// a*b where either factor being exactly 0 gives 0 even against +Inf (spec notes §10: 0 * Inf = 0).
 inline double mulSat(double a, double b) {
     if (a == 0.0 || b == 0.0) return 0.0;
     return a * b;
 }
 
-// §1.5 / §10: clamp to [0,1], NaN -> 0 (+Inf -> 1 follows from the clamp).
+// spec notes §1.5 / §10: clamp to [0,1], NaN -> 0 (+Inf -> 1 follows from the clamp).
 inline double clampColor(double x, Events* ev) {
     if (std::isnan(x)) return 0.0;
     if (x > 1.0) {
@@ -129,8 +130,8 @@ inline bool inverse(const Mat& in, Mat& out) {
 
 struct EyeLight {
     bool enabled;
-    std::array<double, 4> position;  // eye space, not divided by w (§2.1)
-    Vec3 spotUnit;                   // unit(M_u * d) (§2.2)
+    std::array<double, 4> position;  // eye space, not divided by w (spec notes §2.1)
+    Vec3 spotUnit;                   // unit(M_u * d) (spec notes §2.2)
     double exponent, cutoff, k0, k1, k2;
     Rgba ambient, diffuse, specular;
 };
@@ -145,7 +146,7 @@ inline Mtl material(const scene::Material& m) {
     return {rgba(m.ambient), rgba(m.diffuse), rgba(m.specular), rgba(m.emission), m.shininess};
 }
 
-// §3: the tracked property of the tracked face(s) is the vertex's current color.
+// spec notes §3: the tracked property of the tracked face(s) is the vertex's current color.
 inline void applyColorMaterial(Mtl& m, bool faceTracked, unsigned mode, const Rgba& c) {
     if (!faceTracked) return;
     switch (mode) {
@@ -161,7 +162,7 @@ inline void applyColorMaterial(Mtl& m, bool faceTracked, unsigned mode, const Rg
     }
 }
 
-// §1.3 for one side: n is the side's normal (n or -n), V the dehomogenized eye vertex.
+// spec notes §1.3 for one side: n is the side's normal (n or -n), V the dehomogenized eye vertex.
 inline void lightSide(const std::vector<EyeLight>& lights, const Mtl& m, const scene::Scene& s, const Vec3& n,
                       const Vec3& V, Rgba& primary, Rgba& secondary, bool& ambiguous, Events* ev) {
     Vec3 pri{m.emission[0] + m.ambient[0] * s.modelAmbient[0], m.emission[1] + m.ambient[1] * s.modelAmbient[1],
@@ -181,18 +182,19 @@ inline void lightSide(const std::vector<EyeLight>& lights, const Mtl& m, const s
             const Vec3 p{L.position[0] / L.position[3], L.position[1] / L.position[3], L.position[2] / L.position[3]};
             const Vec3 d{p[0] - V[0], p[1] - V[1], p[2] - V[2]};
             dist = length(d);
-            vp = unit(d);  // zero when the light is at the vertex (§10)
+            vp = unit(d);  // zero when the light is at the vertex (spec notes §10)
             if (ev && dist == 0.0) ++ev->lightAtVertex;
         }
-        // eq. 2.4: directional lights are never attenuated; a zero denominator is +Inf (§10).
+        // eq. 2.4: directional lights are never attenuated; a zero denominator is +Inf
+        // (spec notes §10).
         double att = 1.0;
         if (!directional) {
             const double denom = L.k0 + L.k1 * dist + L.k2 * dist * dist;
             att = denom == 0.0 ? std::numeric_limits<double>::infinity() : 1.0 / denom;
             if (ev && denom == 0.0) ++ev->infiniteAttenuation;
         }
-        // eq. 2.5 with the §10 choices: unclamped dot against cos computed in double, 90 -> 0,
-        // 0 -> 1, inclusive boundary, then the clamped dot raised to the exponent.
+        // eq. 2.5 with the spec notes §10 choices: unclamped dot against cos computed in double,
+        // 90 -> 0, 0 -> 1, inclusive boundary, then the clamped dot raised to the exponent.
         double spot = 1.0;
         if (L.cutoff != 180.0) {
             if (ev && directional) ++ev->directionalSpot;
@@ -256,7 +258,7 @@ inline std::vector<VertexColors> evaluate(const scene::Scene& s, Events* ev = nu
     const int nv = s.vertexCount();
     std::vector<VertexColors> out(static_cast<size_t>(nv));
 
-    // §2.1/§2.2: snapshot light position and spot direction through the light modelview.
+    // spec notes §2.1/§2.2: snapshot light position and spot direction through the light modelview.
     // GL keeps that state in single precision (it is what glGetLightfv returns), so round it.
     const Mat lmv = fromFloat(s.lightModelview);
     std::vector<EyeLight> lights;
@@ -280,7 +282,8 @@ inline std::vector<VertexColors> evaluate(const scene::Scene& s, Events* ev = nu
         lights.push_back(e);
     }
 
-    // §2.3: n' = n * M_u^-1 (row vector); singular M -> identity inverse (§10).
+    // spec notes §2.3: n' = n * M_u^-1 (row vector); singular M -> identity inverse
+    // (spec notes §10).
     const Mat mv = fromFloat(s.modelview);
     Mat inv{};
     const bool invertible = inverse(mv, inv);
@@ -305,7 +308,7 @@ inline std::vector<VertexColors> evaluate(const scene::Scene& s, Events* ev = nu
         if (ev) ++ev->vertices;
 
         if (!s.lighting) {
-            // §1: the current color and current secondary color, clamped.
+            // spec notes §1: the current color and current secondary color, clamped.
             vc.frontPrimary = {clampColor(color[0], ev), clampColor(color[1], ev), clampColor(color[2], ev),
                                clampColor(color[3], ev)};
             vc.frontSecondary = {clampColor(s.currentSecondary[0], ev), clampColor(s.currentSecondary[1], ev),
@@ -328,7 +331,8 @@ inline std::vector<VertexColors> evaluate(const scene::Scene& s, Events* ev = nu
 
         auto sideOf = [&](const Mtl& m, bool isBack, Rgba& pri, Rgba& sec) {
             if (ve[3] == 0.0) {
-                // §10: eye w == 0 is undefined; give emission + scene ambient, alpha d_cm.a.
+                // spec notes §10: eye w == 0 is undefined; give emission + scene ambient, alpha
+                // d_cm.a.
                 pri = {clampColor(m.emission[0] + m.ambient[0] * s.modelAmbient[0], ev),
                        clampColor(m.emission[1] + m.ambient[1] * s.modelAmbient[1], ev),
                        clampColor(m.emission[2] + m.ambient[2] * s.modelAmbient[2], ev), clampColor(m.diffuse[3], ev)};
@@ -341,7 +345,7 @@ inline std::vector<VertexColors> evaluate(const scene::Scene& s, Events* ev = nu
             for (size_t j = 0; j < 3; ++j)
                 n[j] = nn[0] * inv.m[j * 4 + 0] + nn[1] * inv.m[j * 4 + 1] + nn[2] * inv.m[j * 4 + 2];
             n = {n[0] * rescale, n[1] * rescale, n[2] * rescale};
-            if (s.normalize) n = unit(n);  // a zero normal stays zero (§10)
+            if (s.normalize) n = unit(n);  // a zero normal stays zero (spec notes §10)
             if (isBack) n = {-n[0], -n[1], -n[2]};
             lightSide(lights, m, s, n, V, pri, sec, vc.nearDiscontinuity, isBack ? nullptr : ev);
         };

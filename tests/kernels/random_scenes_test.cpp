@@ -1,4 +1,4 @@
-// Random lighting scenes through glshimLightVertices against the double transcription of spec §1-§3 and §10, with coverage counts.
+// Random lighting scenes through glshimLightVertices against the double transcription of spec notes §1-§3 and §10, with coverage counts.
 #include <GL/gl.h>
 #include <gtest/gtest.h>
 
@@ -222,7 +222,7 @@ void printStats(const char* title, const RunStats& st) {
 
 void expectWithinTolerance(const RunStats& st) {
     EXPECT_EQ(st.apiErrors, 0) << "applyScene must be valid GL and glshimLightVertices must return 0";
-    EXPECT_EQ(st.badOutputs, 0) << "every output component must be finite and inside [0,1] (§1.5, §10)";
+    EXPECT_EQ(st.badOutputs, 0) << "every output component must be finite and inside [0,1] (spec notes §1.5, §10)";
     EXPECT_EQ(st.unrepeatable, 0) << "glshimLightVertices must not change the context's state";
     EXPECT_LE(st.worst.err, kTolerance) << "overall: " << st.worst.text();
     for (const std::string& name : st.featureOrder) {
@@ -242,12 +242,12 @@ TEST(RandomScenes, EdgeCaseScenesMatchDoubleTranscription) {
         opt.allowEdgeCases = true;
         runScene(scene::randomScene(seed, opt), st);
     }
-    printStats("random scenes with §10 edge cases", st);
+    printStats("random scenes with spec notes §10 edge cases", st);
     expectWithinTolerance(st);
 
     // Coverage: the generator must actually have produced every feature, and the evaluation
-    // must actually have gone through every §10 situation. The thresholds assume the default
-    // sweep; a shorter local run (GLSHIM_KERNEL_SCENES) only checks the colors.
+    // must actually have gone through every spec notes §10 situation. The thresholds assume the
+    // default sweep; a shorter local run (GLSHIM_KERNEL_SCENES) only checks the colors.
     if (n < kDefaultEdgeScenes) return;
     for (const std::string& name : st.featureOrder)
         EXPECT_GE(st.features.at(name).litScenes, 20) << "feature " << name << " is barely covered";

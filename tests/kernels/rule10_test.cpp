@@ -1,4 +1,4 @@
-// Hand-built scenes for each §10 rule and the §1.3-1.8/§2.3/§3 features: library vs transcription vs a value derived by hand from the spec.
+// Hand-built scenes for each spec notes §10 rule and the spec notes §1.3-1.8/§2.3/§3 features: library vs transcription vs a value derived by hand from the spec.
 #include <GL/gl.h>
 #include <gtest/gtest.h>
 
@@ -127,7 +127,8 @@ protected:
 Rgba grey(double g, double a = 1.0) { return {g, g, g, a}; }
 const Rgba kNoSecondary{0, 0, 0, 1};
 
-// §1.8 worked value 1: default LIGHT0, 0.2*0.2 + 0.8 = 0.84; facing away 0.04; two-sided back 0.84.
+// spec notes §1.8 worked value 1: default LIGHT0, 0.2*0.2 + 0.8 = 0.84; facing away 0.04; two-sided
+// back 0.84.
 TEST_F(KernelRules, WorkedValueDefaultLight0) {
     Scene s = litDefault();
     addVertex(s, 0, 0, 0, 1, 0, 0, 1);
@@ -142,7 +143,7 @@ TEST_F(KernelRules, WorkedValueDefaultLight0) {
     expectColor(s, 0, kBackPrimary, grey(0.04), "two-sided back of a front-lit vertex");
 }
 
-// §1.8 worked value 2: spot with attenuation.
+// spec notes §1.8 worked value 2: spot with attenuation.
 TEST_F(KernelRules, WorkedValueSpotWithAttenuation) {
     Scene s = litDefault();
     s.lights[0].enabled = false;
@@ -189,15 +190,15 @@ TEST_F(KernelRules, Rule10_SpotCutoff90VertexBehindLightGetsZero) {
     addVertex(s, 0, 0, 2, 1, 0, 0, -1);   // behind, facing the light: unclamped dot -1 < cos 90 = 0
     addVertex(s, 1, 0, 0.5, 1, -1, 0, 0);  // behind and to the side
     expectColor(s, 0, kFrontPrimary, grey(kSpotFull), "in front");
-    // The literal clamped test would give 0^0 = 1 here; §10 compares the unclamped dot: spot 0,
-    // so even the light's ambient term is gone.
+    // The literal clamped test would give 0^0 = 1 here; spec notes §10 compares the unclamped dot:
+    // spot 0, so even the light's ambient term is gone.
     expectColor(s, 1, kFrontPrimary, grey(0.04), "behind the light");
     expectColor(s, 2, kFrontPrimary, grey(0.04), "behind and to the side");
 }
 
 TEST_F(KernelRules, Rule10_ConeBoundaryInclusiveAtCutoff90AndZeroPowZeroIsOne) {
     // PV = (1,0,0) is exactly perpendicular to the spot axis: dot 0 >= cos 90 = 0 (inclusive),
-    // spot = 0^0 = 1 (§2.1.1).
+    // spot = 0^0 = 1 (GL 2.1 §2.1.1).
     Scene s = spotAtOrigin(90, 0);
     addVertex(s, 2, 0, 0, 1, -1, 0, 0);
     expectColor(s, 0, kFrontPrimary, grey(kSpotFull), "exponent 0");
@@ -625,7 +626,8 @@ TEST_F(KernelRules, NegativeColorsSubtractBeforeTheFinalClamp) {
     set4(s.front.emission, -0.5, 0.5, 0, 1);
     set4(s.lights[0].diffuse, 1, -1, 0.5, 1);
     addVertex(s, 0, 0, 0, 1, 0, 0, 1);
-    // The clamp applies to the sums (§1.5): 0.04 - 0.5 + 0.8 = 0.34; 0.5 + 0.04 - 0.8 < 0 -> 0.
+    // The clamp applies to the sums (spec notes §1.5): 0.04 - 0.5 + 0.8 = 0.34;
+    // 0.5 + 0.04 - 0.8 < 0 -> 0.
     expectColor(s, 0, kFrontPrimary, {0.34, 0.0, 0.04 + 0.4, 1}, "signed terms");
 }
 

@@ -1,4 +1,4 @@
-// The SIMD kernels through glshimLightVertices on random scenes (spec §1-§3, §10 edge cases), per Highway target and precision mode.
+// The SIMD kernels through glshimLightVertices on random scenes (spec notes §1-§3, §10 edge cases), per Highway target and precision mode.
 #include <GL/gl.h>
 #include <gtest/gtest.h>
 

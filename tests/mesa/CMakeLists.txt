@@ -1,4 +1,5 @@
-# Mesa as a second opinion (spec §10): an OSMesa-only oracle executable and the gtests that run it.
+# Mesa as a second opinion (spec notes §10): an OSMesa-only oracle executable and the gtests that
+# run it.
 
 # The oracle links OSMesa and nothing of glshim: every gl* call in it reaches Mesa.
 add_executable(glshim_mesa_oracle

@@ -1,11 +1,12 @@
-// glshim's lit colors against Mesa's on the same random scenes, within 2e-3 (spec §10, §1, §2.5).
+// glshim's lit colors against Mesa's on the same random scenes, within 2e-3
+// (spec notes §10, §1, §2.5).
 //
 // glshim_mesa_oracle (OSMesa only, never glshim) lights randomScene(seed, {16, no edge cases})
 // and writes Mesa's front/back primary/secondary colors; this test regenerates each scene,
 // lights it through glshimLightVertices and compares every channel. Scenes that fall under a
 // known Mesa deviation are excluded by name (mesa_deviations.hpp), each pinned by its own test in
 // mesa_deviations_test.cpp. Edge cases stay out: Mesa ignores vertex w, turns zero normals into
-// NaN and so on (spec §7), none of which the spec decides the way Mesa does.
+// NaN and so on (spec notes §7), none of which the spec decides the way Mesa does.
 #include <GL/gl.h>
 #include <GL/glext.h>
 #include <gtest/gtest.h>
@@ -116,8 +117,9 @@ long compareChannels(const scene::Scene& s, const SceneResult& r, const std::vec
         for (int k = 0; k < 4; ++k) {
             const Part& part = kParts[k];
             for (int c = 0; c < 4; ++c) {
-                // Secondary alpha is not observable in GL 2.1 (color sum adds RGB only, §3.9),
-                // and Mesa leaves the secondary color unwritten when lighting with SINGLE_COLOR.
+                // Secondary alpha is not observable in GL 2.1 (color sum adds RGB only,
+                // GL 2.1 §3.9), and Mesa leaves the secondary color unwritten when lighting with
+                // SINGLE_COLOR.
                 if (part.secondary && c == 3 && s.lighting && !s.separateSpecular) {
                     if (record) ++st.secondaryAlphaSkipped;
                     continue;
@@ -265,7 +267,7 @@ TEST(MesaCompare, RandomScenesMatchMesaRendered) {
     EXPECT_GE(st.scenesCompared, renderJobCount * static_cast<int>(kRenderScenesPerJob) / 2);
 }
 
-// Primary colors from feedback mode (spec §10 "How to ask Mesa"), secondary from rendering.
+// Primary colors from feedback mode (spec notes §10 "How to ask Mesa"), secondary from rendering.
 TEST(MesaCompare, RandomScenesMatchMesaFeedback) {
     mesa::ScratchDir scratch;
     ASSERT_TRUE(scratch.ok());

@@ -1,4 +1,4 @@
-// Mesa 22.3 llvmpipe lighting deviations by name, and the scene classifier that excludes them (spec §10).
+// Mesa 22.3 llvmpipe lighting deviations by name, and the scene classifier that excludes them (spec notes §10).
 #pragma once
 
 #include <GL/gl.h>
@@ -15,29 +15,30 @@ namespace glshim::test::mesa {
 
 // Every name mesaDeviation() can return. Each has a probe in the oracle (--deviation NAME) and
 // a pinned test MesaDeviation_<Name> in mesa_deviations_test.cpp that shows Mesa deviating and
-// glshim giving the spec value. Where the spec decides, the spec is right (spec §10).
+// glshim giving the spec value. Where the spec decides, the spec is right (spec notes §10).
 //
-// ShininessZeroAttenuatedLight (spec §10 "Shininess 0 with several lights of different kinds";
-//   root cause found in ffvertex_prog.c): when the shininess of every lit face is 0, Mesa's
-//   fixed-function vertex program replicates n.VP into all four channels of the LIT source,
-//   which is harmless on its "degenerate LIT" path. A light that needs attenuation (spot cutoff
-//   != 180, or a positional light with attenuation != (1,0,0)) goes through the real LIT, whose
-//   exponent is then n.VP: its specular becomes (n.VP)^(n.VP) instead of f_i (0^0 = 1, §1.7).
+// ShininessZeroAttenuatedLight (spec notes §10 "Shininess 0 with several lights of different
+//   kinds"; root cause found in ffvertex_prog.c): when the shininess of every lit face is 0,
+//   Mesa's fixed-function vertex program replicates n.VP into all four channels of the LIT
+//   source, which is harmless on its "degenerate LIT" path. A light that needs attenuation (spot
+//   cutoff != 180, or a positional light with attenuation != (1,0,0)) goes through the real LIT,
+//   whose exponent is then n.VP: its specular becomes (n.VP)^(n.VP) instead of f_i (0^0 = 1,
+//   spec notes §1.7).
 // ShininessZeroOneSideTwoSide (new): two-sided lighting with exactly one face's shininess 0.
 //   The program is then built for non-zero shininess and the zero side evaluates pow(n.h, 0)
 //   as exp2(0 * log2(n.h)); llvmpipe gives 0 for n.h <= 0, so that side loses the specular the
-//   spec gives wherever n.VP > 0 (§1.7: 0^0 = 1).
+//   spec gives wherever n.VP > 0 (spec notes §1.7: 0^0 = 1).
 // SpecularPowerOverflow (new): without NORMALIZE an eye normal longer than 1 makes n.h > 1,
 //   and (n.h)^shininess overflows float to +Inf; Mesa multiplies it by a zero factor (spot 0
 //   outside the cone, or a zero light x material specular channel), gets NaN, and llvmpipe's
 //   clamp turns NaN into 1. The spec's term is 0 there (eq. 2.5: spot = 0).
 // ColorMaterialEnableAfterMaterial (new): glEnable(GL_COLOR_MATERIAL) must copy the current
-//   color into the tracked properties (§3, §2.14.3). Mesa keeps a glMaterial value of a tracked
-//   property that is still pending in its vertex-buffer module (nothing has flushed it, e.g. no
-//   glGet since): the stale material is used for lighting and returned by glGetMaterial until
-//   the next glColor. applyScene() sets every material and then enables tracking, so a scene
-//   without per-vertex colors always hits this.
-// ColorMaterialBackOnlyTwoSide (spec §10): glColorMaterial(GL_BACK, ...) with two-sided
+//   color into the tracked properties (spec notes §3, GL 2.1 §2.14.3). Mesa keeps a glMaterial
+//   value of a tracked property that is still pending in its vertex-buffer module (nothing has
+//   flushed it, e.g. no glGet since): the stale material is used for lighting and returned by
+//   glGetMaterial until the next glColor. applyScene() sets every material and then enables
+//   tracking, so a scene without per-vertex colors always hits this.
+// ColorMaterialBackOnlyTwoSide (spec notes §10): glColorMaterial(GL_BACK, ...) with two-sided
 //   lighting and a glColor per vertex: Mesa's back color saturates G and B
 //   (spec (138,163,189), Mesa (138,255,255) for color (0.5,0.6,0.7) and one light).
 //
@@ -68,7 +69,7 @@ inline double lightEyeW(const scene::Scene& s, const scene::Light& l) {
 }
 
 // The longest eye-space normal the scene lights with, after the modelview's inverse transpose
-// and RESCALE_NORMAL (spec §2.3); NORMALIZE makes every normal unit length.
+// and RESCALE_NORMAL (spec notes §2.3); NORMALIZE makes every normal unit length.
 inline double longestEyeNormal(const scene::Scene& s) {
     if (s.normalize) return 1.0;
     scene::detail::Mat4 m;

@@ -1,4 +1,5 @@
-// One pinned test per known Mesa deviation: Mesa shows it, glshim gives the spec value (spec §10).
+// One pinned test per known Mesa deviation: Mesa shows it, glshim gives the spec value
+// (spec notes §10).
 //
 // Each test runs `glshim_mesa_oracle --deviation <Name>` (an OSMesa-only process) and asserts
 // that Mesa deviates, and that its control case (where there is one) agrees with the spec, so a
@@ -71,7 +72,7 @@ protected:
     }
 };
 
-// spec §10 list; §3: the back diffuse tracks the per-vertex color.
+// spec notes §10 list; spec notes §3: the back diffuse tracks the per-vertex color.
 TEST_F(MesaDeviationTest, MesaDeviation_ColorMaterialBackOnlyTwoSide) {
     const Probe p = mesa::runProbe("ColorMaterialBackOnlyTwoSide");
     ASSERT_FALSE(p.empty()) << "probe failed";
@@ -115,7 +116,8 @@ TEST_F(MesaDeviationTest, MesaDeviation_ColorMaterialBackOnlyTwoSide) {
     expectRgbNear(current.backPrimary, {0.54, 0.64, 0.74}, 1e-5, "glshim back, current color");
 }
 
-// §3 / §2.14.3: enabling color material copies the current color into the tracked property.
+// spec notes §3 / GL 2.1 §2.14.3: enabling color material copies the current color into the tracked
+// property.
 TEST_F(MesaDeviationTest, MesaDeviation_ColorMaterialEnableAfterMaterial) {
     const Probe p = mesa::runProbe("ColorMaterialEnableAfterMaterial");
     ASSERT_FALSE(p.empty()) << "probe failed";
@@ -146,8 +148,8 @@ TEST_F(MesaDeviationTest, MesaDeviation_ColorMaterialEnableAfterMaterial) {
     EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_NO_ERROR));
 }
 
-// spec §10 "Shininess 0 with several lights of different kinds", §1.7: 0^0 = 1, so the specular
-// is att * spot * f_i * s_cm * s_cli for every kind of light.
+// spec notes §10 "Shininess 0 with several lights of different kinds", §1.7: 0^0 = 1, so the
+// specular is att * spot * f_i * s_cm * s_cli for every kind of light.
 TEST_F(MesaDeviationTest, MesaDeviation_ShininessZeroAttenuatedLight) {
     const Probe p = mesa::runProbe("ShininessZeroAttenuatedLight");
     ASSERT_FALSE(p.empty()) << "probe failed";
@@ -202,7 +204,8 @@ TEST_F(MesaDeviationTest, MesaDeviation_ShininessZeroAttenuatedLight) {
     EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_NO_ERROR));
 }
 
-// §1.7: 0^0 = 1 also on the zero-shininess face of a two-sided model whose other face is not 0.
+// spec notes §1.7: 0^0 = 1 also on the zero-shininess face of a two-sided model whose other face is
+// not 0.
 TEST_F(MesaDeviationTest, MesaDeviation_ShininessZeroOneSideTwoSide) {
     const Probe p = mesa::runProbe("ShininessZeroOneSideTwoSide");
     ASSERT_FALSE(p.empty()) << "probe failed";
@@ -263,7 +266,8 @@ TEST_F(MesaDeviationTest, MesaDeviation_SpecularPowerOverflow) {
     EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_NO_ERROR));
 }
 
-// §5.2 / §5.7: a scalar setter given a vector pname raises INVALID_ENUM and sets nothing.
+// spec notes §5.2 / §5.7: a scalar setter given a vector pname raises INVALID_ENUM and sets
+// nothing.
 TEST_F(MesaDeviationTest, MesaDeviation_ScalarSetterVectorPname) {
     const Probe p = mesa::runProbe("ScalarSetterVectorPname");
     ASSERT_FALSE(p.empty()) << "probe failed";
@@ -313,7 +317,8 @@ TEST_F(MesaDeviationTest, MesaDeviation_ScalarSetterVectorPname) {
     EXPECT_EQ(v[3], 1.0f);
 }
 
-// §4 / §6.1.15 (2.1): glPopAttrib(GL_LIGHTING_BIT) restores the material whatever else changed.
+// spec notes §4 / GL 2.1 §6.1.15: glPopAttrib(GL_LIGHTING_BIT) restores the material whatever else
+// changed.
 TEST_F(MesaDeviationTest, MesaDeviation_PopAttribMaterialWithLightChange) {
     const Probe p = mesa::runProbe("PopAttribMaterialWithLightChange");
     ASSERT_FALSE(p.empty()) << "probe failed";
@@ -345,7 +350,8 @@ TEST_F(MesaDeviationTest, MesaDeviation_PopAttribMaterialWithLightChange) {
     EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_NO_ERROR));
 }
 
-// §5.6: integer queries of non-color float state round to the nearest integer (glshim: half up).
+// spec notes §5.6: integer queries of non-color float state round to the nearest integer (glshim:
+// half up).
 TEST_F(MesaDeviationTest, MesaDeviation_GetLightivTruncates) {
     const Probe p = mesa::runProbe("GetLightivTruncates");
     ASSERT_FALSE(p.empty()) << "probe failed";

@@ -1,4 +1,5 @@
-// Reads Mesa's lit vertex colors back by rendering and by feedback (spec §10, §2.5, §3.5.4).
+// Reads Mesa's lit vertex colors back by rendering and by feedback (spec notes §10, §2.5;
+// GL 2.1 §3.5.4).
 #include "mesa_lighter.hpp"
 
 #include <GL/gl.h>
@@ -207,7 +208,7 @@ std::vector<MesaVertexColors> MesaLighter::light(int n, const float* positions,
 
     // Helper offsets (window pixels) from the vertex of interest: h1 = (-3, 0), h2 = (-3, +3).
     // The order h1, h2, V is clockwise (signed area < 0), i.e. back-facing under GL_CCW; swap
-    // the helpers under GL_CW so the triangle is back-facing either way (spec §2.5).
+    // the helpers under GL_CW so the triangle is back-facing either way (spec notes §2.5).
     WindowPoint offsets[2] = {{-3.0, 0.0}, {-3.0, 3.0}};
     if (frontFace == GL_CW) std::swap(offsets[0], offsets[1]);
 

@@ -1,4 +1,4 @@
-// Mesa's fixed-function lit colors read back from an OSMesa compatibility context (spec §10).
+// Mesa's fixed-function lit colors read back from an OSMesa compatibility context (spec notes §10).
 #pragma once
 
 #include <GL/osmesa.h>
@@ -19,15 +19,15 @@ struct MesaVertexColors {
 // Where the primary colors come from (the secondary colors always come from rendering).
 enum class PrimarySource {
     Render,    // the same rendering pass as the secondary colors (fast; the default)
-    Feedback,  // feedback mode, GL_3D_COLOR (spec §10; about 10x slower per new lighting state)
+    Feedback,  // feedback mode, GL_3D_COLOR (spec notes §10; about 10x slower per new lighting state)
 };
 
 // Owns an OSMesa context (current for its lifetime) and asks Mesa for lit vertex colors under
 // whatever GL state the caller has set.
 //
-// Every vertex is drawn twice: as a GL_POINTS point (points always take the front colors, spec
-// §2.5) and as the vertex of a small triangle that is back-facing in window space for the
-// current glFrontFace (two-sided lighting then gives it the back colors; without two-sided
+// Every vertex is drawn twice: as a GL_POINTS point (points always take the front colors,
+// spec notes §2.5) and as the vertex of a small triangle that is back-facing in window space for
+// the current glFrontFace (two-sided lighting then gives it the back colors; without two-sided
 // lighting Mesa gives it the front colors, as glshim's back outputs are). The two helper vertices
 // of the triangle carry the same normal and color and are placed through the inverse modelview.
 // Lighting happens in eye space, which the projection does not touch, so the projection is
@@ -39,7 +39,7 @@ enum class PrimarySource {
 // fragment.color.secondary (another pass), and the vertex's pixel is read back: unquantised,
 // with the face Mesa chose, no color sum or fog involved. Triangles are drawn with
 // glPolygonMode(GL_POINT): facing (and so the front/back choice) is decided on the polygon
-// before the polygon mode applies (spec §3.5.4), and each vertex then rasterises as a point of
+// before the polygon mode applies (GL 2.1 §3.5.4), and each vertex then rasterises as a point of
 // its own color, so nothing is interpolated. (Filled triangles would not do: Mesa interpolates
 // fragment.color.secondary of an ARB fragment program even under GL_FLAT.)
 //

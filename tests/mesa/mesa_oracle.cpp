@@ -1,4 +1,4 @@
-// glshim_mesa_oracle: random scenes lit by Mesa's fixed function in OSMesa, a second opinion (spec §10).
+// glshim_mesa_oracle: random scenes lit by Mesa's fixed function in OSMesa, a second opinion (spec notes §10).
 //
 // Links only OSMesa (never glshim): every gl* call here reaches Mesa.
 //

@@ -1,4 +1,4 @@
-// Runs glshim_mesa_oracle from a test and reads what it reports (spec §10: Mesa as a second opinion).
+// Runs glshim_mesa_oracle from a test and reads what it reports (spec notes §10: Mesa as a second opinion).
 #pragma once
 
 #include <spawn.h>

@@ -1,4 +1,4 @@
-// Probes that make Mesa show each known lighting deviation from GL 2.1 (spec §10, §1.7, §5.6, §5.7).
+// Probes that make Mesa show each known lighting deviation from GL 2.1 (spec notes §10, §1.7, §5.6, §5.7).
 #include "oracle_deviations.hpp"
 
 #include <GL/gl.h>
@@ -34,8 +34,8 @@ std::vector<MesaVertexColors> lightOne(MesaLighter& lighter, const float normal[
 }
 
 // glColorMaterial(GL_BACK, GL_DIFFUSE) with two-sided lighting and a glColor per vertex: the
-// back diffuse tracks the color (spec §3), so a back face lit head-on by one light shows
-// 0.04 + color (spec §10: (138,163,189) for color (0.5,0.6,0.7)). The control tracks
+// back diffuse tracks the color (spec notes §3), so a back face lit head-on by one light shows
+// 0.04 + color (spec notes §10: (138,163,189) for color (0.5,0.6,0.7)). The control tracks
 // GL_FRONT_AND_BACK. Each case gets a fresh context.
 void colorMaterialBackOnlyTwoSide() {
     const float behind[4] = {0.0f, 0.0f, -1.0f, 0.0f};  // the light shines on the back side
@@ -85,9 +85,9 @@ void colorMaterialBackOnlyTwoSide() {
 }
 
 // glEnable(GL_COLOR_MATERIAL) copies the current color into the tracked properties at once
-// (spec §3). Mesa keeps a glMaterial value of the tracked property that was set shortly before
-// instead, until something flushes its current values (any glGet does): glGetMaterial and the
-// lit color both show the stale glMaterial value until the next glColor. The control flushes
+// (spec notes §3). Mesa keeps a glMaterial value of the tracked property that was set shortly
+// before instead, until something flushes its current values (any glGet does): glGetMaterial and
+// the lit color both show the stale glMaterial value until the next glColor. The control flushes
 // (glGetFloatv) between glMaterial and glEnable. Each case gets a fresh context.
 void colorMaterialEnableAfterMaterial() {
     const float materialDiffuse[4] = {0.25f, 0.25f, 0.25f, 1.0f};
@@ -118,8 +118,8 @@ void colorMaterialEnableAfterMaterial() {
     }
 }
 
-// Shininess 0 (0^0 = 1, spec §1.7): the specular term is f_i * s_cm * s_cli wherever n.VP > 0.
-// Each case lights one vertex (normal +z) with one light whose n.VP = 0.6, so the spec's
+// Shininess 0 (0^0 = 1, spec notes §1.7): the specular term is f_i * s_cm * s_cli wherever
+// n.VP > 0. Each case lights one vertex (normal +z) with one light whose n.VP = 0.6, so the spec's
 // secondary color is att * spot * 1. Mesa's fixed-function program replicates n.VP into all of
 // LIT's source channels when the shininess is known to be 0, which is only harmless on its
 // "degenerate LIT" path; lights that need attenuation or a spot factor use the real LIT, whose
@@ -172,7 +172,7 @@ void shininessZeroAttenuatedLight() {
 }
 
 // Two-sided lighting, front shininess 0, back shininess 10: the front specular is f_i * s_cm *
-// s_cli wherever n.VP > 0 (0^0 = 1, spec §1.7), also where n.h <= 0. One directional light
+// s_cli wherever n.VP > 0 (0^0 = 1, spec notes §1.7), also where n.h <= 0. One directional light
 // along +y, separate specular, only specular material and light colors; the normal
 // (0, 0.6, -0.8) gives n.VP = 0.6 and n.h < 0. Controls: the same one-sided, and a normal with
 // n.h > 0.
@@ -236,7 +236,7 @@ void specularPowerOverflow() {
     }
 }
 
-// The scalar setters with a vector pname (spec §5.2, §5.7): INVALID_ENUM and nothing set.
+// The scalar setters with a vector pname (spec notes §5.2, §5.7): INVALID_ENUM and nothing set.
 // Prints "<what> <glGetError> <value read back...>".
 void scalarSetterVectorPname() {
     MesaLighter lighter;
@@ -277,7 +277,7 @@ void scalarSetterVectorPname() {
     print("material_emission", v, 4);
 }
 
-// glPopAttrib(GL_LIGHTING_BIT) restores every lighting-group value (spec §4, §6.1.15 (2.1)).
+// glPopAttrib(GL_LIGHTING_BIT) restores every lighting-group value (spec notes §4, GL 2.1 §6.1.15).
 // Mesa skips the material when a light parameter also changed after the push.
 void popAttribMaterialWithLightChange() {
     MesaLighter lighter;
@@ -303,7 +303,8 @@ void popAttribMaterialWithLightChange() {
     printInts("error", e, 1);
 }
 
-// Integer queries of float light state round to nearest (spec §5.6); Mesa's glGetLightiv casts.
+// Integer queries of float light state round to nearest (spec notes §5.6); Mesa's glGetLightiv
+// casts.
 void getLightivTruncates() {
     MesaLighter lighter;
     if (!lighter.ok()) return;

@@ -1,4 +1,5 @@
-// The oracle's deviation probes: OSMesa-only code that shows each known Mesa deviation (spec §10).
+// The oracle's deviation probes: OSMesa-only code that shows each known Mesa deviation
+// (spec notes §10).
 #pragma once
 
 #include <string>

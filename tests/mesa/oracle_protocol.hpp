@@ -1,4 +1,5 @@
-// What glshim_mesa_oracle writes and the Mesa tests read: the scene-results file layout (spec §10).
+// What glshim_mesa_oracle writes and the Mesa tests read: the scene-results file layout
+// (spec notes §10).
 #pragma once
 
 #include <cstdint>

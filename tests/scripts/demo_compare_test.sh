@@ -3,7 +3,7 @@
 #   tests/scripts/demo_compare_test.sh [--build DIR] [--out DIR] [--render] <demo> <state> <backend>
 # Compares <out>/<demo>-<state>-<backend>.png with <out>/<demo>-<state>-<ref>.png, where <ref> is
 # mesa, or the variant tests/demos/deviations.txt names for a state that hits a Mesa deviation
-# of spec §10. Passes if the mean absolute difference is at most 0.5/255 and at most 0.5 % of
+# of spec notes §10. Passes if the mean absolute difference is at most 0.5/255 and at most 0.5 % of
 # the pixels differ by more than 2/255 in some channel; on failure writes the amplified
 # difference <out>/<demo>-<state>-<backend>-diff.png. A missing reference is a failure.
 # ctest renders both images first (fixtures, tests/demos/CMakeLists.txt); --render renders them

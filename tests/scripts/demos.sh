@@ -19,7 +19,7 @@
 # first_ms runs from the program's start to the end of its first frame (context creation,
 # display lists, core's program compiles included). Wall-clock times on a shared machine.
 # The reference is the Mesa render, except for states tests/demos/deviations.txt lists (a Mesa
-# deviation of spec §10), which compare with the variant named there. A comparison passes with
+# deviation of spec notes §10), which compare with the variant named there. A comparison passes with
 # mean <= 0.5/255 and <= 0.5 % of pixels off by > 2/255 (the ctest limits).
 # Exit status 1 if any render or comparison failed (everything else is still written), 2 on
 # bad arguments or missing tools.

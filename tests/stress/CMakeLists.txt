@@ -1,7 +1,8 @@
-# Issue 7: numerical stress (spec §7, §10), hostile use of the API (§2.5, §2.6.3, §5.4, §6.1.15),
-# and contexts on several threads. The numerical tests are built twice: as they are, and with
-# GLSHIM_STRESS_TRAPS, where every library call runs with invalid, divide-by-zero and overflow
-# traps unmasked (a SIGFPE inside glshim is a failure naming the call).
+# Issue 7: numerical stress (spec notes §7, §10), hostile use of the API
+# (GL 2.1 §2.5, §2.6.3, §5.4, §6.1.15), and contexts on several threads. The numerical tests are
+# built twice: as they are, and with GLSHIM_STRESS_TRAPS, where every library call runs with
+# invalid, divide-by-zero and overflow traps unmasked (a SIGFPE inside glshim is a failure naming
+# the call).
 set(GLSHIM_STRESS_NUMERIC_SOURCES numeric_stress_test.cpp hostile_values_test.cpp)
 
 glshim_add_gtest(glshim_stress_tests ${GLSHIM_STRESS_NUMERIC_SOURCES} hostile_use_test.cpp one_answer_test.cpp

@@ -1,4 +1,4 @@
-// Issue 7.4: hostile and careless use of the API: each case raises the error the spec names (§2.5, §2.6.3, §2.9, §5.4, §6.1.15) and changes nothing else, reads nothing outside the arrays it is given, and never crashes.
+// Issue 7.4: hostile and careless use of the API: each case raises the error the spec names (GL 2.1 §2.5, §2.6.3, §2.9, §5.4, §6.1.15) and changes nothing else, reads nothing outside the arrays it is given, and never crashes.
 #include <GL/gl.h>
 #include <GL/glext.h>
 #include <gtest/gtest.h>
@@ -58,7 +58,7 @@ protected:
     GlshimContext* ctx_ = nullptr;
 };
 
-// ---- Begin/End (§2.6.3) ------------------------------------------------------------------
+// ---- Begin/End (GL 2.1 §2.6.3) -----------------------------------------------------------
 
 TEST_F(HostileUse, EndWithoutBeginIsInvalidOperationAndChangesNothing) {
     const StateSnapshot before = captureState();
@@ -92,8 +92,8 @@ TEST_F(HostileUse, NestedBeginIsInvalidOperationAndTheOpenPrimitiveContinues) {
 }
 
 TEST_F(HostileUse, RectInsideBeginEndIsInvalidOperationAndThePrimitiveStaysOpen) {
-    // §2.6.3: glRect is not allowed between Begin and End; the failing command is ignored, so its
-    // own glEnd must not close the open primitive.
+    // GL 2.1 §2.6.3: glRect is not allowed between Begin and End; the failing command is ignored,
+    // so its own glEnd must not close the open primitive.
     const StateSnapshot before = captureState();
     glBegin(GL_POINTS);
     glVertex3f(0, 0, 0);
@@ -110,7 +110,7 @@ TEST_F(HostileUse, RectInsideBeginEndIsInvalidOperationAndThePrimitiveStaysOpen)
     EXPECT_EQ(d.vertex_count, 2);
 }
 
-// ---- glCallLists: bad types, bad counts, huge counts (§5.4) --------------------------------
+// ---- glCallLists: bad types, bad counts, huge counts (GL 2.1 §5.4) -------------------------
 
 class HostileLists : public HostileUse {
 protected:
@@ -148,7 +148,7 @@ TEST_F(HostileLists, CallListsWithABadTypeIsInvalidEnumAndRunsNothing) {
     expectRejected(before, GL_INVALID_VALUE, "INT_MIN count");
     glCallLists(8, GL_UNSIGNED_BYTE, nullptr);
     expectRejected(before, GL_INVALID_VALUE, "NULL names (a glshim guard)");
-    // Compiled: the list records the call and raises the error each time it runs (§5.4).
+    // Compiled: the list records the call and raises the error each time it runs (GL 2.1 §5.4).
     glNewList(9, GL_COMPILE);
     glCallLists(1, GL_DOUBLE, names);
     glCallLists(-3, GL_UNSIGNED_BYTE, names);
@@ -159,7 +159,7 @@ TEST_F(HostileLists, CallListsWithABadTypeIsInvalidEnumAndRunsNothing) {
     expectRejected(compiled, GL_INVALID_ENUM, "compiled bad glCallLists");
 }
 
-// The offset an element of a glCallLists array stands for (§5.4): big-endian bytes for the
+// The offset an element of a glCallLists array stands for (GL 2.1 §5.4): big-endian bytes for the
 // GL_n_BYTES types, signed types sign-extended to the 32-bit name arithmetic.
 std::uint32_t decode(GLenum type, const std::uint8_t* p) {
     switch (type) {
@@ -300,7 +300,7 @@ TEST_F(HostileLists, ListOperationsInTheWrongPlaceAreInvalidOperation) {
     EXPECT_EQ(capturedVertices(), 1);
 }
 
-// ---- Matrix and attribute stacks (§2.11.2, §6.1.15) ----------------------------------------
+// ---- Matrix and attribute stacks (GL 2.1 §2.11.2, §6.1.15) ---------------------------------
 
 TEST_F(HostileUse, MatrixStackOverflowAndUnderflowChangeNothing) {
     struct Stack {
@@ -362,7 +362,7 @@ TEST_F(HostileUse, AttributeStacksUnderflowWhenEmptyAndOverflowWhenFull) {
     expectRejected(before, GL_STACK_OVERFLOW, "glPushClientAttrib beyond the maximum depth");
 }
 
-// ---- Draws through buffer objects with indices out of range (§2.9) -------------------------
+// ---- Draws through buffer objects with indices out of range (GL 2.1 §2.9) ------------------
 
 class HostileBuffers : public HostileUse {
 protected:
@@ -449,7 +449,7 @@ TEST_F(HostileBuffers, IndexReadsPastTheElementBufferAreInvalidOperation) {
     const GLenum e = glGetError();
     EXPECT_TRUE(e == GL_NO_ERROR || e == GL_INVALID_OPERATION) << errorName(e);
     capturedVertices();
-    // A mapped element buffer may not be read (§2.9).
+    // A mapped element buffer may not be read (GL 2.1 §2.9).
     indices<GLuint>({0, 1});
     ASSERT_NE(glMapBuffer(GL_ELEMENT_ARRAY_BUFFER, GL_READ_ONLY), nullptr);
     const StateSnapshot mapped = captureState();

@@ -1,4 +1,4 @@
-// Issue 7.1/7.4: non-finite and out-of-float-range arguments to the matrix, current-value, light, material and query commands: stored as IEEE gives them (§10), errors where §5.3 says, never a trap, and lighting afterwards finite in [0,1].
+// Issue 7.1/7.4: non-finite and out-of-float-range arguments to the matrix, current-value, light, material and query commands: stored as IEEE gives them (spec notes §10), errors where spec notes §5.3 says, never a trap, and lighting afterwards finite in [0,1].
 #include <GL/gl.h>
 #include <GL/glext.h>
 #include <gtest/gtest.h>
@@ -102,7 +102,7 @@ protected:
 };
 
 TEST_F(HostileValues, RotationAboutHugeOrTinyAxisKeepsItsDirection) {
-    // §2.11.2: only the axis direction matters; (0,0,1e300) and (0,0,1e-45) are the z axis.
+    // GL 2.1 §2.11.2: only the axis direction matters; (0,0,1e300) and (0,0,1e-45) are the z axis.
     std::array<GLfloat, 16> expected{}, huge{}, tiny{};
     call("glRotated", [&] {
         glLoadIdentity();
@@ -145,7 +145,7 @@ TEST_F(HostileValues, MatricesBeyondFloatBecomeInfinitiesAndQueriesClamp) {
     EXPECT_EQ(f[5], -kInfF);
     EXPECT_EQ(f[10], 0.0f);
     const auto i = ints(GL_MODELVIEW_MATRIX);
-    EXPECT_EQ(i[0], INT_MAX);  // too large: the nearest representable value (§5.6)
+    EXPECT_EQ(i[0], INT_MAX);  // too large: the nearest representable value (spec notes §5.6)
     EXPECT_EQ(i[5], INT_MIN);
     EXPECT_EQ(error(), static_cast<GLenum>(GL_NO_ERROR));
     expectLitPointsFiniteInUnitRange("after glScaled(1e300)");
@@ -179,7 +179,7 @@ TEST_F(HostileValues, FrustumAndOrthoWithExtremeBoundsNeverTrap) {
         glMatrixMode(GL_MODELVIEW);
     });
     error();
-    // §2.11.2: the errors of glFrustum still come first for the finite cases.
+    // GL 2.1 §2.11.2: the errors of glFrustum still come first for the finite cases.
     call("glFrustum(near = 0)", [] { glFrustum(-1, 1, -1, 1, 0.0, 10); });
     EXPECT_EQ(error(), static_cast<GLenum>(GL_INVALID_VALUE));
     expectLitPointsFiniteInUnitRange("after extreme projections");
@@ -210,7 +210,7 @@ TEST_F(HostileValues, DoubleCurrentValuesBeyondFloatAreStoredAsInfinities) {
     EXPECT_EQ(color[1], -kInfF);
     EXPECT_TRUE(std::isnan(color[2]));
     EXPECT_EQ(color[3], 0.0f);
-    // Colors to integers (§6.1.2): ±∞ clamp to the integer range, NaN gives 0.
+    // Colors to integers (GL 2.1 §6.1.2): ±∞ clamp to the integer range, NaN gives 0.
     const auto icolor = ints(GL_CURRENT_COLOR);
     EXPECT_EQ(icolor[0], INT_MAX);
     EXPECT_EQ(icolor[1], INT_MIN);
@@ -238,7 +238,7 @@ TEST_F(HostileValues, DoubleCurrentValuesBeyondFloatAreStoredAsInfinities) {
         glEnable(GL_LIGHT0);
         glBegin(GL_POINTS);
         glVertex4d(kHuge, -kHuge, 1e-320, 1.0);
-        glVertex4d(1.0, 2.0, 3.0, 1e-320);  // w underflows to 0 in float: eye w = 0 (§10)
+        glVertex4d(1.0, 2.0, 3.0, 1e-320);  // w underflows to 0 in float: eye w = 0 (spec notes §10)
         glVertex3d(std::nan(""), 0.0, 0.0);
         glEnd();
         glRectd(-kHuge, -kHuge, kHuge, std::nan(""));
@@ -298,8 +298,8 @@ TEST_F(HostileValues, LightPositionBeyondFloatAfterTransformIsStoredAsInfinity) 
 }
 
 TEST_F(HostileValues, NaNPassesRangeChecksInfinityDoesNot) {
-    // §5.3 and §10: NaN is stored as given; ±∞ fails the exponent, cutoff and shininess ranges;
-    // +∞ attenuation is accepted, −∞ is not.
+    // spec notes §5.3 and §10: NaN is stored as given; ±∞ fails the exponent, cutoff and shininess
+    // ranges; +∞ attenuation is accepted, −∞ is not.
     GLenum e1 = 0, e2 = 0, e3 = 0, e4 = 0, e5 = 0, e6 = 0, e7 = 0;
     call("glLightf / glMaterialf", [&] {
         glLightf(GL_LIGHT2, GL_SPOT_CUTOFF, kNaNF);
@@ -347,7 +347,7 @@ TEST_F(HostileValues, NaNPassesRangeChecksInfinityDoesNot) {
     EXPECT_EQ(linear, 0.0f);
     EXPECT_TRUE(std::isnan(shininess));
     EXPECT_EQ(backShininess, 0.0f);
-    EXPECT_EQ(localViewer, GL_TRUE);  // any non-zero value, NaN included, is TRUE (§5.5)
+    EXPECT_EQ(localViewer, GL_TRUE);  // any non-zero value, NaN included, is TRUE (spec notes §5.5)
     EXPECT_EQ(colorControl, GL_SINGLE_COLOR);
     call("enable the spot", [] {
         glEnable(GL_LIGHT2);
@@ -385,8 +385,8 @@ TEST_F(HostileValues, IntegerQueriesOfNamesAboveIntMaxReturnTheirBitPattern) {
 }
 
 // Found by the fuzzer (tests/fuzz/regressions/get_float_of_signaling_nan_color.bin): a signaling
-// NaN is stored as given (§10), and widening it to double in glGet raised invalid (a trap with
-// traps unmasked). Every query and draw of such state runs in non-stop mode now.
+// NaN is stored as given (spec notes §10), and widening it to double in glGet raised invalid (a
+// trap with traps unmasked). Every query and draw of such state runs in non-stop mode now.
 TEST_F(HostileValues, SignalingNaNsAreStoredAndQueriedWithoutATrap) {
     const std::uint32_t bits = 0x7FA00001u;  // a signaling NaN (quiet bit clear)
     float snan;
@@ -442,7 +442,7 @@ TEST_F(HostileValues, CallListsWithNonFiniteFloatNamesRunsTheSaturatedNames) {
 }
 
 // glDeleteLists over the whole name space costs what exists, and glGenLists refuses ranges it
-// cannot hold instead of exhausting memory (§2.5: OUT_OF_MEMORY, state unchanged).
+// cannot hold instead of exhausting memory (GL 2.1 §2.5: OUT_OF_MEMORY, state unchanged).
 TEST_F(HostileValues, HugeListRangesAreBounded) {
     GLuint first = 0, second = 0, huge = 7;
     GLboolean exists = GL_TRUE, kept = GL_FALSE;

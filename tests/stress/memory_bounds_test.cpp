@@ -214,10 +214,10 @@ TEST_F(LargeDraws, TenMillionIndicesWithCarriedAttributesDrawInBoundedParts) {
 }
 
 // A draw of 10^7 vertices from client arrays compiled into a list (its vertices dereferenced
-// then, §5.4), replayed and deleted: recording holds a part beside the list's compact copy, the
-// replay goes in parts, and the memory comes back. Indexed: glDrawElements of 10^7 indices, each
-// vertex once, in reverse order (before: peak +1279 MiB, +942 MiB kept after glDeleteLists, the
-// whole vertex set gathered in 19 columns while recording and lit at once on replay, into
+// then, GL 2.1 §5.4), replayed and deleted: recording holds a part beside the list's compact copy,
+// the replay goes in parts, and the memory comes back. Indexed: glDrawElements of 10^7 indices,
+// each vertex once, in reverse order (before: peak +1279 MiB, +942 MiB kept after glDeleteLists,
+// the whole vertex set gathered in 19 columns while recording and lit at once on replay, into
 // scratch kept afterwards); otherwise glDrawArrays (before: peak +1011 MiB, gathered whole).
 void compiledDrawBounds(bool indexed) {
     std::vector<float> positions(3 * kTenMillion), normals(3 * kTenMillion);

@@ -1,4 +1,4 @@
-// Issue 7.1: legal but extreme inputs and NaN/Inf through every lighting path and precision: finite, in [0,1], within the kernels' bounds of the double transcription (spec §1-§3, §7, §10).
+// Issue 7.1: legal but extreme inputs and NaN/Inf through every lighting path and precision: finite, in [0,1], within the kernels' bounds of the double transcription (spec notes §1-§3, §7, §10).
 #include <GL/gl.h>
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-// The scalar reference evaluator (the oracle, spec §1-§3, §10) on the current context's state, for stress cases whose state the SIMD kernels would otherwise take.
+// The scalar reference evaluator (the oracle, spec notes §1-§3, §10) on the current context's state, for stress cases whose state the SIMD kernels would otherwise take.
 #include <GL/gl.h>
 
 #include "glshim/glshim.h"

@@ -1,4 +1,4 @@
-// The scalar reference evaluator called directly, as glshimLightVertices would with the SIMD kernels out of the way (spec §1-§3, §10).
+// The scalar reference evaluator called directly, as glshimLightVertices would with the SIMD kernels out of the way (spec notes §1-§3, §10).
 #pragma once
 
 namespace glshim::test::stress {

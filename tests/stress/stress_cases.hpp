@@ -1,4 +1,4 @@
-// The numerical stress cases of issue 7: legal but extreme lighting inputs (spec §1.2-§1.5, §2.3, §7) and non-finite ones (§10), as Scenes.
+// The numerical stress cases of issue 7: legal but extreme lighting inputs (spec notes §1.2-§1.5, §2.3, §7) and non-finite ones (spec notes §10), as Scenes.
 #pragma once
 
 #include <array>
@@ -66,7 +66,7 @@ inline void blackLight(scene::Light& L) {
 }
 inline ref::Rgba grey(double g, double a = 1.0) { return {g, g, g, a}; }
 
-// Lighting on, LIGHT0 enabled, the rest GL's initial state (spec §4).
+// Lighting on, LIGHT0 enabled, the rest GL's initial state (spec notes §4).
 inline Scene lit() {
     Scene s = scene::defaultScene();
     s.lighting = true;
@@ -190,7 +190,8 @@ inline void normalCases(std::vector<Case>& out) {
                 if (kind.length > 1.0 && !mode.normalize) {
                     // |n| ~ 1e30 facing the light: the diffuse term alone saturates every channel;
                     // (n·ĥ)^128 overflows double, but a zero material specular makes its term
-                    // exactly 0 (x·0 = 0 for every finite x), so nothing turns into NaN (§1.3, §10).
+                    // exactly 0 (x·0 = 0 for every finite x), so nothing turns into NaN
+                    // (spec notes §1.3, §10).
                     c.expected.push_back({0, kFrontPrimary, build::grey(1.0)});
                     c.expected.push_back({2, kFrontPrimary, build::grey(1.0)});
                     // Facing away: f = 0, no diffuse, no specular: 0.2·0.2 (scene ambient).
@@ -244,7 +245,7 @@ inline void lightAtVertexCases(std::vector<Case>& out) {
 
 inline void homogeneousCases(std::vector<Case>& out) {
     {
-        // Five spellings of the eye point (1,2,3): the same lit color each time (§1.2).
+        // Five spellings of the eye point (1,2,3): the same lit color each time (spec notes §1.2).
         Case c{"VertexWNotOne", build::rich(), {}, false, {}, false};
         for (V4 p : {V4{1, 2, 3, 1}, V4{2, 4, 6, 2}, V4{-1, -2, -3, -1}, V4{1e-30, 2e-30, 3e-30, 1e-30},
                      V4{0.5, 1, 1.5, 0.5}, V4{3e-44, 6e-44, 9e-44, 3e-44}})
@@ -260,7 +261,8 @@ inline void homogeneousCases(std::vector<Case>& out) {
         out.push_back(c);
     }
     {
-        // Positional lights with w ≠ 1: dehomogenized at use (§10), tiny and negative w too.
+        // Positional lights with w ≠ 1: dehomogenized at use (spec notes §10), tiny and negative w
+        // too.
         Case c{"LightWNotOneAndTiny", build::rich(), {}, false, {}, true};
         build::set4(c.scene.lights[1].position, 4, 6, 8, 2);
         build::set4(c.scene.lights[2].position, 0, 0, -5, -1);  // the same point as (0,0,5,1)
@@ -333,7 +335,8 @@ inline void spotCases(std::vector<Case>& out) {
             if (edge > 0.0) at(edge - 0.5, 2);  // inside the edge
             at(edge + 0.5, 2);                  // outside the edge
             at(180, 2);                         // behind the light
-            // 0° and 90° edges are exact in float: dot = 1 = cos 0, dot = 0 = cos 90 (§10 cos exact).
+            // 0° and 90° edges are exact in float: dot = 1 = cos 0, dot = 0 = cos 90
+            // (spec notes §10 cos exact).
             c.thresholdVertices = {0, 2};
             // Hand values: 0.04 + spot·(0.2·0.2 + 0.8) in the cone, 0.04 outside.
             const double full = 0.04 + 0.04 + 0.8;
@@ -388,7 +391,7 @@ inline void attenuationCases(std::vector<Case>& out) {
         build::vertex(s, {0, 0, 0, 1}, {0, 0, -1});  // facing away
         build::vertex(s, {0, 0, 3, 1}, {0, 0, 1});   // at the light
         Case c{"AttenuationAllCoefficientsZero", s, {}, false, {}, false};
-        // att = +∞: non-zero terms saturate, 0·∞ = 0 (§10).
+        // att = +∞: non-zero terms saturate, 0·∞ = 0 (spec notes §10).
         c.expected.push_back({0, kFrontPrimary, {1, 1, 1, 1}});
         c.expected.push_back({1, kFrontPrimary, {1, 0.04, 1, 1}});
         c.expected.push_back({2, kFrontPrimary, {1, 0.04, 1, 1}});
@@ -514,7 +517,7 @@ inline void matrixCases(std::vector<Case>& out) {
     };
     {
         Scene s = build::rich();
-        build::diagonal(s.modelview, 2, 1, 0, 1);  // a zero axis: the identity inverse (§10)
+        build::diagonal(s.modelview, 2, 1, 0, 1);  // a zero axis: the identity inverse (spec notes §10)
         out.push_back(Case{"ModelviewSingularZeroAxis", withFan(s), {}, false, {}, false});
     }
     {
@@ -558,7 +561,8 @@ inline void matrixCases(std::vector<Case>& out) {
     }
 }
 
-// ---- NaN and Inf in every parameter and attribute (§10: finite results, NaN → 0, +∞ → 1) ----
+// ---- NaN and Inf in every parameter and attribute -------------------------------------------
+// (spec notes §10: finite results, NaN → 0, +∞ → 1)
 
 inline std::string valueName(double v) { return std::isnan(v) ? "NaN" : (v > 0 ? "PlusInf" : "MinusInf"); }
 
@@ -570,7 +574,8 @@ inline void nonFiniteCases(std::vector<Case>& out) {
         return s;
     };
     const double values[] = {kNaN, kInf, -kInf};
-    // Which non-finite values GL accepts for a parameter (§5.3 ranges; NaN passes every check).
+    // Which non-finite values GL accepts for a parameter (spec notes §5.3 ranges; NaN passes every
+    // check).
     enum Accepts { kAll, kNaNOnly, kNaNAndPlusInf };
     struct Param {
         const char* name;

@@ -1,4 +1,4 @@
-// Stress-test machinery: library calls under unmasked FP traps, a Scene lit through every glshim path, and the checks of spec §10 (finite, [0,1], within the kernels' bounds).
+// Stress-test machinery: library calls under unmasked FP traps, a Scene lit through every glshim path, and the checks of spec notes §10 (finite, [0,1], within the kernels' bounds).
 #pragma once
 
 #include <GL/gl.h>
@@ -136,8 +136,8 @@ enum Output { kFrontPrimary = 0, kFrontSecondary = 1, kBackPrimary = 2, kBackSec
 inline constexpr const char* kOutputNames[4] = {"front primary", "front secondary", "back primary",
                                                 "back secondary"};
 
-// Per vertex, the four lit colors; the draw paths (points: always the front color, §2.5) fill
-// only the front ones.
+// Per vertex, the four lit colors; the draw paths (points: always the front color, spec notes §2.5)
+// fill only the front ones.
 struct Outputs {
     std::vector<std::array<ref::Rgba, 4>> colors;
     bool backKnown = false;
@@ -328,8 +328,8 @@ inline std::string where(const Case& c, Path p, const std::string& precision, si
     return os.str();
 }
 
-// §10: every output finite and in [0,1]; hand-derived values and (where it is well defined and
-// the case well conditioned) the double transcription within the precision's bound.
+// spec notes §10: every output finite and in [0,1]; hand-derived values and (where it is well
+// defined and the case well conditioned) the double transcription within the precision's bound.
 inline void checkOutputs(const Case& c, Path p, const std::string& precision, const Outputs& got,
                          const Reference& reference) {
     const bool fast = precision == "fast";

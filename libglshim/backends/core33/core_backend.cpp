@@ -193,7 +193,7 @@ void CoreBackend::drawPrimitives(const PrimitiveBatch& batch) {
         }
         program->uploaded = true;
         const GLint first = upload(batch);
-        // Flat varyings take the provoking vertex's value; glshim's is the last (§2.14.7).
+        // Flat varyings take the provoking vertex's value; glshim's is the last (GL 2.1 §2.14.7).
         const GLint prevProvoking = batch.flat ? queryInt(GL_PROVOKING_VERTEX, GL_LAST_VERTEX_CONVENTION)
                                                : GL_LAST_VERTEX_CONVENTION;
         if (prevProvoking != GL_LAST_VERTEX_CONVENTION) d.provokingVertex.get()(GL_LAST_VERTEX_CONVENTION);

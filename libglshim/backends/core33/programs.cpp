@@ -44,9 +44,9 @@ ShaderSources generateSources(const ProgramKey& key) {
     s.fragment += "layout(location = 0) out vec4 fragColor;\n";
     s.fragment += "void main() {\n";
     s.fragment += "    vec4 c = vColor;\n";
-    // GL_MODULATE (§3.8.13, Table 3.22): Cv = Cf Ct, Av = Af At; s/q, t/q (§3.8.8).
+    // GL_MODULATE (GL 2.1 §3.8.13, Table 3.22): Cv = Cf Ct, Av = Af At; s/q, t/q (GL 2.1 §3.8.8).
     if (key.textured) s.fragment += "    c *= textureProj(uTexture, vTexCoord);\n";
-    // The color sum follows texturing (§3.9); the secondary alpha is not added.
+    // The color sum follows texturing (GL 2.1 §3.9); the secondary alpha is not added.
     if (key.colorSum) s.fragment += "    c.rgb += vSecondaryColor;\n";
     s.fragment += "    fragColor = clamp(c, 0.0, 1.0);\n";
     s.fragment += "}\n";

@@ -20,7 +20,7 @@ inline constexpr GLint kTextureUnit = 0;
 struct ProgramKey {
     GLenum primitive = GL_TRIANGLES;  // GL_POINTS, GL_LINES or GL_TRIANGLES
     bool flat = false;                // flat varyings (provoking vertex) instead of smooth
-    bool colorSum = false;            // add the secondary color (separate specular or color sum, §3.9)
+    bool colorSum = false;            // add the secondary color (separate specular or color sum, GL 2.1 §3.9)
     bool textured = false;            // GL_TEXTURE_2D on unit 0 with GL_MODULATE
     std::uint32_t packed() const;
 };

@@ -91,7 +91,8 @@ void withClientArrays(Driver& d, bool colorSum, const DriverSync& current, F&& a
     arrays(d);
     if (colorSum && !colorSumWas) d.disable.get()(GL_COLOR_SUM);
     d.popClientAttrib.get()();
-    // The driver's current colors are undefined after a color array draw (§2.8): put back ours.
+    // The driver's current colors are undefined after a color array draw (GL 2.1 §2.8): put back
+    // ours.
     if (auto* f = d.color4fv.get()) f(&current.color[0]);
     if (auto* f = d.secondaryColor3fv.get()) f(&current.secondaryColor[0]);
 }
@@ -357,8 +358,8 @@ void ForwardBackend::drawDirect(const DirectDraw& draw) {
     d.drawArrays.get()(draw.mode, static_cast<GLint>(draw.first), static_cast<GLsizei>(draw.count));
     if (draw.separateSpecular && !colorSumWas) d.disable.get()(GL_COLOR_SUM);
     d.popClientAttrib.get()();
-    // The driver's current colors are undefined after a color array draw (§2.8): put back ours;
-    // the same for the edge flag.
+    // The driver's current colors are undefined after a color array draw (GL 2.1 §2.8): put back
+    // ours; the same for the edge flag.
     d.color4fv.get()(&last_.color[0]);
     d.secondaryColor3fv.get()(&last_.secondaryColor[0]);
     if (draw.ignoreEdgeFlags) d.edgeFlag.get()(draw.programEdgeFlag ? GL_TRUE : GL_FALSE);
