@@ -15,6 +15,12 @@
 
 namespace {
 
+// A change of state, and what it is called in a failure.
+struct Case {
+    const char* what;
+    std::function<void()> change;
+};
+
 class Derivations : public ::testing::Test {
 protected:
     void SetUp() override {
@@ -71,10 +77,6 @@ TEST_F(Derivations, EachKindOfChangeDerivesAgainOnce) {
     const GLfloat red[4] = {1.0f, 0.0f, 0.0f, 1.0f};
     const GLfloat pos[4] = {-1.0f, 0.5f, 2.0f, 0.0f};
     const GLfloat dir[3] = {0.0f, 1.0f, -1.0f};
-    struct Case {
-        const char* what;
-        std::function<void()> change;
-    };
     const Case cases[] = {
         {"glLightfv GL_DIFFUSE", [&] { glLightfv(GL_LIGHT0, GL_DIFFUSE, red); }},
         {"glLightfv GL_POSITION", [&] { glLightfv(GL_LIGHT0, GL_POSITION, pos); }},
@@ -123,10 +125,6 @@ TEST_F(Derivations, StoringTheValueHeldAlreadyDerivesNothing) {
     const GLfloat specular[4] = {0.0f, 0.0f, 0.0f, 1.0f};
     const GLfloat pos[4] = {1.0f, 2.0f, 3.0f, 1.0f};
     const GLfloat identity[16] = {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1};
-    struct Case {
-        const char* what;
-        std::function<void()> change;
-    };
     const Case cases[] = {
         {"glLightfv GL_DIFFUSE of its value", [&] { glLightfv(GL_LIGHT0, GL_DIFFUSE, white); }},
         {"glLightfv GL_POSITION of its value", [&] { glLightfv(GL_LIGHT0, GL_POSITION, pos); }},
