@@ -247,7 +247,7 @@ const std::uint8_t* BufferMaps::map(GLuint name, std::size_t* size, bool* busy) 
             return e.data;
         }
     Entry e{name, nullptr, 0, false};
-    if (backend_) e.data = backend_->mapBuffer(name, &e.size, &e.busy);
+    if (driver_) e.data = driver_->mapBuffer(name, &e.size, &e.busy);
     entries_.push_back(e);
     *size = e.size;
     *busy = e.busy;
@@ -256,7 +256,7 @@ const std::uint8_t* BufferMaps::map(GLuint name, std::size_t* size, bool* busy) 
 
 void BufferMaps::release() {
     for (const Entry& e : entries_)
-        if (e.data && backend_) backend_->unmapBuffer(e.name);
+        if (e.data && driver_) driver_->unmapBuffer(e.name);
     entries_.clear();
 }
 

@@ -31,7 +31,7 @@ void unpack10f11f11f(std::uint32_t word, float out[3]);
 // of by release() (before the driver draws from them, GL 2.1 §2.9) or at destruction.
 class BufferMaps {
 public:
-    explicit BufferMaps(backends::Backend* backend) : backend_(backend) {}
+    explicit BufferMaps(backends::DriverPassthrough* driver) : driver_(driver) {}
     ~BufferMaps() { release(); }
     BufferMaps(const BufferMaps&) = delete;
     BufferMaps& operator=(const BufferMaps&) = delete;
@@ -47,7 +47,7 @@ private:
         std::size_t size;
         bool busy;
     };
-    backends::Backend* backend_;
+    backends::DriverPassthrough* driver_;  // the driver holding the buffers (nullptr: none)
     std::vector<Entry> entries_;
 };
 

@@ -23,7 +23,7 @@ namespace glshim::api {
 // Adjacency modes exist from GL 3.2 on: over a driver of that version. glshim's own GL (the
 // capture and null backends) is GL 2.1, where they are GL_INVALID_ENUM.
 bool adjacencyAllowed(Context& c) {
-    if (!c.backendImpl || !c.backendImpl->forwards()) return false;
+    if (!c.driver()) return false;
     static constinit forward::Proc<const GLubyte* (*)(GLenum)> getString("glGetString");
     const auto gs = getString.get();
     const char* v = gs ? reinterpret_cast<const char*>(gs(GL_VERSION)) : nullptr;
@@ -98,10 +98,10 @@ void setPointer(Context& c, int kind, GLint size, GLenum type, GLsizei stride, c
     a.stride = stride;
     a.pointer = ptr;
     a.buffer = c.client.vertexArray.arrayBuffer;
-    if (c.backendImpl && c.backendImpl->forwards()) {
+    if (c.driver()) {
         // The driver's binding (its buffer objects), as the core backend's arrays record it.
         GLint name = 0;
-        c.backendImpl->getIntegerv(GL_ARRAY_BUFFER_BINDING, &name);
+        c.driver()->getIntegerv(GL_ARRAY_BUFFER_BINDING, &name);
         a.buffer = static_cast<GLuint>(name);
     }
     a.orphaned = false;
@@ -265,7 +265,7 @@ void drawArrays(Context& c, GLenum mode, GLint first, GLsizei count) {
     // read.
     freshArrays(c);
     if (count == 0 || !vertexArrayEnabled(c)) return recordEmptyDraw(c);
-    BufferMaps maps(c.backendImpl.get());
+    BufferMaps maps(c.driver());
     DrawSources s;
     if (const GLenum err = resolveSources(c, s, &maps)) return drawError(c, err);
     const std::uint64_t base = static_cast<std::uint64_t>(first);
@@ -331,9 +331,9 @@ void drawArrays(Context& c, GLenum mode, GLint first, GLsizei count) {
 // The program's element array buffer: glshim's own, or (backends over a driver) the driver's
 // binding of the current vertex array object.
 GLuint elementArrayBuffer(Context& c) {
-    if (!c.backendImpl || !c.backendImpl->forwards()) return c.client.vertexArray.elementArrayBuffer;
+    if (!c.driver()) return c.client.vertexArray.elementArrayBuffer;
     GLint name = 0;
-    c.backendImpl->getIntegerv(GL_ELEMENT_ARRAY_BUFFER_BINDING, &name);
+    c.driver()->getIntegerv(GL_ELEMENT_ARRAY_BUFFER_BINDING, &name);
     return static_cast<GLuint>(name);
 }
 
@@ -342,20 +342,20 @@ GLuint elementArrayBuffer(Context& c) {
 // one of them; false when it is off.
 bool restartIndex(Context& c, GLenum type, std::uint32_t* index) {
     const unsigned used = c.primitiveRestartUsed;
-    if (!used || !c.backendImpl || !c.backendImpl->forwards()) return false;
+    if (!used || !c.driver()) return false;
     GLboolean on = GL_FALSE;
     GLint value = 0;
-    if ((used & state::kRestartFixed) && c.backendImpl->isEnabledCap(GL_PRIMITIVE_RESTART_FIXED_INDEX, &on) && on) {
+    if ((used & state::kRestartFixed) && c.driver()->isEnabledCap(GL_PRIMITIVE_RESTART_FIXED_INDEX, &on) && on) {
         *index = type == GL_UNSIGNED_BYTE ? 0xFFu : type == GL_UNSIGNED_SHORT ? 0xFFFFu : 0xFFFFFFFFu;
         return true;
     }
-    if ((used & state::kRestart) && c.backendImpl->isEnabledCap(GL_PRIMITIVE_RESTART, &on) && on &&
-        c.backendImpl->getIntegerv(GL_PRIMITIVE_RESTART_INDEX, &value)) {
+    if ((used & state::kRestart) && c.driver()->isEnabledCap(GL_PRIMITIVE_RESTART, &on) && on &&
+        c.driver()->getIntegerv(GL_PRIMITIVE_RESTART_INDEX, &value)) {
         *index = static_cast<std::uint32_t>(value);
         return true;
     }
-    if ((used & state::kRestartNV) && c.backendImpl->isEnabledCap(GL_PRIMITIVE_RESTART_NV, &on) && on &&
-        c.backendImpl->getIntegerv(GL_PRIMITIVE_RESTART_INDEX_NV, &value)) {
+    if ((used & state::kRestartNV) && c.driver()->isEnabledCap(GL_PRIMITIVE_RESTART_NV, &on) && on &&
+        c.driver()->getIntegerv(GL_PRIMITIVE_RESTART_INDEX_NV, &value)) {
         *index = static_cast<std::uint32_t>(value);
         return true;
     }
@@ -432,7 +432,7 @@ void drawElements(Context& c, GLenum mode, GLsizei count, GLenum type, const voi
     const std::size_t bytes = n * indexSize(type);
     // Allocated once the indices are known to exist: a count past the buffer's end costs nothing.
     std::vector<std::uint32_t> idx;
-    BufferMaps maps(c.backendImpl.get());
+    BufferMaps maps(c.driver());
     if (const GLuint name = elementArrayBuffer(c)) {
         // The indices pointer is an offset into the element array buffer (GL 2.1 §2.9.2).
         const std::uint8_t* data = nullptr;
@@ -495,7 +495,7 @@ void arrayElement(Context& c, GLint i) {
         c.passthroughCurrentFromDriver = true;
         return forward::driverArrayElement(i);
     }
-    BufferMaps maps(c.backendImpl.get());
+    BufferMaps maps(c.driver());
     DrawSources s;
     if (const GLenum err = resolveSources(c, s, &maps)) return drawError(c, err);
     if (!s.vertex && s.attribs == 0) return;
@@ -720,7 +720,7 @@ bool drawTransformFeedbackEntry(GLenum mode, GLuint id, GLuint stream, GLsizei i
     const support::NonStopFloatingPoint nonStop;
     Context* c = ctx();
     // Recorded by the driver into its lists (glshim's own lists and invalid modes are its too).
-    if (!c || compiling(*c) || c->insideBeginEnd || !c->backendImpl || !c->backendImpl->forwards() ||
+    if (!c || compiling(*c) || c->insideBeginEnd || !c->driver() ||
         (!validMode(mode) && !(adjacencyMode(mode) && adjacencyAllowed(*c))))
         return false;
     if (instances < 0) {
@@ -779,10 +779,10 @@ bool readIndirect(Context& c, GLenum binding, const void* indirect, std::size_t 
     out.clear();
     if (count == 0) return true;
     GLint name = 0;
-    if (c.backendImpl && c.backendImpl->forwards()) c.backendImpl->getIntegerv(binding, &name);
+    if (c.driver()) c.driver()->getIntegerv(binding, &name);
     const std::uintptr_t offset = reinterpret_cast<std::uintptr_t>(indirect);
     const std::uint8_t* src = static_cast<const std::uint8_t*>(indirect);
-    BufferMaps maps(c.backendImpl.get());
+    BufferMaps maps(c.driver());
     if (name == 0) {
         if (!clientAllowed) return c.setError(GL_INVALID_OPERATION), false;
         // NOTE: glshim guard: a NULL client pointer holds no parameters.
@@ -899,7 +899,7 @@ bool queryClientArrays(const Context& c, GLenum pname, double* out, int* count) 
     const state::VertexArrayGroup& g = c.client.vertexArray;
     auto A = [&](int kind) -> const ArrayState& { return g.array(kind); };
     // Buffer objects of a backend over a driver are the driver's: it answers for their bindings.
-    const bool driverBuffers = c.backendImpl && c.backendImpl->forwards();
+    const bool driverBuffers = c.driver();
     if (driverBuffers && (pname == GL_ARRAY_BUFFER_BINDING || pname == GL_ELEMENT_ARRAY_BUFFER_BINDING ||
                           pname == GL_PIXEL_PACK_BUFFER_BINDING || pname == GL_PIXEL_UNPACK_BUFFER_BINDING))
         return false;
@@ -1098,7 +1098,7 @@ GLSHIM_EXPORT void glClientActiveTexture(GLenum texture) {
         if (auto* f = driverFn.get()) f(texture);
         // Kept as the driver accepted it (its own range).
         GLint unit = GL_TEXTURE0;
-        c->backendImpl->getIntegerv(GL_CLIENT_ACTIVE_TEXTURE, &unit);
+        c->driver()->getIntegerv(GL_CLIENT_ACTIVE_TEXTURE, &unit);
         c->client.vertexArray.clientActiveTexture = static_cast<GLuint>(unit - GL_TEXTURE0) < gs::kMaxTextureCoords
                                                         ? static_cast<GLuint>(unit - GL_TEXTURE0)
                                                         : 0;
@@ -1206,7 +1206,7 @@ GLSHIM_EXPORT void glPopClientAttrib(void) {
         if (auto* f = driverFn.get()) f();
         markStale(*dc, -1);
         GLint unit = GL_TEXTURE0;
-        dc->backendImpl->getIntegerv(GL_CLIENT_ACTIVE_TEXTURE, &unit);
+        dc->driver()->getIntegerv(GL_CLIENT_ACTIVE_TEXTURE, &unit);
         dc->client.vertexArray.clientActiveTexture =
             static_cast<GLuint>(unit - GL_TEXTURE0) < gs::kMaxTextureCoords ? static_cast<GLuint>(unit - GL_TEXTURE0) : 0;
         return;

@@ -63,7 +63,7 @@ GLSHIM_EXPORT void glPushAttrib(GLbitfield mask) {
     if (mask & GL_TEXTURE_BIT) e.activeTexture = c->activeTexture;
     c->attribStack.push_back(std::move(e));
     // The driver saves its own groups (texture, blend, fog, …) beside glshim's.
-    if (c->backendImpl) c->backendImpl->pushAttrib(mask);
+    if (c->driver()) c->driver()->pushAttrib(mask);
 }
 
 GLSHIM_EXPORT void glPopAttrib(void) {
@@ -74,7 +74,7 @@ GLSHIM_EXPORT void glPopAttrib(void) {
     if (c->attribStack.empty()) return c->setError(GL_STACK_UNDERFLOW);
     const glshim::state::AttribEntry e = std::move(c->attribStack.back());
     c->attribStack.pop_back();
-    if (c->backendImpl) c->backendImpl->popAttrib();
+    if (c->driver()) c->driver()->popAttrib();
     const std::map<GLenum, bool> capsBefore = c->other.caps;
     if (e.mask & GL_ENABLE_BIT) restoreEnables(*c, e.enables);
     // NOTE: the saved lighting group (materials included) is copied back last, so with tracking
@@ -100,10 +100,10 @@ GLSHIM_EXPORT void glPopAttrib(void) {
     if ((e.mask & GL_ENABLE_BIT) && c->shader.used && c->backend == GLSHIM_BACKEND_FORWARD && c->backendImpl) {
         // The driver restored its own GL_VERTEX_PROGRAM_ARB.
         GLboolean on = GL_FALSE;
-        if (c->backendImpl->isEnabledCap(GL_VERTEX_PROGRAM_ARB, &on)) c->shader.vertexProgramEnabled = on != GL_FALSE;
+        if (c->driver()->isEnabledCap(GL_VERTEX_PROGRAM_ARB, &on)) c->shader.vertexProgramEnabled = on != GL_FALSE;
     }
     // A backend without the driver's own attribute stack gets the recorded enables the pop changed.
-    if (c->backendImpl && !c->backendImpl->restoresOwnAttribs()) {
+    if (c->driver() && !c->driver()->restoresOwnAttribs()) {
         auto value = [](const std::map<GLenum, bool>& caps, GLenum cap) {
             bool initial = false;
             glshim::api::otherCapInitial(cap, &initial);
@@ -115,7 +115,7 @@ GLSHIM_EXPORT void glPopAttrib(void) {
         for (const auto& [cap, on] : c->other.caps) caps.insert(cap);
         for (GLenum cap : caps) {
             const bool now = value(c->other.caps, cap);
-            if (now != value(capsBefore, cap)) c->backendImpl->enableCap(cap, now);
+            if (now != value(capsBefore, cap)) c->driver()->enableCap(cap, now);
         }
     }
 }

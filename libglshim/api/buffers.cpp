@@ -287,7 +287,7 @@ using namespace glshim::api;
 // (backends::DriverBuffers).
 #define GLSHIM_DRIVER_BUFFERS(name, ...)                                                            \
     do {                                                                                            \
-        if (Context* dc_ = ctx(); dc_ && dc_->backendImpl && dc_->backendImpl->forwards()) {        \
+        if (Context* dc_ = ctx(); dc_ && dc_->driver()) {        \
             if (!glshim::api::beforeCall(glshim::api::kCoreProfile, #name))                         \
                 return decltype(::name(__VA_ARGS__))();                                             \
             GLSHIM_CALL_DRIVER(name, __VA_ARGS__);                                                  \
@@ -319,7 +319,7 @@ void orphanDriverArrays(Context* c, GLsizei n, const GLuint* names) {
     }                                                                                               \
     GLSHIM_EXPORT void glDeleteBuffers##S(GLsizei n, const GLuint* buffers) {                       \
         GLSHIM_ENTRY(glDeleteBuffers##S, n, buffers);                                               \
-        if (Context* oc_ = ctx(); oc_ && oc_->backendImpl && oc_->backendImpl->forwards() &&        \
+        if (Context* oc_ = ctx(); oc_ && oc_->driver() &&        \
                                   !oc_->insideBeginEnd)                                             \
             orphanDriverArrays(oc_, n, buffers);                                                    \
         GLSHIM_DRIVER_BUFFERS(glDeleteBuffers##S, n, buffers);                                      \

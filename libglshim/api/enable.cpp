@@ -97,7 +97,7 @@ void setEnable(GLenum cap, bool value) {
         return;
     }
     bool initial = false;
-    const bool forwards = c->backendImpl && c->backendImpl->forwards();
+    const bool forwards = c->driver();
     if (cap == GL_VERTEX_PROGRAM_ARB) {
         c->shader.vertexProgramEnabled = value;  // the vertex stage is the program's
         c->shader.used = true;
@@ -105,14 +105,14 @@ void setEnable(GLenum cap, bool value) {
     if (value && cap >= GL_TEXTURE_GEN_S && cap <= GL_TEXTURE_GEN_Q) c->texgenUsed = true;
     if (cap == GL_PRIMITIVE_RESTART) c->primitiveRestartUsed |= state::kRestart;
     if (cap == GL_PRIMITIVE_RESTART_FIXED_INDEX) c->primitiveRestartUsed |= state::kRestartFixed;
-    if (forwards && c->backend == GLSHIM_BACKEND_FORWARD) return c->backendImpl->enableCap(cap, value);
+    if (forwards && c->backend == GLSHIM_BACKEND_FORWARD) return c->driver()->enableCap(cap, value);
     if (!otherCapInitial(cap, &initial)) {
         // Unknown to glshim: the driver's to accept or reject.
-        if (forwards) return c->backendImpl->enableCap(cap, value);
+        if (forwards) return c->driver()->enableCap(cap, value);
         return c->setError(GL_INVALID_ENUM);
     }
     c->other.caps[cap] = value;
-    if (forwards) c->backendImpl->enableCap(cap, value);
+    if (forwards) c->driver()->enableCap(cap, value);
 }
 
 }  // namespace
@@ -136,7 +136,7 @@ GLSHIM_EXPORT GLboolean glIsEnabled(GLenum cap) {
     bool v = false;
     if (!queryEnable(*c, cap, &v) && !queryClientEnable(*c, cap, &v)) {
         GLboolean driver = GL_FALSE;
-        if (c->backendImpl && c->backendImpl->isEnabledCap(cap, &driver)) return driver;
+        if (c->driver() && c->driver()->isEnabledCap(cap, &driver)) return driver;
         c->setError(GL_INVALID_ENUM);
         return GL_FALSE;
     }

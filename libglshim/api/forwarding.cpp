@@ -33,14 +33,14 @@ bool before(unsigned flags, const char* name, const float* rasterPosition) {
         c->setError(GL_INVALID_OPERATION);
         return false;
     }
-    if (!c->backendImpl || !c->backendImpl->forwards()) return false;
+    if (!c->driver()) return false;
     if (!(flags & kCoreProfile) && c->backend == GLSHIM_BACKEND_CORE) {
         // NOTE: a core driver would raise GL_INVALID_OPERATION (or crash on a missing entry);
         // the program asked for fixed-function behaviour glshim does not emulate: say so once.
         backends::core33::dropLegacyCommand(name);
         return false;
     }
-    if (api::compiling(*c) && c->backendImpl->compilesLists()) {
+    if (api::compiling(*c) && c->driver()->compilesLists()) {
         if (c->lists.block && (flags & kInsideBeginEnd)) {
             // Recorded by glshim among the vertices of the list's glBegin (the generated
             // forwarder did); here it executes too (GL_COMPILE_AND_EXECUTE).
@@ -90,7 +90,7 @@ bool beforeRasterPos(unsigned flags, const char* name, const float* position) {
     return before(flags | kRasterPos, name, position);
 }
 
-bool compilesInGlshim(state::Context& c) { return !(c.backendImpl && c.backendImpl->compilesLists()); }
+bool compilesInGlshim(state::Context& c) { return !(c.driver() && c.driver()->compilesLists()); }
 
 void notCompiled(const char* name) {
     state::Context* c = state::current();

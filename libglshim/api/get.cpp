@@ -127,12 +127,12 @@ void get(GLenum pname, T* out) {
     Query q;
     if (!query(*c, pname, q)) {
         // Not glshim's state: the driver's answer, if there is a driver.
-        if (out && c->backendImpl) {
+        if (out && c->driver()) {
             bool answered = false;
-            if constexpr (std::is_same_v<T, GLboolean>) answered = c->backendImpl->getBooleanv(pname, out);
-            else if constexpr (std::is_same_v<T, GLint>) answered = c->backendImpl->getIntegerv(pname, out);
-            else if constexpr (std::is_same_v<T, GLfloat>) answered = c->backendImpl->getFloatv(pname, out);
-            else answered = c->backendImpl->getDoublev(pname, out);
+            if constexpr (std::is_same_v<T, GLboolean>) answered = c->driver()->getBooleanv(pname, out);
+            else if constexpr (std::is_same_v<T, GLint>) answered = c->driver()->getIntegerv(pname, out);
+            else if constexpr (std::is_same_v<T, GLfloat>) answered = c->driver()->getFloatv(pname, out);
+            else answered = c->driver()->getDoublev(pname, out);
             if (answered) return;
         }
         return c->setError(GL_INVALID_ENUM);
@@ -189,5 +189,5 @@ GLSHIM_EXPORT GLenum glGetError(void) {
     const GLenum e = c->error;
     c->error = GL_NO_ERROR;
     if (e != GL_NO_ERROR) return e;
-    return c->backendImpl ? c->backendImpl->takeError() : GL_NO_ERROR;
+    return c->driver() ? c->driver()->takeError() : GL_NO_ERROR;
 }

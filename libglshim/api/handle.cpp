@@ -132,7 +132,7 @@ bool makeCurrentHandle(GlshimContext* handle, bool bindDriver) {
         c->driverLimitsRead = true;
         auto limit = [&](GLenum pname) {
             GLint v = 0;
-            return c->backendImpl->getIntegerv(pname, &v) ? v : 0;
+            return c->driver()->getIntegerv(pname, &v) ? v : 0;
         };
         c->adoptDriverLimits(limit(GL_MAX_MODELVIEW_STACK_DEPTH), limit(GL_MAX_PROJECTION_STACK_DEPTH),
                              limit(GL_MAX_TEXTURE_STACK_DEPTH), limit(GL_MAX_ATTRIB_STACK_DEPTH),

@@ -66,7 +66,7 @@ void passthroughVertex(Context& c, const glm::vec4& position) {
 
 void flushDriverVertices(Context& c) {
     c.driverVerticesPending = false;
-    if (c.backendImpl) c.backendImpl->flushDriverVertices(c.passthroughMode);
+    if (c.driver()) c.driver()->flushVertices(c.passthroughMode);
 }
 
 void restartPrimitive(Context& c) {

@@ -254,8 +254,8 @@ void callLists(Context& c, GLsizei n, GLenum type, const void* data) {
 void freeDriverLists(Context& c) {
     auto& lists = L(c);
     if (lists.callDepth != 0 || lists.driverListsToFree.empty()) return;
-    if (c.backendImpl)
-        for (GLuint name : lists.driverListsToFree) c.backendImpl->deleteDriverList(name);
+    if (c.driver())
+        for (GLuint name : lists.driverListsToFree) c.driver()->deleteDriverList(name);
     lists.driverListsToFree.clear();
 }
 
@@ -271,8 +271,8 @@ void dropList(Context& c, const std::shared_ptr<const DisplayList>& list) {
         pending.insert(pending.end(), list->driverLists.begin(), list->driverLists.end());
     } catch (const std::bad_alloc&) {
         // No room to defer: freed now unless a list is running (then the driver keeps them).
-        if (c.backendImpl && L(c).callDepth == 0)
-            for (GLuint name : list->driverLists) c.backendImpl->deleteDriverList(name);
+        if (c.driver() && L(c).callDepth == 0)
+            for (GLuint name : list->driverLists) c.driver()->deleteDriverList(name);
     }
 }
 
@@ -291,7 +291,7 @@ void giveBackMemory(std::size_t lists, std::size_t vertices) {
 // The driver list of one run of forwarded commands, executed in its place in the list.
 void replayDriverList(Context& c, GLuint name) {
     backends::Backend* b = c.backendImpl.get();
-    if (!b || !b->forwards()) return;
+    if (!c.driver()) return;
     if (c.passthroughBegin) {
         // NOTE: the driver is between glBegin and glEnd: no state command may reach it; the
         // vertex attributes set so far go first, in order.
@@ -300,7 +300,7 @@ void replayDriverList(Context& c, GLuint name) {
         const support::NonStopFloatingPoint nonStop;  // the sync may light (a raster position in the list)
         b->sync(state::driverSync(c));
     }
-    b->callDriverList(name);
+    c.driver()->callDriverList(name);
     shaderStateChanged(c);  // the list may bind a program
 }
 
@@ -308,12 +308,12 @@ void replayDriverList(Context& c, GLuint name) {
 
 void openDriverSegment(Context& c) {
     auto& lists = L(c);
-    if (!compiling(c) || lists.openDriverList != 0 || !c.backendImpl) return;
+    if (!compiling(c) || lists.openDriverList != 0 || !c.driver()) return;
     if (lists.compilingMode == GL_COMPILE_AND_EXECUTE) {
         const support::NonStopFloatingPoint nonStop;
         c.backendImpl->sync(state::driverSync(c));  // the forwarded commands also execute now
     }
-    const GLuint name = c.backendImpl->newDriverList(lists.compilingMode);
+    const GLuint name = c.driver()->newDriverList(lists.compilingMode);
     if (name == 0) return;
     recordCommand(c, [name](Context& cc) { replayDriverList(cc, name); });
     lists.compiling->driverLists.push_back(name);
@@ -324,7 +324,7 @@ void closeDriverSegment(Context& c) {
     auto& lists = L(c);
     if (lists.openDriverList == 0) return;
     lists.openDriverList = 0;
-    if (c.backendImpl) c.backendImpl->endDriverList();
+    if (c.driver()) c.driver()->endDriverList();
 }
 
 namespace {

@@ -84,7 +84,7 @@ void refresh(Context& c) {
     }
 }
 
-bool overDriver(const Context& c) { return c.backendImpl && c.backendImpl->forwards(); }
+bool overDriver(const Context& c) { return c.driver(); }
 
 // A shader command: the driver's bindings are asked again at the next draw.
 void shaderCommand(Context* c, bool pipeline = false) {

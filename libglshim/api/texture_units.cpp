@@ -66,13 +66,13 @@ void activeTexture(GLenum texture) {
     if (Context* rc = ctx(); rc && recordCommand(*rc, [texture](Context&) { glActiveTexture(texture); })) return;
     Context* c = ctxOutsideBeginEnd();
     if (!c) return;
-    if (c->backendImpl && c->backendImpl->forwards()) {
+    if (c->driver()) {
         if (!glshim::api::beforeCall(glshim::api::kCoreProfile, "glActiveTexture")) return;
         static constinit fw::Proc<void (*)(GLenum)> driverFn("glActiveTexture");
         if (auto* f = driverFn.get()) f(texture);
         // The driver's range of units (its combined image units) decides what is accepted.
         GLint unit = GL_TEXTURE0;
-        c->backendImpl->getIntegerv(GL_ACTIVE_TEXTURE, &unit);
+        c->driver()->getIntegerv(GL_ACTIVE_TEXTURE, &unit);
         c->activeTexture = static_cast<GLuint>(unit - GL_TEXTURE0);
         return;
     }

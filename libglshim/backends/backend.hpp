@@ -11,6 +11,8 @@
 
 #include <glm/glm.hpp>
 
+#include "backends/driver_passthrough.hpp"
+
 namespace glshim::backends {
 
 // One vertex of a lit primitive: the object-space position, the chosen (front or back,
@@ -176,25 +178,24 @@ struct DriverSync {
     const DriverLighting* lighting = nullptr;
 };
 
+// Where lit primitives go. Two sides: drawing (lit primitive batches, and direct draws a driver
+// rasterizes from the program's own arrays) and, for backends over a driver, the driver below
+// (driver(): every command glshim does not own reaches it there, one shared pass-through).
 class Backend {
 public:
     virtual ~Backend() = default;
 
-    // Backends over a driver (forward, core) keep the program's buffer objects in the driver:
-    // mapBuffer gives a buffer's contents for reading until unmapBuffer (driver_buffers.hpp).
-    virtual const std::uint8_t* mapBuffer(GLuint, std::size_t* size, bool* busy) {
-        *size = 0;
-        *busy = false;
-        return nullptr;
-    }
-    virtual void unmapBuffer(GLuint) {}
     virtual void drawPrimitives(const PrimitiveBatch& batch) = 0;
     // Backends over a driver may take DirectDraws (drawDirect), which skip glshim's assembly.
     virtual bool drawsDirect() const { return false; }
     virtual void drawDirect(const DirectDraw&) {}
 
-    // Backends over a driver (forward) see every command glshim does not own; others drop them.
-    virtual bool forwards() const { return false; }
+    // The driver below (nullptr: none; the capture and headless backends draw nowhere else).
+    DriverPassthrough* driver() { return driver_; }
+    const DriverPassthrough* driver() const { return driver_; }
+
+    // Backends over a driver: bring the driver's copy of what glshim owns up to date before a
+    // draw or a forwarded command.
     virtual void sync(const DriverSync&) {}
     // glshim changed the driver's lighting itself (materials between glBegin and glEnd): the next
     // sync with lighting gives all of it again.
@@ -202,33 +203,13 @@ public:
     // glshim gave the driver current values itself (immediate mode it passed through): the next
     // sync gives all of them again.
     virtual void driverCurrentChanged() {}
-    // The driver draws the immediate-mode vertices it buffered (glshim passed them as primitives
-    // of `mode`) now rather than at its next flush.
-    virtual void flushDriverVertices(GLenum /*mode*/) {}
-    // Capabilities, queries and errors glshim does not answer itself.
-    virtual void enableCap(GLenum, bool) {}
-    virtual bool isEnabledCap(GLenum, GLboolean*) { return false; }
-    virtual bool getBooleanv(GLenum, GLboolean*) { return false; }
-    virtual bool getIntegerv(GLenum, GLint*) { return false; }
-    virtual bool getFloatv(GLenum, GLfloat*) { return false; }
-    virtual bool getDoublev(GLenum, GLdouble*) { return false; }
-    virtual GLenum takeError() { return GL_NO_ERROR; }
-    // glPushAttrib / glPopAttrib for the driver's own groups (texture, blend, fog, …).
-    virtual void pushAttrib(GLbitfield) {}
-    virtual void popAttrib() {}
-    // True when popAttrib restores the driver's enables itself; otherwise glshim re-issues the
-    // recorded enables a pop changed.
-    virtual bool restoresOwnAttribs() const { return false; }
 
-    // Backends over a driver with display lists (forward): the driver compiles the commands glshim
-    // forwards into lists of its own, one per run of forwarded commands between glshim's own
-    // (api/lists.cpp). newDriverList starts one (glNewList with `mode`) and returns its name (0:
-    // none); endDriverList ends it; callDriverList executes one; deleteDriverList frees one.
-    virtual bool compilesLists() const { return false; }
-    virtual GLuint newDriverList(GLenum) { return 0; }
-    virtual void endDriverList() {}
-    virtual void callDriverList(GLuint) {}
-    virtual void deleteDriverList(GLuint) {}
+protected:
+    Backend() = default;
+    explicit Backend(DriverPassthrough* driver) : driver_(driver) {}
+
+private:
+    DriverPassthrough* driver_ = nullptr;
 };
 
 }  // namespace glshim::backends

@@ -105,12 +105,12 @@ AssemblyState Pipeline::assemblyState(const state::Context& c, GLenum mode, bool
     s.mode = mode;
     s.quadsAsInLists = fromList;
     s.flat = c.lighting().shadeModel == GL_FLAT;
-    if (s.flat && c.provokingVertexUsed && c.backendImpl && c.backendImpl->forwards()) {
+    if (s.flat && c.provokingVertexUsed && c.driver()) {
         // Asked of the driver, which keeps the convention through lists and attribute stacks.
         GLint convention = 0, quads = 0;
-        if (c.backendImpl->getIntegerv(GL_PROVOKING_VERTEX, &convention))
+        if (c.driver()->getIntegerv(GL_PROVOKING_VERTEX, &convention))
             s.provokingFirst = convention == GL_FIRST_VERTEX_CONVENTION;
-        if (s.provokingFirst && c.backendImpl->getIntegerv(GL_QUADS_FOLLOW_PROVOKING_VERTEX_CONVENTION, &quads))
+        if (s.provokingFirst && c.driver()->getIntegerv(GL_QUADS_FOLLOW_PROVOKING_VERTEX_CONVENTION, &quads))
             s.quadsFirst = quads != 0;
     }
     s.twoSided = c.lighting().lightingEnabled && c.lighting().twoSide;
@@ -375,7 +375,7 @@ void Pipeline::begin(state::Context& c, GLenum mode, bool fromList, const backen
     active_ = true;
     immediate_ = false;
     sequenceFlushed_ = 0;
-    if (c.backendImpl && c.backendImpl->forwards()) c.backendImpl->sync(state::driverSync(c));
+    if (c.driver()) c.backendImpl->sync(state::driverSync(c));
     pending_.count = 0;
     AssemblyState a = assemblyState(c, mode, fromList);
     a.extras = extras;

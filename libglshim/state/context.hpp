@@ -158,6 +158,8 @@ struct Context {
     DisplayLists lists;
     ClientArrays client;  // client arrays, buffer objects, client attrib stack
     std::unique_ptr<backends::Backend> backendImpl;  // where lit primitives go (nullptr: nowhere)
+    // The driver below the backend, for the commands glshim does not own (nullptr: none).
+    backends::DriverPassthrough* driver() const { return backendImpl ? backendImpl->driver() : nullptr; }
     geometry::Pipeline pipeline;
 
     ShaderState shader;

@@ -46,16 +46,6 @@ GLint queryInt(GLenum pname, GLint fallback) {
     return v;
 }
 
-// GL_QUADS_FOLLOW_PROVOKING_VERTEX_CONVENTION is compatibility state a core driver does not have
-// (GL_INVALID_ENUM there): quads are glshim's own on this backend, and follow the convention, as
-// Mesa's do.
-template <typename T>
-bool quadsFollow(GLenum pname, T* out) {
-    if (pname != GL_QUADS_FOLLOW_PROVOKING_VERTEX_CONVENTION) return false;
-    *out = static_cast<T>(GL_TRUE);
-    return true;
-}
-
 // Rounds up to a multiple of the vertex stride, so a batch starts at a whole vertex index.
 std::size_t alignToStride(std::size_t bytes) { return (bytes + kStride - 1) / kStride * kStride; }
 
@@ -224,61 +214,23 @@ void CoreBackend::sync(const DriverSync& s) {
     synced_ = true;
 }
 
-void CoreBackend::enableCap(GLenum cap, bool on) {
-    CoreDriver& d = coreDriver();
+bool CoreBackend::takeCapability(GLenum cap, bool on) {
     if (cap == GL_TEXTURE_2D) {
         // Not a capability in the core profile: recorded here and emulated on unit 0 (GL_MODULATE).
-        const GLint unit = d.getIntegerv.get() ? queryInt(GL_ACTIVE_TEXTURE, GL_TEXTURE0) : GL_TEXTURE0;
+        const GLint unit = coreDriver().getIntegerv.get() ? queryInt(GL_ACTIVE_TEXTURE, GL_TEXTURE0) : GL_TEXTURE0;
         if (unit == GL_TEXTURE0)
             texture2DEnabled_ = on;
         else if (on)
             core33::warnNotEmulated("glEnable(GL_TEXTURE_2D) on a texture unit other than GL_TEXTURE0",
                                     "fixed-function multitexturing");
-        return;
+        return true;
     }
     if (core33::legacyCapFeature(cap)) {
         // Disabling what the core profile does not have is already the picture it draws.
         if (on) core33::dropLegacyCap(cap);
-        return;
+        return true;
     }
-    if (auto* f = on ? d.enable.get() : d.disable.get()) f(cap);
-}
-
-bool CoreBackend::isEnabledCap(GLenum cap, GLboolean* out) {
-    auto* f = coreDriver().isEnabled.get();
-    if (!f) return false;
-    *out = f(cap);
-    return true;
-}
-
-bool CoreBackend::getBooleanv(GLenum pname, GLboolean* out) {
-    if (quadsFollow(pname, out)) return true;
-    auto* f = coreDriver().getBooleanv.get();
-    if (f) f(pname, out);
-    return f != nullptr;
-}
-bool CoreBackend::getIntegerv(GLenum pname, GLint* out) {
-    if (quadsFollow(pname, out)) return true;
-    auto* f = coreDriver().getIntegerv.get();
-    if (f) f(pname, out);
-    return f != nullptr;
-}
-bool CoreBackend::getFloatv(GLenum pname, GLfloat* out) {
-    if (quadsFollow(pname, out)) return true;
-    auto* f = coreDriver().getFloatv.get();
-    if (f) f(pname, out);
-    return f != nullptr;
-}
-bool CoreBackend::getDoublev(GLenum pname, GLdouble* out) {
-    if (quadsFollow(pname, out)) return true;
-    auto* f = coreDriver().getDoublev.get();
-    if (f) f(pname, out);
-    return f != nullptr;
-}
-
-GLenum CoreBackend::takeError() {
-    auto* f = coreDriver().getError.get();
-    return f ? f() : GL_NO_ERROR;
+    return false;
 }
 
 }  // namespace glshim::backends

@@ -4,7 +4,6 @@
 #include <cstddef>
 
 #include "backends/backend.hpp"
-#include "backends/driver_buffers.hpp"
 #include "backends/core33/programs.hpp"
 
 namespace glshim::backends {
@@ -12,32 +11,22 @@ namespace glshim::backends {
 // Draws into the driver context current with the glshim context that owns it (a core profile
 // context, or any context of GL 3.3 or later). Forwarded commands that exist in the core profile
 // reach the driver; the others are dropped with a warning (forwarding.cpp).
-class CoreBackend final : public Backend {
+class CoreBackend final : public Backend, private CapabilityFilter {
 public:
-    CoreBackend() = default;
+    CoreBackend() : Backend(&driver_) {}
     // NOTE: makes no GL call. The driver context may already be gone (headless contexts destroy
     // it first); its VAO, buffer and programs go with it.
     ~CoreBackend() override = default;
 
     void drawPrimitives(const PrimitiveBatch& batch) override;
-    bool forwards() const override { return true; }
     void sync(const DriverSync& s) override;
-    void enableCap(GLenum cap, bool on) override;
-    bool isEnabledCap(GLenum cap, GLboolean* out) override;
-    bool getBooleanv(GLenum pname, GLboolean* out) override;
-    bool getIntegerv(GLenum pname, GLint* out) override;
-    bool getFloatv(GLenum pname, GLfloat* out) override;
-    bool getDoublev(GLenum pname, GLdouble* out) override;
-    GLenum takeError() override;
-    const std::uint8_t* mapBuffer(GLuint name, std::size_t* size, bool* busy) override {
-        return buffers_.map(name, size, busy);
-    }
-    void unmapBuffer(GLuint name) override { buffers_.unmap(name); }
 
     // Programs built so far (diagnostics, tests through GLSHIM_LOG=debug).
     std::size_t programCount() const { return programs_.size(); }
 
 private:
+    // GL_TEXTURE_2D is recorded and emulated on unit 0; legacy capabilities are dropped.
+    bool takeCapability(GLenum cap, bool on) override;
     // Creates the VAO and the streamed buffer on first use (the context is current then).
     bool ensureObjects();
     bool textureActive();
@@ -55,7 +44,7 @@ private:
     bool texture2DEnabled_ = false;  // GL_TEXTURE_2D on unit 0, which the driver never sees
     bool synced_ = false;
     DriverSync last_;
-    DriverBuffers buffers_;
+    DriverPassthrough driver_{DriverPassthrough::Profile::Core, this};
 };
 
 }  // namespace glshim::backends

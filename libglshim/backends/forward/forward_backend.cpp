@@ -19,17 +19,11 @@ struct Driver {
         enableClientState{"glEnableClientState"}, disableClientState{"glDisableClientState"},
         frontFace{"glFrontFace"}, clientActiveTexture{"glClientActiveTexture"};
     Proc<GLboolean (*)(GLenum)> isEnabled{"glIsEnabled"};
-    Proc<void (*)(GLenum, GLboolean*)> getBooleanv{"glGetBooleanv"};
-    Proc<void (*)(GLenum, GLint*)> getIntegerv{"glGetIntegerv"};
-    Proc<void (*)(GLenum, GLfloat*)> getFloatv{"glGetFloatv"};
-    Proc<void (*)(GLenum, GLdouble*)> getDoublev{"glGetDoublev"};
-    Proc<GLenum (*)()> getError{"glGetError"};
     Proc<void (*)(const GLfloat*)> loadMatrixf{"glLoadMatrixf"}, color4fv{"glColor4fv"},
         secondaryColor3fv{"glSecondaryColor3fv"};
     Proc<void (*)(GLint, GLint, GLsizei, GLsizei)> viewport{"glViewport"};
     Proc<void (*)(GLclampd, GLclampd)> depthRange{"glDepthRange"};
-    Proc<void (*)(GLbitfield)> pushClientAttrib{"glPushClientAttrib"}, pushAttrib{"glPushAttrib"};
-    Proc<void (*)()> popAttrib{"glPopAttrib"};
+    Proc<void (*)(GLbitfield)> pushClientAttrib{"glPushClientAttrib"};
     Proc<void (*)()> popClientAttrib{"glPopClientAttrib"};
     Proc<void (*)(GLenum, GLuint)> bindBuffer{"glBindBuffer"};
     Proc<void (*)(GLint, GLenum, GLsizei, const void*)> vertexPointer{"glVertexPointer"},
@@ -49,14 +43,9 @@ struct Driver {
     Proc<void (*)(GLenum, GLenum, GLfloat)> lightf{"glLightf"}, materialf{"glMaterialf"};
     Proc<void (*)(GLenum, const GLfloat*)> lightModelfv{"glLightModelfv"};
     Proc<void (*)(GLenum, GLint)> lightModeli{"glLightModeli"};
-    Proc<GLuint (*)(GLsizei)> genLists{"glGenLists"};
-    Proc<void (*)(GLuint, GLenum)> newList{"glNewList"};
-    Proc<void (*)()> endList{"glEndList"};
-    Proc<void (*)(GLuint)> callList{"glCallList"};
-    Proc<void (*)(GLuint, GLsizei)> deleteLists{"glDeleteLists"};
 };
 
-Driver& driver() {
+Driver& driverEntries() {
     static Driver d;
     return d;
 }
@@ -141,8 +130,17 @@ void extraArrays(Driver& d, const PrimitiveBatch& batch) {
 
 }  // namespace
 
+void ForwardBackend::noteRestores() {
+    if (driver_.restores() == restoresSeen_) return;
+    restoresSeen_ = driver_.restores();
+    synced_ = false;
+    lightingSynced_ = false;
+    currentSynced_ = false;
+}
+
 void ForwardBackend::loadMatrices(const glm::mat4& modelview, const glm::mat4& projection) {
-    Driver& d = driver();
+    noteRestores();
+    Driver& d = driverEntries();
     auto* mode = d.matrixMode.get();
     auto* load = d.loadMatrixf.get();
     if (!mode || !load) return;
@@ -166,7 +164,8 @@ void setEnabled(Driver& d, GLenum cap, bool on) { (on ? d.enable : d.disable).ge
 }  // namespace
 
 void ForwardBackend::sync(const DriverSync& s) {
-    Driver& d = driver();
+    noteRestores();
+    Driver& d = driverEntries();
     loadMatrices(s.modelview, s.projection);
     // Each texture unit's matrix, the driver's unit selection put back.
     bool selected = false;
@@ -244,7 +243,7 @@ void ForwardBackend::sync(const DriverSync& s) {
 // NOTE: the positions and spot directions are eye-space values already: they are given with an
 // identity modelview, so that the driver stores them unchanged.
 void ForwardBackend::syncLighting(const DriverLighting& l) {
-    Driver& d = driver();
+    Driver& d = driverEntries();
     if (lightingSynced_ && l == lastLighting_) return;
     if (!d.lightfv.get() || !d.lightf.get() || !d.materialfv.get() || !d.materialf.get() || !d.lightModelfv.get() ||
         !d.lightModeli.get() || !d.matrixMode.get() || !d.loadMatrixf.get())
@@ -287,7 +286,7 @@ void ForwardBackend::syncLighting(const DriverLighting& l) {
 }
 
 void ForwardBackend::drawPrimitives(const PrimitiveBatch& batch) {
-    Driver& d = driver();
+    Driver& d = driverEntries();
     if (batch.empty() || !d.drawArrays.get() || !d.pushClientAttrib.get()) return;
     loadMatrices(batch.modelview, batch.projection);
 
@@ -312,7 +311,7 @@ void ForwardBackend::drawPrimitives(const PrimitiveBatch& batch) {
 }
 
 bool ForwardBackend::drawsDirect() const {
-    Driver& d = driver();
+    Driver& d = driverEntries();
     return d.drawArrays.get() && d.pushClientAttrib.get() && d.popClientAttrib.get() && d.colorPointer.get() &&
            d.enableClientState.get() && d.disableClientState.get() && d.edgeFlag.get() &&
            d.secondaryColorPointer.get() && d.secondaryColor3fv.get() && d.color4fv.get() && d.isEnabled.get() &&
@@ -332,7 +331,7 @@ const void* rebased(const float* p, std::size_t first) {
 // NOTE: every array but the colors is the program's own, as the driver holds it: a draw costs the
 // driver what the program's own draw would, less its lighting.
 void ForwardBackend::drawDirect(const DirectDraw& draw) {
-    Driver& d = driver();
+    Driver& d = driverEntries();
     if (draw.count == 0 || !drawsDirect()) return;
     loadMatrices(draw.modelview, draw.projection);
     d.pushClientAttrib.get()(GL_CLIENT_VERTEX_ARRAY_BIT);
@@ -363,88 +362,6 @@ void ForwardBackend::drawDirect(const DirectDraw& draw) {
     d.color4fv.get()(&last_.color[0]);
     d.secondaryColor3fv.get()(&last_.secondaryColor[0]);
     if (draw.ignoreEdgeFlags) d.edgeFlag.get()(draw.programEdgeFlag ? GL_TRUE : GL_FALSE);
-}
-
-void ForwardBackend::enableCap(GLenum cap, bool on) {
-    if (auto* f = on ? driver().enable.get() : driver().disable.get()) f(cap);
-}
-
-bool ForwardBackend::isEnabledCap(GLenum cap, GLboolean* out) {
-    auto* f = driver().isEnabled.get();
-    if (!f) return false;
-    *out = f(cap);
-    return true;
-}
-
-bool ForwardBackend::getBooleanv(GLenum pname, GLboolean* out) {
-    auto* f = driver().getBooleanv.get();
-    if (f) f(pname, out);
-    return f != nullptr;
-}
-bool ForwardBackend::getIntegerv(GLenum pname, GLint* out) {
-    auto* f = driver().getIntegerv.get();
-    if (f) f(pname, out);
-    return f != nullptr;
-}
-bool ForwardBackend::getFloatv(GLenum pname, GLfloat* out) {
-    auto* f = driver().getFloatv.get();
-    if (f) f(pname, out);
-    return f != nullptr;
-}
-bool ForwardBackend::getDoublev(GLenum pname, GLdouble* out) {
-    auto* f = driver().getDoublev.get();
-    if (f) f(pname, out);
-    return f != nullptr;
-}
-
-void ForwardBackend::pushAttrib(GLbitfield mask) {
-    if (auto* f = driver().pushAttrib.get()) f(mask);
-}
-
-void ForwardBackend::popAttrib() {
-    if (auto* f = driver().popAttrib.get()) f();
-    // The driver restored its copies of state glshim syncs (viewport, front face, colors,
-    // lighting): sync them again before the next use.
-    synced_ = false;
-    lightingSynced_ = false;
-    currentSynced_ = false;
-}
-
-// NOTE: a draw of no vertices in the blocks' own mode: every draw makes a driver draw what it
-// buffered first (Mesa: FLUSH_FOR_DRAW), and this one validates as the blocks did and draws
-// nothing. Without it the driver may draw them only at its teardown (a program's atexit).
-void ForwardBackend::flushDriverVertices(GLenum mode) {
-    if (auto* f = driver().drawArrays.get()) f(mode, 0, 0);
-}
-
-bool ForwardBackend::compilesLists() const {
-    Driver& d = driver();
-    return d.genLists.get() && d.newList.get() && d.endList.get() && d.callList.get() && d.deleteLists.get();
-}
-
-GLuint ForwardBackend::newDriverList(GLenum mode) {
-    Driver& d = driver();
-    if (!compilesLists()) return 0;
-    const GLuint name = d.genLists.get()(1);
-    if (name != 0) d.newList.get()(name, mode);
-    return name;
-}
-
-void ForwardBackend::endDriverList() {
-    if (auto* f = driver().endList.get()) f();
-}
-
-void ForwardBackend::callDriverList(GLuint name) {
-    if (auto* f = driver().callList.get()) f(name);
-}
-
-void ForwardBackend::deleteDriverList(GLuint name) {
-    if (auto* f = driver().deleteLists.get()) f(name, 1);
-}
-
-GLenum ForwardBackend::takeError() {
-    auto* f = driver().getError.get();
-    return f ? f() : GL_NO_ERROR;
 }
 
 }  // namespace glshim::backends
