@@ -4,7 +4,6 @@
 #include <string>
 
 #include "api/passthrough.hpp"
-#include "backends/core33/legacy_features.hpp"
 #include "backends/forward/driver_libraries.hpp"
 #include "state/context.hpp"
 #include "support/fp_env.hpp"
@@ -34,12 +33,10 @@ bool before(unsigned flags, const char* name, const float* rasterPosition) {
         return false;
     }
     if (!c->driver()) return false;
-    if (!(flags & kCoreProfile) && c->backend == GLSHIM_BACKEND_CORE) {
-        // NOTE: a core driver would raise GL_INVALID_OPERATION (or crash on a missing entry);
-        // the program asked for fixed-function behaviour glshim does not emulate: say so once.
-        backends::core33::dropLegacyCommand(name);
-        return false;
-    }
+    // NOTE: a core driver would raise GL_INVALID_OPERATION (or crash on a missing entry) for a
+    // command it lacks; the program asked for fixed-function behaviour glshim does not emulate:
+    // the backend says so once.
+    if (!(flags & kCoreProfile) && !c->driver()->acceptsCompatibilityCommand(name)) return false;
     if (api::compiling(*c) && c->driver()->compilesLists()) {
         if (c->lists.block && (flags & kInsideBeginEnd)) {
             // Recorded by glshim among the vertices of the list's glBegin (the generated

@@ -12,7 +12,7 @@
 
 #include "backends/capture.hpp"
 #include "backends/core33/core_backend.hpp"
-#include "backends/core33/selection.hpp"
+#include "backends/selection.hpp"
 #include "backends/forward/forward_backend.hpp"
 #include "support/log.hpp"
 
@@ -213,7 +213,7 @@ GlshimContext* contextForDriver(const void* driverContext, const char* platform,
         if (req != r.requested.end()) requested = req->second;
     }
     // NOTE: called right after the driver made driverContext current, so its profile can be asked.
-    const backends::core33::DriverContextChoice choice = backends::core33::chooseForCurrentDriverContext(requested);
+    const backends::DriverContextChoice choice = backends::chooseForCurrentDriverContext(requested);
     char origin[512];
     std::snprintf(origin, sizeof origin, "%s context %p (%s), reached through %s", platform, driverContext,
                   choice.description.c_str(), via);

@@ -41,7 +41,7 @@ void destroyHandle(GlshimContext* handle);
 
 // glshim's state for a driver context (GLX, EGL, OSMesa), created on first use (the driver
 // context current) with the backend requestDriverBackend named, else by its profile and
-// GLSHIM_BACKEND (core33/selection.hpp). nullptr for a nullptr key, and for a context glshim does
+// GLSHIM_BACKEND (backends/selection.hpp). nullptr for a nullptr key, and for a context glshim does
 // not serve (*foreign is then true: every call on it goes to the driver as issued).
 // `platform` and `via` say how glshim reached it (GLSHIM_LOG=info, GLSHIM_STATS).
 GlshimContext* contextForDriver(const void* driverContext, const char* platform, const char* via, bool* foreign);

@@ -13,7 +13,7 @@
 #include <vector>
 
 #include "api/common.hpp"
-#include "backends/core33/selection.hpp"
+#include "backends/selection.hpp"
 #include "backends/forward/driver_libraries.hpp"
 #include "api/forwarding.hpp"
 #include "api/handle.hpp"
@@ -165,7 +165,7 @@ void* createCoreInstead(const std::vector<int>& pairs, void* sharelist) {
     return ctx;
 }
 
-bool coreRequested() { return glshim::backends::core33::backendFromEnvironment() == GLSHIM_BACKEND_CORE; }
+bool coreRequested() { return glshim::backends::backendFromEnvironment() == GLSHIM_BACKEND_CORE; }
 
 // The driver's get-proc-address answer for `name`.
 template <typename Gpa, typename Name>

@@ -55,6 +55,12 @@ bool ask(Proc<F>& query, DriverPassthrough::Profile profile, GLenum pname, T* ou
 
 }  // namespace
 
+bool DriverPassthrough::acceptsCompatibilityCommand(const char* name) {
+    if (profile_ == Profile::Compatibility) return true;
+    if (filter_) filter_->dropCommand(name);
+    return false;
+}
+
 void DriverPassthrough::enableCap(GLenum cap, bool on) {
     if (filter_ && filter_->takeCapability(cap, on)) return;
     if (auto* f = on ? entries().enable.get() : entries().disable.get()) f(cap);

@@ -12,22 +12,28 @@
 
 namespace glshim::backends {
 
-// A capability the backend itself answers for (the core backend: what the core profile lacks).
-class CapabilityFilter {
+// What a backend over a core-profile driver answers for itself: the capabilities and commands of
+// GL 1.x the core profile lacks.
+class ProfileFilter {
 public:
-    virtual ~CapabilityFilter() = default;
+    virtual ~ProfileFilter() = default;
     // True when the backend took glEnable/glDisable of cap; false passes it to the driver.
     virtual bool takeCapability(GLenum cap, bool on) = 0;
+    // A compatibility-only command (`name`) the driver must not see: the backend says so.
+    virtual void dropCommand(const char* name) = 0;
 };
 
 class DriverPassthrough {
 public:
     enum class Profile { Compatibility, Core };
-    explicit DriverPassthrough(Profile profile, CapabilityFilter* filter = nullptr)
+    explicit DriverPassthrough(Profile profile, ProfileFilter* filter = nullptr)
         : profile_(profile), filter_(filter) {}
 
     Profile profile() const { return profile_; }
 
+    // A forwarded command of the compatibility profile (`name`): true when it may reach the
+    // driver; on a core profile it is dropped (the backend warns once per feature).
+    bool acceptsCompatibilityCommand(const char* name);
     void enableCap(GLenum cap, bool on);
     // The driver's answer (false: the driver has no glIsEnabled).
     bool isEnabledCap(GLenum cap, GLboolean* out);
@@ -70,7 +76,7 @@ public:
 
 private:
     Profile profile_;
-    CapabilityFilter* filter_;
+    ProfileFilter* filter_;
     std::uint64_t restores_ = 0;
     DriverBuffers buffers_;
 };

@@ -214,6 +214,8 @@ void CoreBackend::sync(const DriverSync& s) {
     synced_ = true;
 }
 
+void CoreBackend::dropCommand(const char* name) { core33::dropLegacyCommand(name); }
+
 bool CoreBackend::takeCapability(GLenum cap, bool on) {
     if (cap == GL_TEXTURE_2D) {
         // Not a capability in the core profile: recorded here and emulated on unit 0 (GL_MODULATE).

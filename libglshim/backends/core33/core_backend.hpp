@@ -11,7 +11,7 @@ namespace glshim::backends {
 // Draws into the driver context current with the glshim context that owns it (a core profile
 // context, or any context of GL 3.3 or later). Forwarded commands that exist in the core profile
 // reach the driver; the others are dropped with a warning (forwarding.cpp).
-class CoreBackend final : public Backend, private CapabilityFilter {
+class CoreBackend final : public Backend, private ProfileFilter {
 public:
     CoreBackend() : Backend(&driver_) {}
     // NOTE: makes no GL call. The driver context may already be gone (headless contexts destroy
@@ -27,6 +27,8 @@ public:
 private:
     // GL_TEXTURE_2D is recorded and emulated on unit 0; legacy capabilities are dropped.
     bool takeCapability(GLenum cap, bool on) override;
+    // Warns once per feature (legacy_features.hpp).
+    void dropCommand(const char* name) override;
     // Creates the VAO and the streamed buffer on first use (the context is current then).
     bool ensureObjects();
     bool textureActive();

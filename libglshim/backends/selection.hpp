@@ -6,7 +6,7 @@
 
 #include "glshim/glshim.h"
 
-namespace glshim::backends::core33 {
+namespace glshim::backends {
 
 // GLSHIM_BACKEND read now: forward or core; nullopt when unset (or not one of those, after a warning).
 std::optional<GlshimBackend> backendFromEnvironment();
@@ -23,4 +23,4 @@ struct DriverContextChoice {
 };
 DriverContextChoice chooseForCurrentDriverContext(std::optional<GlshimBackend> requested);
 
-}  // namespace glshim::backends::core33
+}  // namespace glshim::backends

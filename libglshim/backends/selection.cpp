@@ -1,5 +1,5 @@
 // Backend choice for driver contexts: the context's profile (GL 3.2 §6.1.5 CONTEXT_PROFILE_MASK) and GLSHIM_BACKEND (issue 4).
-#include "backends/core33/selection.hpp"
+#include "backends/selection.hpp"
 
 #include <GL/gl.h>
 #include <GL/glext.h>
@@ -12,7 +12,7 @@
 #include "backends/forward/proc.hpp"
 #include "support/log.hpp"
 
-namespace glshim::backends::core33 {
+namespace glshim::backends {
 
 namespace {
 
@@ -107,4 +107,4 @@ DriverContextChoice chooseForCurrentDriverContext(std::optional<GlshimBackend> r
     return c;
 }
 
-}  // namespace glshim::backends::core33
+}  // namespace glshim::backends
