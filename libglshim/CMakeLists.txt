@@ -1,25 +1,51 @@
 # libglshim.so: the exported GL entry points and the glshim* control API.
-file(GLOB_RECURSE GLSHIM_SOURCES CONFIGURE_DEPENDS
-  ${CMAKE_CURRENT_SOURCE_DIR}/api/*.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/support/*.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/state/*.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/geometry/*.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/backends/*.cpp)
+#
+# libglshim.so is built floor by floor, bottom first (README: Layout). Each floor's sources
+# compile with one include directory that holds only that floor and the floors below it (links
+# in the build tree to the source folders), so an include of a floor above does not compile; the
+# headers only upper floors include are checked by the layering test (tests/abi/layers.py).
+set(GLSHIM_FLOORS support state validate kernels backends geometry api)
+
+# glshim_floor(<target> <floor>): compile <target> as part of <floor>.
+function(glshim_floor target floor)
+  set(dir ${CMAKE_CURRENT_BINARY_DIR}/floors/${floor})
+  file(MAKE_DIRECTORY ${dir})
+  foreach(f IN LISTS GLSHIM_FLOORS)
+    file(CREATE_LINK ${CMAKE_CURRENT_SOURCE_DIR}/${f} ${dir}/${f} SYMBOLIC)
+    if(f STREQUAL floor)
+      break()
+    endif()
+  endforeach()
+  target_include_directories(${target} PRIVATE ${dir} ${PROJECT_SOURCE_DIR}/include)
+  target_compile_definitions(${target} PRIVATE GL_GLEXT_PROTOTYPES GLM_FORCE_CTOR_INIT)
+  target_link_libraries(${target} PRIVATE glm::glm glshim_warnings)
+  set_target_properties(${target} PROPERTIES
+    POSITION_INDEPENDENT_CODE ON
+    CXX_VISIBILITY_PRESET hidden
+    VISIBILITY_INLINES_HIDDEN ON)
+endfunction()
+
+# One object library per floor below api (api is libglshim.so's own sources).
+foreach(floor support state validate kernels backends geometry)
+  file(GLOB_RECURSE GLSHIM_FLOOR_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${floor}/*.cpp)
+  add_library(glshim_${floor} OBJECT ${GLSHIM_FLOOR_SOURCES})
+  glshim_floor(glshim_${floor} ${floor})
+endforeach()
+target_link_libraries(glshim_kernels PRIVATE hwy::hwy)
+target_link_libraries(glshim_backends PRIVATE PNG::PNG)
 
 # glshim_lighting: derived lighting, the reference evaluator and the SIMD kernels (one object per
 # Highway target, dispatched at run time). Static and PIC: linked into libglshim.so, and into the
 # kernel tests and benchmarks, which call its internals directly.
-file(GLOB GLSHIM_LIGHTING_SOURCES CONFIGURE_DEPENDS
-  ${CMAKE_CURRENT_SOURCE_DIR}/validate/*.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/kernels/*.cpp)
-add_library(glshim_lighting STATIC ${GLSHIM_LIGHTING_SOURCES})
-target_include_directories(glshim_lighting PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/include)
-target_compile_definitions(glshim_lighting PUBLIC GL_GLEXT_PROTOTYPES GLM_FORCE_CTOR_INIT)
-target_link_libraries(glshim_lighting PUBLIC glm::glm hwy::hwy Threads::Threads PRIVATE glshim_warnings)
-set_target_properties(glshim_lighting PROPERTIES
-  POSITION_INDEPENDENT_CODE ON
-  CXX_VISIBILITY_PRESET hidden
-  VISIBILITY_INLINES_HIDDEN ON)
+add_library(glshim_lighting STATIC $<TARGET_OBJECTS:glshim_validate> $<TARGET_OBJECTS:glshim_kernels>)
+target_link_libraries(glshim_lighting PUBLIC glm::glm hwy::hwy Threads::Threads)
+
+# glshim_internals: every floor's headers, for the tests that reach inside (never the library's
+# own sources).
+add_library(glshim_internals INTERFACE)
+target_include_directories(glshim_internals INTERFACE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/include)
+target_compile_definitions(glshim_internals INTERFACE GL_GLEXT_PROTOTYPES GLM_FORCE_CTOR_INIT)
+target_link_libraries(glshim_internals INTERFACE glshim_lighting)
 
 # The forwarders: one weak exported wrapper per function the system's GL, GLX, EGL and OSMesa
 # headers declare (cmake/gen_forwarders.py); glshim's own definitions replace them at link time.
@@ -36,12 +62,13 @@ add_custom_command(OUTPUT ${GLSHIM_FORWARDERS}
 # Thousands of small wrappers: no debug information needed to step through them.
 set_source_files_properties(${GLSHIM_FORWARDERS} PROPERTIES COMPILE_OPTIONS "-g0")
 
-add_library(glshim SHARED ${GLSHIM_SOURCES} ${GLSHIM_FORWARDERS})
-target_include_directories(glshim
-  PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
-  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_compile_definitions(glshim PRIVATE GL_GLEXT_PROTOTYPES GLM_FORCE_CTOR_INIT)
-target_link_libraries(glshim PRIVATE glshim_lighting glm::glm PNG::PNG ${CMAKE_DL_LIBS} glshim_warnings)
+file(GLOB_RECURSE GLSHIM_API_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/api/*.cpp)
+add_library(glshim SHARED ${GLSHIM_API_SOURCES} ${GLSHIM_FORWARDERS}
+  $<TARGET_OBJECTS:glshim_support> $<TARGET_OBJECTS:glshim_state> $<TARGET_OBJECTS:glshim_backends>
+  $<TARGET_OBJECTS:glshim_geometry>)
+glshim_floor(glshim api)
+target_include_directories(glshim PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>)
+target_link_libraries(glshim PRIVATE glshim_lighting PNG::PNG ${CMAKE_DL_LIBS})
 set_target_properties(glshim PROPERTIES
   CXX_VISIBILITY_PRESET hidden
   VISIBILITY_INLINES_HIDDEN ON

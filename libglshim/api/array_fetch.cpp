@@ -328,7 +328,7 @@ void ArrayExtras::fetch(unsigned bit, const std::uint32_t* serials, std::size_t 
 }
 
 void captureCarried(Context& c, BufferMaps* maps, std::uint64_t first, const std::uint32_t* elements, std::size_t n,
-                    state::CarriedColumns& out) {
+                    api::CarriedColumns& out) {
     ArrayExtras extras;
     extras.first = first;
     extras.elements = elements;
@@ -339,7 +339,7 @@ void captureCarried(Context& c, BufferMaps* maps, std::uint64_t first, const std
     for (std::size_t i = 0; i < n; ++i) serials[i] = static_cast<std::uint32_t>(i);
     for (unsigned bits = out.mask; bits != 0; bits &= bits - 1) {
         const unsigned bit = bits & (~bits + 1u);
-        const int slot = state::CarriedColumns::slotOf(bit);
+        const int slot = api::CarriedColumns::slotOf(bit);
         if (slot < 0) continue;
         std::vector<glm::vec4>& dst = out.slot[static_cast<std::size_t>(slot)];
         dst.resize(n);

@@ -11,7 +11,7 @@
 #include "api/common.hpp"
 #include "backends/backend.hpp"
 #include "geometry/vertex.hpp"
-#include "state/display_lists.hpp"
+#include "api/display_lists.hpp"
 
 namespace glshim::api {
 
@@ -124,7 +124,7 @@ private:
 // of elements[0 … n) when elements is not null, from the enabled arrays: what a display list
 // keeps of a draw call beside its lit inputs.
 void captureCarried(Context& c, BufferMaps* maps, std::uint64_t first, const std::uint32_t* elements, std::size_t n,
-                    state::CarriedColumns& out);
+                    api::CarriedColumns& out);
 
 // Bytes per index of an UNSIGNED_BYTE/SHORT/INT index type, or 0 for another type.
 std::size_t indexSize(GLenum type);

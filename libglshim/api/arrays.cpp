@@ -281,7 +281,7 @@ void drawArrays(Context& c, GLenum mode, GLint first, GLsizei count) {
     if (compiling(c)) {
         // Dereferenced now; the list keeps the vertices (GL 2.1 §5.4), and the attributes it
         // carries.
-        state::CarriedColumns carried;
+        api::CarriedColumns carried;
         captureCarried(c, &maps, base, nullptr, n, carried);
         const bool recorded = recordGeometry(
             c, mode, n, [&](std::size_t at, std::size_t m, geometry::SoaBatch& out) { gatherVertices(c, s, nullptr, base + at, m, out); },
@@ -402,7 +402,7 @@ void drawElementRun(Context& c, GLenum mode, std::vector<std::uint32_t> idx, Dra
     std::vector<std::uint32_t> unique;
     compactIndices(idx, unique);
     if (compiling(c)) {
-        state::CarriedColumns carried;
+        api::CarriedColumns carried;
         captureCarried(c, &maps, 0, unique.data(), unique.size(), carried);
         // A list keeps the draw in the same form, so its replays light each vertex once too.
         if (recordIndexedGeometry(

@@ -11,14 +11,14 @@
 #include <stdexcept>
 
 #include "backends/forward/proc.hpp"
-#include "state/context.hpp"
+#include "api/context.hpp"
 #include "support/fp_env.hpp"
 
 #define GLSHIM_EXPORT extern "C" __attribute__((visibility("default")))
 
 namespace glshim::api {
 // Called when a GL entry point runs on a thread where glshim has no context current: adopts the
-// driver context current on the thread, if any (then state::current() returns its glshim
+// driver context current on the thread, if any (then api::current() returns its glshim
 // state). True when the call must go to the driver untouched: the thread's current driver
 // context is one glshim does not serve (OpenGL ES, a core profile the program created).
 // False with nothing current at all: the call does nothing, as GL says (one warning). api/interpose.cpp.
@@ -27,8 +27,8 @@ bool resolveNoContext(const char* entryPoint);
 
 namespace glshim::api {
 // The driver draws the vertices of passed-through blocks it still holds, as it would at the state
-// change the command running now is (state::Context::driverVerticesPending). api/immediate.cpp.
-void flushDriverVertices(state::Context& c);
+// change the command running now is (Context::driverVerticesPending). api/immediate.cpp.
+void flushDriverVertices(Context& c);
 }  // namespace glshim::api
 
 // The first statement of every GL entry point glshim owns: on a thread without a glshim context,
@@ -38,7 +38,7 @@ void flushDriverVertices(state::Context& c);
 // keeps buffering across them.
 #define GLSHIM_ENTRY_IMPL(stateCommand, name, ...)                                                  \
     do {                                                                                            \
-        if (::glshim::state::Context* ec_ = ::glshim::state::current(); __builtin_expect(ec_ != nullptr, 1)) { \
+        if (::glshim::api::Context* ec_ = ::glshim::api::current(); __builtin_expect(ec_ != nullptr, 1)) { \
             ++ec_->stateEpoch;                                                                      \
             if (stateCommand && __builtin_expect(ec_->driverVerticesPending, 0))                    \
                 ::glshim::api::flushDriverVertices(*ec_);                                           \
@@ -53,17 +53,17 @@ void flushDriverVertices(state::Context& c);
 
 namespace glshim::api {
 
-using state::Context;
+
 namespace state = glshim::state;
 namespace support = glshim::support;
 
 // The current context, or nullptr when there is none (the call is then ignored).
-inline Context* ctx() { return state::current(); }
+inline Context* ctx() { return api::current(); }
 
 // The current context for a command that is illegal between Begin and End (GL 2.1 §2.6.3): nullptr
 // (after recording GL_INVALID_OPERATION) when inside, or when there is no context.
 inline Context* ctxOutsideBeginEnd() {
-    Context* c = state::current();
+    Context* c = api::current();
     if (c && c->insideBeginEnd) {
         c->setError(GL_INVALID_OPERATION);
         return nullptr;

@@ -73,16 +73,16 @@ GLSHIM_EXPORT unsigned int glshimLightVertices(int n, const float* positions, co
 }
 
 namespace {
-glshim::state::Context* resolve(GlshimContext* ctx) { return ctx ? &ctx->impl : glshim::state::current(); }
+glshim::api::Context* resolve(GlshimContext* ctx) { return ctx ? &ctx->impl : glshim::api::current(); }
 glshim::backends::CaptureBackend* capture(GlshimContext* ctx) {
-    glshim::state::Context* c = resolve(ctx);
+    glshim::api::Context* c = resolve(ctx);
     if (!c || c->backend != GLSHIM_BACKEND_CAPTURE) return nullptr;
     return static_cast<glshim::backends::CaptureBackend*>(c->backendImpl.get());
 }
 }  // namespace
 
 GLSHIM_EXPORT int glshimGetStats(GlshimContext* ctx, GlshimStats* out) {
-    glshim::state::Context* c = resolve(ctx);
+    glshim::api::Context* c = resolve(ctx);
     if (!c || !out) return 0;
     const glshim::geometry::Stats& s = c->pipeline.stats;
     *out = GlshimStats{s.verticesLit, s.lightingBatches, s.verticesSubmitted, s.primitives, s.draws};
@@ -90,7 +90,7 @@ GLSHIM_EXPORT int glshimGetStats(GlshimContext* ctx, GlshimStats* out) {
 }
 
 GLSHIM_EXPORT void glshimResetStats(GlshimContext* ctx) {
-    if (glshim::state::Context* c = resolve(ctx)) c->pipeline.stats = {};
+    if (glshim::api::Context* c = resolve(ctx)) c->pipeline.stats = {};
 }
 
 GLSHIM_EXPORT int glshimCaptureCount(GlshimContext* ctx) {

@@ -5,7 +5,7 @@
 
 #include "api/passthrough.hpp"
 #include "backends/forward/driver_libraries.hpp"
-#include "state/context.hpp"
+#include "api/context.hpp"
 #include "support/fp_env.hpp"
 #include "support/log.hpp"
 
@@ -14,19 +14,19 @@ namespace glshim::api {
 namespace {
 
 bool before(unsigned flags, const char* name, const float* rasterPosition) {
-    state::Context* c = state::current();
+    Context* c = api::current();
     if (!c) {
         // Not glshim's context: a driver context glshim does not serve goes as issued; one made
         // current behind glshim's back is adopted; with none current the call does nothing.
         if (api::resolveNoContext(name)) return true;
-        c = state::current();
+        c = api::current();
         if (!c) return false;
     }
     if (api::compiling(*c) && c->lists.block && c->insideBeginEnd && !(flags & (kInsideBeginEnd | kNotCompiled))) {
         // NOTE: GL_COMPILE_AND_EXECUTE, the list's glBegin executed: the command is illegal here,
         // and where a list's glBegin … glEnd replays too; the list keeps the error it raises
         // there (GL 2.1 §5.4: errors at execution). (Under GL_COMPILE the driver's list keeps it.)
-        api::recordCommand(*c, [](state::Context& cc) { cc.setError(GL_INVALID_OPERATION); });
+        api::recordCommand(*c, [](Context& cc) { cc.setError(GL_INVALID_OPERATION); });
     }
     if (c->insideBeginEnd && !(flags & kInsideBeginEnd)) {
         c->setError(GL_INVALID_OPERATION);
@@ -74,7 +74,7 @@ bool before(unsigned flags, const char* name, const float* rasterPosition) {
     }
     const support::NonStopFloatingPoint nonStop;  // driverSync lights the raster position
     const bool lit = (flags & kRasterPos) && c->lighting().lightingEnabled;
-    c->backendImpl->sync(state::driverSync(*c, (flags & kRasterPos) ? rasterPosition : nullptr));
+    c->backendImpl->sync(geometry::driverSync(*c, (flags & kRasterPos) ? rasterPosition : nullptr));
     c->syncedEpoch = lit ? ~std::uint64_t{0} : c->stateEpoch;
     return true;
 }
@@ -87,10 +87,10 @@ bool beforeRasterPos(unsigned flags, const char* name, const float* position) {
     return before(flags | kRasterPos, name, position);
 }
 
-bool compilesInGlshim(state::Context& c) { return !(c.driver() && c.driver()->compilesLists()); }
+bool compilesInGlshim(Context& c) { return !(c.driver() && c.driver()->compilesLists()); }
 
 void notCompiled(const char* name) {
-    state::Context* c = state::current();
+    Context* c = api::current();
     if (!c || !api::compiling(*c) || (!compilesInGlshim(*c) && !c->passthroughBegin)) return;
     support::warnOnce(std::string(name) + " is not recorded in display lists; it executes immediately");
 }

@@ -45,7 +45,7 @@ inline float rasterCoordinate(double v) {
 
 // True when glshim keeps the display list being compiled itself (no driver lists below it) and
 // records forwarded commands as calls of their entry points.
-bool compilesInGlshim(state::Context& c);
+bool compilesInGlshim(Context& c);
 
 // Warns once that `name` executes immediately even while glshim compiles a display list.
 void notCompiled(const char* name);

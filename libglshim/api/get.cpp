@@ -114,7 +114,7 @@ bool query(Context& c, GLenum pname, Query& q) {
         case GL_LIST_INDEX: put1(q, Kind::Int, c.lists.compiling ? c.lists.compilingName : 0); return true;
         case GL_LIST_MODE: put1(q, Kind::Enum, c.lists.compiling ? c.lists.compilingMode : 0); return true;
         case GL_LIST_BASE: put1(q, Kind::Int, c.lists.listBase); return true;
-        case GL_MAX_LIST_NESTING: put1(q, Kind::Int, state::kMaxListNesting); return true;
+        case GL_MAX_LIST_NESTING: put1(q, Kind::Int, api::kMaxListNesting); return true;
         default: return false;
     }
 }

@@ -126,7 +126,7 @@ CurrentSlot::~CurrentSlot() { switchCurrent(*this, nullptr, true); }
 
 bool makeCurrentHandle(GlshimContext* handle, bool bindDriver) {
     if (!switchCurrent(tCurrent, handle, bindDriver)) return false;
-    state::Context* c = handle ? &handle->impl : nullptr;
+    Context* c = handle ? &handle->impl : nullptr;
     if (c && !c->driverLimitsRead && c->backend == GLSHIM_BACKEND_FORWARD && c->backendImpl) {
         // The stack depths a program sees are the driver's (Table 6.50 limits).
         c->driverLimitsRead = true;
@@ -180,9 +180,9 @@ GlshimContext* newContext(GlshimBackend backend) {
     try {
         auto h = std::make_unique<GlshimContext>(backend);
         switch (backend) {
-            case GLSHIM_BACKEND_CAPTURE: h->impl.backendImpl = std::make_unique<backends::CaptureBackend>(); break;
-            case GLSHIM_BACKEND_FORWARD: h->impl.backendImpl = std::make_unique<backends::ForwardBackend>(); break;
-            case GLSHIM_BACKEND_CORE: h->impl.backendImpl = std::make_unique<backends::CoreBackend>(); break;
+            case GLSHIM_BACKEND_CAPTURE: h->impl.setBackend(std::make_unique<backends::CaptureBackend>()); break;
+            case GLSHIM_BACKEND_FORWARD: h->impl.setBackend(std::make_unique<backends::ForwardBackend>()); break;
+            case GLSHIM_BACKEND_CORE: h->impl.setBackend(std::make_unique<backends::CoreBackend>()); break;
             case GLSHIM_BACKEND_NULL: break;
             default: return nullptr;
         }

@@ -6,14 +6,14 @@
 #include <string>
 
 #include "glshim/glshim.h"
-#include "state/context.hpp"
+#include "api/context.hpp"
 
 struct GlshimContext {
     explicit GlshimContext(GlshimBackend b) : impl(b) {}
     ~GlshimContext() {
         if (onDestroy) onDestroy();
     }
-    glshim::state::Context impl;
+    glshim::api::Context impl;
     std::function<void()> onDestroy;      // releases what the context owns outside glshim (a driver context)
     std::function<bool()> onMakeCurrent;  // makes that driver context current too; false if the driver refuses
     std::function<void()> onRelease;      // leaves the calling thread without that driver context

@@ -79,7 +79,7 @@ void afterMakeCurrent(const void* driverCtx, Platform platform, const char* via)
     // The platform first: the questions contextForDriver asks the driver resolve GL names by it.
     glshim::forward::setCurrentPlatform(driverCtx ? platform : Platform::None);
     GlshimContext* h = glshim::api::contextForDriver(driverCtx, platformName(platform), via, &foreign);
-    glshim::state::setForeignCurrent(foreign);
+    glshim::api::setForeignCurrent(foreign);
     if (!glshim::api::makeCurrentHandle(h, false)) {
         // NOTE: the driver let a context current on another thread be made current here too
         // (OSMesa does not check; EGL and GLX refuse): glshim's state for it stays with the other
@@ -87,7 +87,7 @@ void afterMakeCurrent(const void* driverCtx, Platform platform, const char* via)
         glshim::support::warnOnce(std::string(via) +
                                 ": the context is current on another thread; glshim leaves it to the driver on this one");
         glshim::api::makeCurrentHandle(nullptr, false);
-        glshim::state::setForeignCurrent(true);
+        glshim::api::setForeignCurrent(true);
         return;
     }
     if (h && h->impl.viewport.viewport == std::array<int, 4>{0, 0, 0, 0}) {
@@ -179,7 +179,7 @@ VoidFn driverProc(Proc<Gpa>& real, Name name) {
 namespace glshim::api {
 
 bool resolveNoContext(const char* entryPoint) {
-    if (state::foreignCurrent()) return true;
+    if (api::foreignCurrent()) return true;
     Platform platform = Platform::None;
     const void* drv = driverCurrentContext(&platform);
     if (!drv) {
@@ -194,7 +194,7 @@ bool resolveNoContext(const char* entryPoint) {
     // NOTE: made current where glshim did not see it (a loader glshim does not interpose):
     // the driver's context is adopted as if glshim had seen its make-current.
     afterMakeCurrent(drv, platform, (std::string("adoption at ") + entryPoint).c_str());
-    return state::foreignCurrent();
+    return api::foreignCurrent();
 }
 
 }  // namespace glshim::api

@@ -11,15 +11,13 @@
 #include "api/passthrough.hpp"
 #include "backends/backend.hpp"
 #include "backends/forward/passthrough.hpp"
-#include "state/display_lists.hpp"
+#include "api/display_lists.hpp"
 
 namespace glshim::api {
 namespace {
 
-using state::DisplayList;
-using state::GeometryBlock;
 
-state::DisplayLists& L(Context& c) { return c.lists; }
+api::DisplayLists& L(Context& c) { return c.lists; }
 void freeDriverLists(Context& c);
 
 // Applies the attributes in `mask` of v to the current values, as the glNormal/glColor/… calls
@@ -37,11 +35,11 @@ void applyAttribs(Context& c, const geometry::VertexIn& v, unsigned mask) {
 // of a dereferenced draw call.
 class BlockExtras final : public backends::ExtraAttributes {
 public:
-    BlockExtras(const geometry::FrozenBatch& vertices, const state::CarriedColumns& carried, bool normals)
+    BlockExtras(const geometry::FrozenBatch& vertices, const api::CarriedColumns& carried, bool normals)
         : single_(&vertices), carried_(carried) {
         mask = carried.mask | (normals ? kAttrNormal : 0u);
     }
-    BlockExtras(const geometry::FrozenParts& vertices, const state::CarriedColumns& carried, bool normals)
+    BlockExtras(const geometry::FrozenParts& vertices, const api::CarriedColumns& carried, bool normals)
         : parts_(&vertices), carried_(carried) {
         mask = carried.mask | (normals ? kAttrNormal : 0u);
     }
@@ -61,7 +59,7 @@ public:
             }
             return;
         }
-        const int slot = state::CarriedColumns::slotOf(bit);
+        const int slot = api::CarriedColumns::slotOf(bit);
         if (slot < 0) return;
         const std::vector<glm::vec4>& v = carried_.slot[static_cast<std::size_t>(slot)];
         for (std::size_t i = 0; i < n; ++i)
@@ -71,14 +69,14 @@ public:
 private:
     const geometry::FrozenBatch* single_ = nullptr;
     const geometry::FrozenParts* parts_ = nullptr;
-    const state::CarriedColumns& carried_;
+    const api::CarriedColumns& carried_;
 };
 
 // The carried attributes of vertex i, to the driver's immediate mode (a block glshim passes through).
-void passCarried(const state::CarriedColumns& carried, std::size_t i) {
+void passCarried(const api::CarriedColumns& carried, std::size_t i) {
     for (unsigned bits = carried.mask; bits != 0; bits &= bits - 1) {
         const unsigned bit = bits & (~bits + 1u);
-        const int slot = state::CarriedColumns::slotOf(bit);
+        const int slot = api::CarriedColumns::slotOf(bit);
         if (slot < 0) continue;
         const glm::vec4& v = carried.slot[static_cast<std::size_t>(slot)][i];
         if (slot == 0) forward::driverFogCoord(v.x);
@@ -180,7 +178,7 @@ void replayBlock(Context& c, const GeometryBlock& b) {
 
 void callList(Context& c, GLuint name) {
     auto& lists = L(c);
-    if (lists.callDepth >= state::kMaxListNesting) return;  // deeper calls are ignored (GL 2.1 §5.4)
+    if (lists.callDepth >= api::kMaxListNesting) return;  // deeper calls are ignored (GL 2.1 §5.4)
     const auto it = lists.lists.find(name);
     if (it == lists.lists.end()) return;
     const std::shared_ptr<const DisplayList> keep = it->second;  // survives glDeleteLists in itself
@@ -298,7 +296,7 @@ void replayDriverList(Context& c, GLuint name) {
         flushPassthroughAttributes(c);
     } else {
         const support::NonStopFloatingPoint nonStop;  // the sync may light (a raster position in the list)
-        b->sync(state::driverSync(c));
+        b->sync(geometry::driverSync(c));
     }
     c.driver()->callDriverList(name);
     shaderStateChanged(c);  // the list may bind a program
@@ -311,7 +309,7 @@ void openDriverSegment(Context& c) {
     if (!compiling(c) || lists.openDriverList != 0 || !c.driver()) return;
     if (lists.compilingMode == GL_COMPILE_AND_EXECUTE) {
         const support::NonStopFloatingPoint nonStop;
-        c.backendImpl->sync(state::driverSync(c));  // the forwarded commands also execute now
+        c.backendImpl->sync(geometry::driverSync(c));  // the forwarded commands also execute now
     }
     const GLuint name = c.driver()->newDriverList(lists.compilingMode);
     if (name == 0) return;
@@ -358,7 +356,7 @@ bool recordCommand(Context& c, std::function<void(Context&)> replay) {
 }
 
 bool recordGeometry(Context& c, GLenum mode, std::size_t count, const GatherPart& gather, unsigned explicitAttribs,
-                    state::CarriedColumns carried) {
+                    api::CarriedColumns carried) {
     auto& lists = L(c);
     if (!compiling(c)) return false;
     closeDriverSegment(c);
@@ -375,7 +373,7 @@ bool recordGeometry(Context& c, GLenum mode, std::size_t count, const GatherPart
         block->vertices.append(geometry::FrozenBatch(part, explicitAttribs, 0, m));
     }
     block->explicitAttribs.assign(count, static_cast<std::uint8_t>(explicitAttribs));
-    if (carried.mask) block->carriedColumns = std::make_shared<const state::CarriedColumns>(std::move(carried));
+    if (carried.mask) block->carriedColumns = std::make_shared<const api::CarriedColumns>(std::move(carried));
     lists.compiling->blockIds.push_back(block->id);
     lists.compiling->vertices += block->vertices.size();
     lists.compiling->commands.push_back([block](Context& cc) {
@@ -388,7 +386,7 @@ bool recordGeometry(Context& c, GLenum mode, std::size_t count, const GatherPart
 
 bool recordIndexedGeometry(Context& c, GLenum mode, std::size_t unique, const GatherPart& gather,
                            const std::vector<std::uint32_t>& indices, unsigned explicitAttribs,
-                           state::CarriedColumns carried) {
+                           api::CarriedColumns carried) {
     auto& lists = L(c);
     if (!compiling(c)) return false;
     closeDriverSegment(c);
@@ -398,7 +396,7 @@ bool recordIndexedGeometry(Context& c, GLenum mode, std::size_t unique, const Ga
         geometry::FrozenBatch unique;
         std::vector<std::uint32_t> indices;
         unsigned attribs;
-        state::CarriedColumns carried;
+        api::CarriedColumns carried;
     };
     geometry::FrozenBatch vertices(unique, explicitAttribs);
     {
@@ -569,7 +567,7 @@ GLSHIM_EXPORT GLuint glGenLists(GLsizei range) {
     }
     if (range == 0) return 0;
     // NOTE: an implementation limit (GL_OUT_OF_MEMORY, GL 2.1 §2.5): every name costs a map node.
-    if (range > state::kMaxGenListsRange) {
+    if (range > glshim::api::kMaxGenListsRange) {
         c->setError(GL_OUT_OF_MEMORY);
         return 0;
     }

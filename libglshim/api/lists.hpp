@@ -7,7 +7,7 @@
 
 #include "api/common.hpp"
 #include "geometry/vertex.hpp"
-#include "state/display_lists.hpp"
+#include "api/display_lists.hpp"
 
 namespace glshim::api {
 
@@ -33,13 +33,13 @@ using GatherPart = std::function<void(std::size_t first, std::size_t n, geometry
 // recordCommand does. `carried`: the attributes the draw took from arrays glshim does not light
 // (kept per vertex).
 bool recordGeometry(Context& c, GLenum mode, std::size_t count, const GatherPart& gather, unsigned explicitAttribs,
-                    state::CarriedColumns carried = {});
+                    api::CarriedColumns carried = {});
 
 // As recordGeometry for an indexed draw: `unique` vertices, each referenced vertex once, and
 // `indices` the primitive sequence into them, so a replay lights each vertex once too.
 bool recordIndexedGeometry(Context& c, GLenum mode, std::size_t unique, const GatherPart& gather,
                            const std::vector<std::uint32_t>& indices, unsigned explicitAttribs,
-                           state::CarriedColumns carried = {});
+                           api::CarriedColumns carried = {});
 
 // Forward backend: while a list is being compiled, the commands glshim forwards are compiled by
 // the driver into a list of its own, one per run of them between glshim's commands, which the
@@ -79,22 +79,22 @@ bool recordVertex(Context& c, const glm::vec4& position, F&& replay) {
 // returns from the entry point under GL_COMPILE.
 #define GLSHIM_COMPILE_IF(also, call)                                                               \
     do {                                                                                            \
-        if (::glshim::state::Context* rc_ = ::glshim::state::current();                             \
+        if (::glshim::api::Context* rc_ = ::glshim::api::current();                             \
             rc_ && ::glshim::api::compiling(*rc_) && (also)) {                                      \
-            if (::glshim::api::recordCommand(*rc_, [=](::glshim::state::Context&) { call; })) return; \
+            if (::glshim::api::recordCommand(*rc_, [=](::glshim::api::Context&) { call; })) return; \
         }                                                                                           \
     } while (0)
 
 // As GLSHIM_COMPILE_IF for a v-form: copies `count` (≤ N) elements of `ptr` now; `call` uses P_.
 #define GLSHIM_COMPILE_V_IF(also, T, N, count, ptr, call)                                           \
     do {                                                                                            \
-        if (::glshim::state::Context* rc_ = ::glshim::state::current();                             \
+        if (::glshim::api::Context* rc_ = ::glshim::api::current();                             \
             rc_ && ::glshim::api::compiling(*rc_) && (also)) {                                      \
             std::array<T, N> a_{};                                                                  \
             const bool has_ = (ptr) != nullptr;                                                     \
             const int n_ = (count);                                                                 \
             for (int k_ = 0; has_ && k_ < n_ && k_ < (N); ++k_) a_[static_cast<std::size_t>(k_)] = (ptr)[k_]; \
-            if (::glshim::api::recordCommand(*rc_, [=](::glshim::state::Context&) {                 \
+            if (::glshim::api::recordCommand(*rc_, [=](::glshim::api::Context&) {                 \
                     const T* P_ = has_ ? a_.data() : nullptr;                                       \
                     call;                                                                           \
                 }))                                                                                 \

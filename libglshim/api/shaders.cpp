@@ -113,10 +113,10 @@ bool passThrough(Context& c) {
 
 void syncForPassThrough(Context& c) {
     const support::NonStopFloatingPoint nonStop;
-    backends::DriverSync s = state::driverSync(c);
+    backends::DriverSync s = geometry::driverSync(c);
     backends::DriverLighting lighting;
     if (vertexStageIsProgram(c)) {
-        lighting = state::driverLighting(c);
+        lighting = geometry::driverLighting(c);
         s.lighting = &lighting;
     }
     c.backendImpl->sync(s);

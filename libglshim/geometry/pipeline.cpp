@@ -105,12 +105,12 @@ AssemblyState Pipeline::assemblyState(const state::Context& c, GLenum mode, bool
     s.mode = mode;
     s.quadsAsInLists = fromList;
     s.flat = c.lighting().shadeModel == GL_FLAT;
-    if (s.flat && c.provokingVertexUsed && c.driver()) {
+    if (s.flat && c.provokingVertexUsed && backend_ && backend_->driver()) {
         // Asked of the driver, which keeps the convention through lists and attribute stacks.
         GLint convention = 0, quads = 0;
-        if (c.driver()->getIntegerv(GL_PROVOKING_VERTEX, &convention))
+        if (backend_->driver()->getIntegerv(GL_PROVOKING_VERTEX, &convention))
             s.provokingFirst = convention == GL_FIRST_VERTEX_CONVENTION;
-        if (s.provokingFirst && c.driver()->getIntegerv(GL_QUADS_FOLLOW_PROVOKING_VERTEX_CONVENTION, &quads))
+        if (s.provokingFirst && backend_->driver()->getIntegerv(GL_QUADS_FOLLOW_PROVOKING_VERTEX_CONVENTION, &quads))
             s.quadsFirst = quads != 0;
     }
     s.twoSided = c.lighting().lightingEnabled && c.lighting().twoSide;
@@ -375,11 +375,11 @@ void Pipeline::begin(state::Context& c, GLenum mode, bool fromList, const backen
     active_ = true;
     immediate_ = false;
     sequenceFlushed_ = 0;
-    if (c.driver()) c.backendImpl->sync(state::driverSync(c));
+    if (backend_ && backend_->driver()) backend_->sync(driverSync(c));
     pending_.count = 0;
     AssemblyState a = assemblyState(c, mode, fromList);
     a.extras = extras;
-    assembler_.begin(a, c.backendImpl.get());
+    assembler_.begin(a, backend_);
     primitivesAtBegin_ = assembler_.primitivesEmitted();
     stats.draws += 1;
 }
@@ -530,7 +530,7 @@ std::uint64_t primitivesOf(GLenum mode, std::uint64_t n) {
 }  // namespace
 
 bool Pipeline::drawsDirect(const state::Context& c, GLenum mode, std::size_t count) const {
-    if (active_ || reuseTag_ != 0 || !c.backendImpl || !c.backendImpl->drawsDirect()) return false;
+    if (active_ || reuseTag_ != 0 || !backend_ || !backend_->drawsDirect()) return false;
     if (directChunk(mode) == 0 && count > kDirectWholeVertices) return false;
     // A point is its own provoking vertex and takes its front colors (GL 2.1 §2.14.1); lines take
     // the front colors too. Triangles keep per-vertex colors only when smooth and one-sided.
@@ -549,8 +549,8 @@ bool Pipeline::drawsDirect(const state::Context& c, GLenum mode, std::size_t cou
 
 void Pipeline::drawDirect(state::Context& c, const backends::DirectDraw& arrays, const DirectGather& gather,
                           const DirectRelease& release) {
-    backends::Backend* backend = c.backendImpl.get();
-    backend->sync(state::driverSync(c));
+    backends::Backend* backend = backend_;
+    backend->sync(driverSync(c));
     stats.draws += 1;
     backends::DirectDraw d = arrays;
     // NOTE: Mesa applies edge flags to strips and fans under GL_LINE polygon mode; the spec does
@@ -656,11 +656,7 @@ void Pipeline::pushIndexed(state::Context& c, const SoaView& unique, const std::
     stats.verticesSubmitted += count;
 }
 
-}  // namespace glshim::geometry
-
-namespace glshim::state {
-
-backends::DriverSync driverSync(const Context& c, const float* rasterPosition) {
+backends::DriverSync driverSync(const state::Context& c, const float* rasterPosition) {
     backends::DriverSync s;
     s.modelview = c.modelview.top();
     s.projection = c.projection.top();
@@ -684,7 +680,7 @@ backends::DriverSync driverSync(const Context& c, const float* rasterPosition) {
         // position (modelview × the object coordinates of glRasterPos), with the current normal
         // and color; the raster color is the front color, never the back one. The driver, its
         // lighting off, takes these as its current colors for the position it transforms and clips.
-        const kernels::ReferenceInputs ri = geometry::lightingInputs(c);
+        const kernels::ReferenceInputs ri = lightingInputs(c);
         const float* pos = rasterPosition;
         const float* n = &c.current.normal[0];
         float pri[4], sec[4];
@@ -696,11 +692,11 @@ backends::DriverSync driverSync(const Context& c, const float* rasterPosition) {
     return s;
 }
 
-backends::DriverLighting driverLighting(const Context& c) {
+backends::DriverLighting driverLighting(const state::Context& c) {
     backends::DriverLighting d;
-    const LightingGroup& g = c.lighting();
+    const state::LightingGroup& g = c.lighting();
     for (std::size_t i = 0; i < d.lights.size(); ++i) {
-        const Light& L = g.lights[i];
+        const state::Light& L = g.lights[i];
         backends::DriverLight& o = d.lights[i];
         o.ambient = L.ambient;
         o.diffuse = L.diffuse;
@@ -715,7 +711,7 @@ backends::DriverLighting driverLighting(const Context& c) {
         d.lightEnabled[i] = g.lightEnabled[i];
     }
     for (std::size_t f = 0; f < 2; ++f) {
-        const Material& m = g.material[f];
+        const state::Material& m = g.material[f];
         d.material[f] = {m.ambient, m.diffuse, m.specular, m.emission, m.shininess};
     }
     d.modelAmbient = g.modelAmbient;
@@ -725,4 +721,4 @@ backends::DriverLighting driverLighting(const Context& c) {
     return d;
 }
 
-}  // namespace glshim::state
+}  // namespace glshim::geometry

@@ -59,9 +59,20 @@ private:
 // that let validate reuse what it derived.
 kernels::ReferenceInputs lightingInputs(const state::Context& c);
 
+// What a driver below glshim must match before a forwarded command or a draw. With a
+// `rasterPosition` (the object coordinates x, y, z, w of a glRasterPos about to reach the driver)
+// and lighting on, the colors are those the position is lit to (GL 2.1 §2.13).
+backends::DriverSync driverSync(const state::Context& c, const float* rasterPosition = nullptr);
+// The lighting state as the driver's fixed-function state holds it, for draws whose vertex stage
+// is the program's (shaders read it).
+backends::DriverLighting driverLighting(const state::Context& c);
+
 class Pipeline {
 public:
     static constexpr std::size_t kBatchVertices = 1024;
+
+    // Where the lit primitives go (nullptr: nowhere), set by the context that owns both.
+    void setBackend(backends::Backend* backend) { backend_ = backend; }
 
     // A sequence of vertices forming primitives of `mode` (glBegin … glEnd, or a draw call).
     // `extras`: the per-vertex attributes its source keeps for the driver (none: null).
@@ -138,6 +149,7 @@ public:
     Stats stats;
 
 private:
+    backends::Backend* backend_ = nullptr;
     LitInputs reuseInputs(const state::Context& c, std::size_t n) const;
     bool reuseLit(const state::Context& c, const LitColorCache::Key& key, std::size_t n);
     void keepLit(const state::Context& c, const LitColorCache::Key& key, std::size_t n);

@@ -1,12 +1,7 @@
-// Context construction and the thread-local current context (GL 2.1 §2.5, Table 6.x initial values).
+// Context construction (GL 2.1 §2.5, Table 6.x initial values).
 #include "state/context.hpp"
 
 namespace glshim::state {
-
-namespace detail {
-__thread Context* tCurrentContext __attribute__((tls_model("initial-exec"))) = nullptr;
-__thread bool tForeignCurrent __attribute__((tls_model("initial-exec"))) = false;
-}
 
 Context::Context(GlshimBackend b) : backend(b) {
     modelview.maxDepth = kMaxModelviewStackDepth;
@@ -31,7 +26,5 @@ void Context::adoptDriverLimits(int modelviewDepth, int projectionDepth, int tex
     if (attrib >= 16) maxAttribStackDepth = attrib;
     if (clientAttrib >= 16) maxClientAttribStackDepth = clientAttrib;
 }
-
-void setCurrent(Context* ctx) { detail::tCurrentContext = ctx; }
 
 }  // namespace glshim::state

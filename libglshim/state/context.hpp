@@ -1,4 +1,4 @@
-// The per-context GL state glshim owns, and the thread-local current context (GL 2.1 §2.5, §6).
+// The per-context GL state glshim owns: plain state groups (GL 2.1 §2.5, §6).
 #pragma once
 
 #include <GL/gl.h>
@@ -12,13 +12,11 @@
 
 #include <glm/glm.hpp>
 
-#include "backends/backend.hpp"
-#include "geometry/pipeline.hpp"
 #include "state/client_arrays.hpp"
 #include "state/current_group.hpp"
-#include "state/display_lists.hpp"
 #include "glshim/glshim.h"
 #include "state/lighting_state.hpp"
+#include "state/vertex_attribs.hpp"
 
 namespace glshim::state {
 
@@ -155,12 +153,7 @@ struct Context {
     MatrixStack& texture() { return textures[activeTexture < kMaxTextureCoords ? activeTexture : 0]; }
     const MatrixStack& texture() const { return textures[activeTexture < kMaxTextureCoords ? activeTexture : 0]; }
 
-    DisplayLists lists;
     ClientArrays client;  // client arrays, buffer objects, client attrib stack
-    std::unique_ptr<backends::Backend> backendImpl;  // where lit primitives go (nullptr: nowhere)
-    // The driver below the backend, for the commands glshim does not own (nullptr: none).
-    backends::DriverPassthrough* driver() const { return backendImpl ? backendImpl->driver() : nullptr; }
-    geometry::Pipeline pipeline;
 
     ShaderState shader;
     // Texture coordinate generation was enabled once: the driver may read the normals of what
@@ -191,33 +184,33 @@ struct Context {
     std::uint64_t stateEpoch = 0;
     std::uint64_t syncedEpoch = ~std::uint64_t{0};
 
-    // The current values written since the pipeline last sampled them (geometry::VertexAttribBits;
-    // geometry::Pipeline::vertex clears it).
+    // The current values written since the pipeline last sampled them (VertexAttribBits; the
+    // pipeline clears it when it samples them).
     unsigned currentWritten = 0;
     void writeNormal(const glm::vec3& v) {
         current.normal = v;
-        currentWritten |= geometry::kAttrNormal;
+        currentWritten |= kAttrNormal;
     }
     // The color alone; api::setCurrentColor also applies color material (GL 2.1 §2.14.3).
     void writeColor(const glm::vec4& v) {
         current.color = v;
-        currentWritten |= geometry::kAttrColor;
+        currentWritten |= kAttrColor;
     }
     void writeSecondaryColor(const glm::vec4& v) {
         current.secondaryColor = v;
-        currentWritten |= geometry::kAttrSecondaryColor;
+        currentWritten |= kAttrSecondaryColor;
     }
     void writeTexCoord(const glm::vec4& v) {
         current.texCoord = v;
-        currentWritten |= geometry::kAttrTexCoord;
+        currentWritten |= kAttrTexCoord;
     }
     void writeEdgeFlag(bool v) {
         current.edgeFlag = v;
-        currentWritten |= geometry::kAttrEdgeFlag;
+        currentWritten |= kAttrEdgeFlag;
     }
     void writeCurrent(const CurrentGroup& g) {
         current = g;
-        currentWritten |= geometry::kAllVertexAttribs | geometry::kExtraAttribs;
+        currentWritten |= kAllVertexAttribs | kExtraAttribs;
     }
 
     // Records err if no error is pending (GL 2.1 §2.5: the first error sticks).
@@ -234,31 +227,5 @@ private:
     LightingGroup lighting_;
     std::uint64_t lightingGeneration_ = 1;
 };
-
-// What a driver below glshim must match before a forwarded command or a draw. With a
-// `rasterPosition` (the object coordinates x, y, z, w of a glRasterPos about to reach the driver)
-// and lighting on, the colors are those the position is lit to (GL 2.1 §2.13).
-backends::DriverSync driverSync(const Context& c, const float* rasterPosition = nullptr);
-// The lighting state as the driver's fixed-function state holds it, for draws whose vertex stage
-// is the program's (shaders read it).
-backends::DriverLighting driverLighting(const Context& c);
-
-namespace detail {
-// NOTE: initial-exec TLS: every entry point reads it, and the default model for a shared library
-// (general dynamic) makes each read a call to __tls_get_addr. The 8 bytes come from the static
-// TLS block, which glibc keeps room in for libraries loaded later too (Mesa's libGL does the same
-// for its dispatch pointer). __thread rather than thread_local: a pointer needs no dynamic
-// initialisation, and an extern thread_local is read through an initialisation check.
-extern __thread Context* tCurrentContext __attribute__((tls_model("initial-exec"), visibility("hidden")));
-// The calling thread's current driver context is one glshim does not serve (OpenGL ES, a core
-// profile the program created): glshim's entry points hand every call to the driver as issued.
-extern __thread bool tForeignCurrent __attribute__((tls_model("initial-exec"), visibility("hidden")));
-}  // namespace detail
-
-// The calling thread's current context (thread-local), or nullptr.
-inline Context* current() { return detail::tCurrentContext; }
-void setCurrent(Context* ctx);
-inline bool foreignCurrent() { return detail::tForeignCurrent; }
-inline void setForeignCurrent(bool foreign) { detail::tForeignCurrent = foreign; }
 
 }  // namespace glshim::state

@@ -1,9 +1,10 @@
 #!/usr/bin/env python3
 """The library's floors: which folder of libglshim/ may include which.
 
-Each folder may include itself and the floors below it (FLOORS, bottom first). An include that
-breaks the rule fails the test unless it is one of KNOWN, the walls not yet moved; an entry of
-KNOWN that no longer occurs fails it too, so the list only shrinks.
+Each folder may include itself and the floors below it (FLOORS, bottom first). The build enforces
+it for every source file (libglshim/CMakeLists.txt: one include directory per floor); this test
+also covers headers that only upper floors include. An include that breaks the rule fails the
+test unless it is one of KNOWN; an entry of KNOWN that no longer occurs fails it too.
 
   layers.py SOURCE_DIR          check (exit 1 on a new or a stale exception)
   layers.py SOURCE_DIR --table  print the folder-to-folder include counts as a Markdown table
@@ -19,14 +20,9 @@ FLOORS = ["support", "state", "validate", "kernels", "backends", "geometry", "ap
 # Libraries of their own: they include nothing of the floors.
 OWN = ["glut"]
 
-# (file, folder it includes): the walls still to move (issue 19).
-KNOWN = {
-    # state::Context holds the pipeline and the backend.
-    ("state/context.hpp", "backends"),
-    ("state/context.hpp", "geometry"),
-    # recorded geometry blocks hold geometry's batch types.
-    ("state/display_lists.hpp", "geometry"),
-}
+# (file, folder it includes): walls still to move. None are left; an entry here makes an
+# exception, and it must name why.
+KNOWN = set()
 
 INCLUDE = re.compile(r'^\s*#\s*include\s+"([a-z_0-9]+)/', re.M)
 

@@ -10,4 +10,4 @@ endif()
 # Dirty tracking of the lighting inputs, counted inside the context (built against the library's
 # own headers, as tests/stress's reference path is).
 glshim_add_gtest(glshim_derivation_tests derivations.cpp)
-target_link_libraries(glshim_derivation_tests PRIVATE glshim_lighting)
+target_link_libraries(glshim_derivation_tests PRIVATE glshim_internals)

@@ -2,4 +2,4 @@
 glshim_add_gtest(glshim_kernels_simd_tests
   simd_accuracy_test.cpp
   simd_internal_test.cpp)
-target_link_libraries(glshim_kernels_simd_tests PRIVATE glshim_lighting)
+target_link_libraries(glshim_kernels_simd_tests PRIVATE glshim_internals)

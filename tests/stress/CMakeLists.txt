@@ -8,7 +8,7 @@ set(GLSHIM_STRESS_NUMERIC_SOURCES numeric_stress_test.cpp hostile_values_test.cp
 glshim_add_gtest(glshim_stress_tests ${GLSHIM_STRESS_NUMERIC_SOURCES} hostile_use_test.cpp one_answer_test.cpp
   reference_path.cpp)
 # The scalar reference evaluator is also called directly (the SIMD kernels take every finite state).
-target_link_libraries(glshim_stress_tests PRIVATE glshim_lighting)
+target_link_libraries(glshim_stress_tests PRIVATE glshim_internals)
 target_compile_definitions(glshim_stress_tests PRIVATE GLSHIM_STRESS_REFERENCE)
 
 # The same numerical tests with FP traps: glshim_add_gtest's settings, its own ctest prefix.

@@ -13,7 +13,7 @@
 
 #include "geometry/vertex.hpp"
 
-namespace glshim::state {
+namespace glshim::api {
 
 struct Context;
 
@@ -110,4 +110,4 @@ struct DisplayLists {
     std::vector<GLuint> driverListsToFree;
 };
 
-}  // namespace glshim::state
+}  // namespace glshim::api
