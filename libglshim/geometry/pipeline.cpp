@@ -17,6 +17,10 @@
 
 namespace glshim::geometry {
 
+validate::DrawPredicates drawPredicates(const state::Context& c) {
+    return validate::drawPredicates(c.lighting(), c.other.colorSumEnabled);
+}
+
 kernels::ReferenceInputs lightingInputs(const state::Context& c) {
     kernels::ReferenceInputs ri;
     ri.lighting = &c.lighting();
@@ -104,7 +108,8 @@ AssemblyState Pipeline::assemblyState(const state::Context& c, GLenum mode, bool
     AssemblyState s;
     s.mode = mode;
     s.quadsAsInLists = fromList;
-    s.flat = c.lighting().shadeModel == GL_FLAT;
+    const validate::DrawPredicates draw = drawPredicates(c);
+    s.flat = draw.flat;
     if (s.flat && c.provokingVertexUsed && backend_ && backend_->driver()) {
         // Asked of the driver, which keeps the convention through lists and attribute stacks.
         GLint convention = 0, quads = 0;
@@ -113,9 +118,8 @@ AssemblyState Pipeline::assemblyState(const state::Context& c, GLenum mode, bool
         if (s.provokingFirst && backend_->driver()->getIntegerv(GL_QUADS_FOLLOW_PROVOKING_VERTEX_CONVENTION, &quads))
             s.quadsFirst = quads != 0;
     }
-    s.twoSided = c.lighting().lightingEnabled && c.lighting().twoSide;
-    s.separateSpecular = c.lighting().lightingEnabled ? c.lighting().colorControl == GL_SEPARATE_SPECULAR_COLOR
-                                                      : c.other.colorSumEnabled;
+    s.twoSided = draw.twoSided;
+    s.separateSpecular = draw.colorSum;
     s.frontFace = c.polygon.frontFace;
     s.modelview = c.modelview.top();
     s.projection = c.projection.top();
@@ -164,7 +168,7 @@ void Pipeline::keepLit(const state::Context& c, const LitColorCache::Key& key, s
 }
 
 void Pipeline::light(state::Context& c, const SoaView& in) {
-    if (reuseTag_ == 0 || !c.lighting().lightingEnabled) return lightFresh(c, in);
+    if (reuseTag_ == 0 || !drawPredicates(c).lit) return lightFresh(c, in);
     const LitColorCache::Key key{reuseTag_, reuseBatch_++};
     if (reuseLit(c, key, in.count)) {
         lit_.count = in.count;
@@ -196,7 +200,7 @@ void Pipeline::lightFresh(state::Context& c, const SoaView& in) {
         for (std::size_t k = 0; k < 4; ++k) r.col[k] = stream(base + k);
         return r;
     };
-    if (!c.lighting().lightingEnabled) {
+    if (!drawPredicates(c).lit) {
         // Lighting off: no lighting work, the vertex colors clamped (GL 2.1 §2.14.6).
         auto clamped = [&](const Columns<4>& src, std::size_t base) {
             Columns<4> r;
@@ -248,8 +252,9 @@ void Pipeline::lightFresh(state::Context& c, const SoaView& in) {
     b.hasColor = true;
     // Only the colors assembly can use are computed: the back colors when two-sided, the
     // secondary when separate specular; the others are copies or the constant (0,0,0,1).
-    const bool twoSided = c.lighting().twoSide;
-    const bool separate = c.lighting().colorControl == GL_SEPARATE_SPECULAR_COLOR;
+    const validate::DrawPredicates draw = drawPredicates(c);
+    const bool twoSided = draw.twoSided;
+    const bool separate = draw.litSecondary;
     kernels::LitColors lc;
     for (std::size_t k = 0; k < 4; ++k) {
         lc.frontPrimary[k] = {stream(0 + k), 1};
@@ -281,8 +286,9 @@ void Pipeline::lightFresh(state::Context& c, const SoaView& in) {
 // those assembly can use; one-sided, the back ones are the front ones; single color, the
 // secondary is the constant (0,0,0,1).
 void Pipeline::setLitColors(const state::Context& c, const std::array<Columns<4>, 4>& computed) {
-    const bool twoSided = c.lighting().twoSide;
-    const bool separate = c.lighting().colorControl == GL_SEPARATE_SPECULAR_COLOR;
+    const validate::DrawPredicates draw = drawPredicates(c);
+    const bool twoSided = draw.twoSided;
+    const bool separate = draw.litSecondary;
     Columns<4> noSecondary;
     noSecondary.value = {0.0f, 0.0f, 0.0f, 1.0f};
     lit_.frontPrimary = computed[0];
@@ -534,7 +540,8 @@ bool Pipeline::drawsDirect(const state::Context& c, GLenum mode, std::size_t cou
     if (directChunk(mode) == 0 && count > kDirectWholeVertices) return false;
     // A point is its own provoking vertex and takes its front colors (GL 2.1 §2.14.1); lines take
     // the front colors too. Triangles keep per-vertex colors only when smooth and one-sided.
-    const bool smooth = c.lighting().shadeModel == GL_SMOOTH;
+    const validate::DrawPredicates draw = drawPredicates(c);
+    const bool smooth = !draw.flat;
     switch (mode) {
         case GL_POINTS: return true;
         case GL_LINES:
@@ -543,7 +550,7 @@ bool Pipeline::drawsDirect(const state::Context& c, GLenum mode, std::size_t cou
         // NOTE: Mesa outlines a quad strip under GL_LINE polygon mode unlike its assembly as
         // separate quads (DirectDraw.EveryModeDrawsWhatAssemblyDraws): glshim assembles them.
         case GL_QUAD_STRIP: return false;
-        default: return smooth && !(c.lighting().lightingEnabled && c.lighting().twoSide);
+        default: return smooth && !draw.twoSided;
     }
 }
 
@@ -556,8 +563,8 @@ void Pipeline::drawDirect(state::Context& c, const backends::DirectDraw& arrays,
     // NOTE: Mesa applies edge flags to strips and fans under GL_LINE polygon mode; the spec does
     // not (GL 2.1 §2.6.2): every edge of theirs is a boundary edge.
     d.ignoreEdgeFlags = !usesEdgeFlags(d.mode);
-    d.separateSpecular = c.lighting().lightingEnabled ? c.lighting().colorControl == GL_SEPARATE_SPECULAR_COLOR
-                                                      : c.other.colorSumEnabled;
+    const validate::DrawPredicates draw = drawPredicates(c);
+    d.separateSpecular = draw.colorSum;
     d.modelview = c.modelview.top();
     d.projection = c.projection.top();
     const std::size_t n = arrays.count;
@@ -566,13 +573,13 @@ void Pipeline::drawDirect(state::Context& c, const backends::DirectDraw& arrays,
     // SIMD kernels read x, y and z only for positional lights, a local viewer or a projective
     // modelview; unlit colors read none.
     bool xyz = false;
-    if (c.lighting().lightingEnabled) {
+    if (draw.lit) {
         xyz = !prepared_.prepare(lightingInputs(c), true, kernels::precisionFromEnvironment()) || prepared_.key().needEyePosition ||
               !prepared_.key().affineModelview;
     }
     const bool parallel = threads() > 1;
     // The evaluators write lit secondary colors only under separate specular.
-    const bool separate = c.lighting().lightingEnabled && c.lighting().colorControl == GL_SEPARATE_SPECULAR_COLOR;
+    const bool separate = draw.litSecondary;
     for (std::size_t done = 0; done < n;) {
         const std::size_t m = std::min(chunk, n - done);
         if (directColor_.size() < 4 * m) directColor_.resize(4 * m);
@@ -675,7 +682,7 @@ backends::DriverSync driverSync(const state::Context& c, const float* rasterPosi
     for (std::size_t u = 0; u < s.texCoords.size(); ++u) s.texCoords[u] = c.current.texCoordOf(static_cast<GLuint>(u));
     s.fogCoord = c.current.fogCoord;
     s.edgeFlag = c.current.edgeFlag;
-    if (rasterPosition && c.lighting().lightingEnabled) {
+    if (rasterPosition && drawPredicates(c).lit) {
         // NOTE: the raster position is lit like a vertex (GL 2.1 §2.13): at its own eye-space
         // position (modelview × the object coordinates of glRasterPos), with the current normal
         // and color; the raster color is the front color, never the back one. The driver, its

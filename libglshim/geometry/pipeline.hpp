@@ -15,6 +15,7 @@
 #include "geometry/lit_cache.hpp"
 #include "geometry/vertex.hpp"
 #include "kernels/simd.hpp"
+#include "validate/draw_predicates.hpp"
 #include "state/current_group.hpp"
 #include "state/lighting_state.hpp"
 
@@ -58,6 +59,8 @@ private:
 // What lighting reads of a context besides the vertices (validate's inputs), with the generations
 // that let validate reuse what it derived.
 kernels::ReferenceInputs lightingInputs(const state::Context& c);
+// What the context's lighting state means for this draw (validate/draw_predicates.hpp).
+validate::DrawPredicates drawPredicates(const state::Context& c);
 
 // What a driver below glshim must match before a forwarded command or a draw. With a
 // `rasterPosition` (the object coordinates x, y, z, w of a glRasterPos about to reach the driver)
