@@ -69,7 +69,11 @@ void Assembler::begin(const AssemblyState& s, backends::Backend* backend) {
         case GL_LINE_LOOP: out_.primitive = GL_LINES; break;
         default: out_.primitive = GL_TRIANGLES; break;
     }
-    pend_.clear();
+    first_ = prev_ = Ref{};
+    pend_.fill(Ref{});
+    heldMain_.fill(Ref{});
+    pendCount_ = 0;
+    polygonPend_.clear();
     count_ = 0;
     triangles_ = 0;
     polygonDecided_ = !s.twoSided;
@@ -80,7 +84,7 @@ void Assembler::begin(const AssemblyState& s, backends::Backend* backend) {
 
 // Window-space signed area of the polygon (GL 2.1 §2.14.1 / §3.5.1), after clipping if it reaches
 // behind the eye; > 0 is front (the sign is turned under CW).
-Assembler::Area Assembler::windowArea(const LitVertex* const* vs, std::size_t n) const {
+Assembler::Area Assembler::windowArea(const Ref* vs, std::size_t n) const {
     // Triangles and quads (nearly every call) stay on the stack; clipping and longer polygons
     // take vectors.
     constexpr std::size_t kSmall = 4;
@@ -93,7 +97,7 @@ Assembler::Area Assembler::windowArea(const LitVertex* const* vs, std::size_t n)
     }
     bool allPositive = true;
     for (std::size_t i = 0; i < n; ++i) {
-        clip[i] = mvp_ * glm::dvec4(vs[i]->position);
+        clip[i] = mvp_ * glm::dvec4(read<&LitView::position, &LitVertex::position>(vs[i]));
         allPositive = allPositive && clip[i].w > 0.0;
     }
     std::size_t m = n;
@@ -130,23 +134,36 @@ Assembler::Area Assembler::windowArea(const LitVertex* const* vs, std::size_t n)
     return area;
 }
 
-bool Assembler::isFront(const LitVertex* const* vs, std::size_t n) const {
+bool Assembler::isFront(const Ref* vs, std::size_t n) const {
     if (!s_.twoSided) return true;
     const Area a = windowArea(vs, n);
     if (!a.seen) return true;  // the choice cannot be seen
     return a.signedArea > 0.0;  // NOTE: zero-area polygons are back-facing in both modes
 }
 
-void Assembler::emitVertex(const LitVertex& v, const LitVertex& provoking, bool front, bool edge) {
-    const LitVertex& src = s_.flat ? provoking : v;
+bool Assembler::edgeOf(const Ref& r) {
+    if (r.kept) return r.kept->edgeFlag;
+    return r.view->edge ? r.view->edge[r.i] != 0 : r.view->edgeValue;
+}
+
+std::uint32_t Assembler::serialOf(const Ref& r) {
+    return r.kept ? r.kept->serial : r.view->serialBase + static_cast<std::uint32_t>(r.i);
+}
+
+LitVertex Assembler::copyOf(const Ref& r) { return r.kept ? *r.kept : r.view->at(r.i); }
+
+void Assembler::emitVertex(const Ref& v, const Ref& provoking, bool front, bool edge) {
+    const Ref& src = s_.flat ? provoking : v;
     std::size_t& i = out_.count;
     if (i == out_.position.size()) out_.reserve(2 * i + 16);  // past kFlushVertices + slack only
-    out_.position[i] = v.position;
-    out_.color[i] = front ? src.frontPrimary : src.backPrimary;
-    out_.secondaryColor[i] = front ? src.frontSecondary : src.backSecondary;
-    out_.texCoord[i] = v.texCoord;
+    out_.position[i] = read<&LitView::position, &LitVertex::position>(v);
+    out_.color[i] = front ? read<&LitView::frontPrimary, &LitVertex::frontPrimary>(src)
+                          : read<&LitView::backPrimary, &LitVertex::backPrimary>(src);
+    out_.secondaryColor[i] = front ? read<&LitView::frontSecondary, &LitVertex::frontSecondary>(src)
+                                   : read<&LitView::backSecondary, &LitVertex::backSecondary>(src);
+    out_.texCoord[i] = read<&LitView::texCoord, &LitVertex::texCoord>(v);
     out_.edgeFlag[i] = edge ? GL_TRUE : GL_FALSE;
-    out_.serial[i] = v.serial;
+    out_.serial[i] = serialOf(v);
     ++i;
 }
 
@@ -206,67 +223,73 @@ void Assembler::emitPoints(const LitView& v, std::size_t count, Index index) {
     }
 }
 
+namespace {
+
+// Runs f on destruction: at the end of a push, also when an emit throws (std::bad_alloc), while
+// the view is still alive.
+template <typename F>
+struct AtExit {
+    F f;
+    ~AtExit() { f(); }
+};
+template <typename F>
+AtExit(F) -> AtExit<F>;
+
+}  // namespace
+
 void Assembler::push(const LitView& v) {
     if (s_.mode == GL_POINTS) return emitPoints<true>(v, v.count, [](std::size_t i) { return i; });
-    // Whole vertices for the primitive logic, built attribute by attribute (one branch per
-    // attribute, not per vertex).
-    const std::size_t n = v.count;
-    vertices_.resize(n);
-    auto fill = [&](const Columns<4>& a, glm::vec4 LitVertex::*member) {
-        if (a.shared()) {
-            for (std::size_t i = 0; i < n; ++i) vertices_[i].*member = a.value;
-        } else {
-            const float *x = a.col[0], *y = a.col[1], *z = a.col[2], *w = a.col[3];
-            for (std::size_t i = 0; i < n; ++i) vertices_[i].*member = {x[i], y[i], z[i], w[i]};
-        }
-    };
-    fill(v.position, &LitVertex::position);
-    fill(v.frontPrimary, &LitVertex::frontPrimary);
-    fill(v.frontSecondary, &LitVertex::frontSecondary);
-    fill(v.backPrimary, &LitVertex::backPrimary);
-    fill(v.backSecondary, &LitVertex::backSecondary);
-    fill(v.texCoord, &LitVertex::texCoord);
-    for (std::size_t i = 0; i < n; ++i) {
-        vertices_[i].edgeFlag = v.edge ? v.edge[i] != 0 : v.edgeValue;
-        vertices_[i].serial = v.serialBase + static_cast<std::uint32_t>(i);
-    }
-    for (const LitVertex& x : vertices_) push(x);
+    const AtExit done{[this] { keep(); }};
+    for (std::size_t i = 0; i < v.count; ++i) pushVertex({&v, i});
 }
 
 void Assembler::push(const LitView& v, const std::uint32_t* indices, std::size_t count) {
     if (s_.mode == GL_POINTS)
         return emitPoints<false>(v, count, [indices](std::size_t i) { return std::size_t{indices[i]}; });
-    for (std::size_t i = 0; i < count; ++i) push(v.at(indices[i]));
+    const AtExit done{[this] { keep(); }};
+    for (std::size_t k = 0; k < count; ++k) pushVertex({&v, indices[k]});
 }
 
-void Assembler::emitPoint(const LitVertex& v) {
+void Assembler::push(const LitVertex& v) {
+    const AtExit done{[this] { keep(); }};
+    pushVertex({nullptr, 0, &v});
+}
+
+void Assembler::keep() {
+    std::array<LitVertex, kKeptRefs>& bank = kept_[keptBank_ ^= 1u];
+    Ref* const refs[kKeptRefs] = {&first_,   &prev_,        &pend_[0],     &pend_[1],
+                                  &pend_[2], &heldMain_[0], &heldMain_[1], &heldMain_[2]};
+    for (std::size_t k = 0; k < kKeptRefs; ++k) {
+        Ref& r = *refs[k];
+        if (r.empty()) continue;
+        bank[k] = copyOf(r);
+        r = Ref{nullptr, 0, &bank[k]};
+    }
+}
+
+void Assembler::emitPoint(const Ref& v) {
     out_.unshareSecondaryColor();
-    emitVertex(v, v, true, v.edgeFlag);
+    emitVertex(v, v, true, edgeOf(v));
     ++primitives_;
     if (out_.size() >= kFlushVertices) flush();
 }
 
-void Assembler::emitLine(const LitVertex& a, const LitVertex& b, const LitVertex& provoking) {
+void Assembler::emitLine(const Ref& a, const Ref& b, const Ref& provoking) {
     out_.unshareSecondaryColor();
-    emitVertex(a, provoking, true, a.edgeFlag);  // lines always take the front color
-    emitVertex(b, provoking, true, b.edgeFlag);
+    emitVertex(a, provoking, true, edgeOf(a));  // lines always take the front color
+    emitVertex(b, provoking, true, edgeOf(b));
     ++primitives_;
     if (out_.size() >= kFlushVertices) flush();
 }
 
-void Assembler::emitTriangle(const LitVertex& a, const LitVertex& b, const LitVertex& c, const LitVertex& provoking,
-                             bool front, bool ea, bool eb, bool ec) {
+void Assembler::emitTriangle(const Ref& a, const Ref& b, const Ref& c, const Ref& provoking, bool front, bool ea,
+                             bool eb, bool ec) {
     out_.unshareSecondaryColor();
     emitVertex(a, provoking, front, ea);
     emitVertex(b, provoking, front, eb);
     emitVertex(c, provoking, front, ec);
     ++primitives_;
     if (out_.size() >= kFlushVertices) flush();
-}
-
-void Assembler::push(const LitVertex& v) {
-    if (adjacency_) return pushAdjacent(v);
-    pushMain(v);
 }
 
 // GL 3.2 compatibility §2.6.1: without a geometry shader the adjacent vertices are ignored. The
@@ -276,7 +299,7 @@ void Assembler::push(const LitVertex& v) {
 // strip, the even vertices, each once the odd one after it arrives (the last even vertex of an
 // odd count belongs to no triangle). Their provoking vertices (Table 2.15) are then the base
 // mode's.
-void Assembler::pushAdjacent(const LitVertex& v) {
+void Assembler::pushAdjacent(const Ref& v) {
     const std::uint64_t j = adjacentCount_++;
     switch (adjacency_) {
         case GL_LINES_ADJACENCY:
@@ -293,7 +316,7 @@ void Assembler::pushAdjacent(const LitVertex& v) {
         case GL_TRIANGLES_ADJACENCY:
             if (j % 2 == 0) heldMain_[j % 6 / 2] = v;
             if (j % 6 == 5)
-                for (const LitVertex& m : heldMain_) pushMain(m);
+                for (const Ref& m : heldMain_) pushMain(m);
             return;
         default:  // GL_TRIANGLE_STRIP_ADJACENCY
             if (j % 2 == 0) heldMain_[0] = v;
@@ -302,92 +325,101 @@ void Assembler::pushAdjacent(const LitVertex& v) {
     }
 }
 
-void Assembler::pushMain(const LitVertex& v) {
+void Assembler::pushMain(const Ref& v) {
     const std::uint64_t i = count_++;
+    const bool firstConvention = s_.provokingFirst;
     switch (s_.mode) {
         case GL_POINTS: emitPoint(v); return;
         case GL_LINES:
-            if (!pend_.empty()) {
-                emitLine(pend_[0], v, s_.provokingFirst ? pend_[0] : v);
-                pend_.clear();
+            if (pendCount_ == 1) {
+                emitLine(pend_[0], v, firstConvention ? pend_[0] : v);
+                pendCount_ = 0;
             } else {
-                pend_.push_back(v);
+                pend_[pendCount_++] = v;
             }
             return;
         case GL_LINE_LOOP:
         case GL_LINE_STRIP:
             if (i == 0) first_ = v;
-            else emitLine(prev_, v, s_.provokingFirst ? prev_ : v);
+            else emitLine(prev_, v, firstConvention ? prev_ : v);
             prev_ = v;
             return;
-        case GL_TRIANGLES:
-            pend_.push_back(v);
-            if (pend_.size() == 3) {
-                const LitVertex* vs[3] = {&pend_[0], &pend_[1], &pend_[2]};
-                emitTriangle(pend_[0], pend_[1], pend_[2], s_.provokingFirst ? pend_[0] : pend_[2], isFront(vs, 3), pend_[0].edgeFlag,
-                             pend_[1].edgeFlag, pend_[2].edgeFlag);
-                pend_.clear();
+        case GL_TRIANGLES: {
+            if (pendCount_ < 2) {
+                pend_[pendCount_++] = v;
+                return;
             }
+            const Ref vs[3] = {pend_[0], pend_[1], v};
+            emitTriangle(vs[0], vs[1], v, firstConvention ? vs[0] : v, isFront(vs, 3), edgeOf(vs[0]), edgeOf(vs[1]),
+                         edgeOf(v));
+            pendCount_ = 0;
             return;
-        case GL_TRIANGLE_STRIP:
-            if (i >= 2) {
-                // Odd triangles swap their first two vertices so every triangle keeps the strip's
-                // orientation; the provoking vertex i + 2 stays last.
-                const LitVertex& a = (triangles_ & 1u) ? pend_[1] : pend_[0];
-                const LitVertex& b = (triangles_ & 1u) ? pend_[0] : pend_[1];
-                const LitVertex* vs[3] = {&a, &b, &v};
-                // First-vertex convention: vertex i of the strip, the older of the two kept.
-                emitTriangle(a, b, v, s_.provokingFirst ? pend_[0] : v, isFront(vs, 3), true, true, true);
-                ++triangles_;
-                pend_[0] = pend_[1];
-                pend_[1] = v;
-            } else {
-                pend_.push_back(v);
+        }
+        case GL_TRIANGLE_STRIP: {
+            if (pendCount_ < 2) {
+                pend_[pendCount_++] = v;
+                return;
             }
+            // Odd triangles swap their first two vertices so every triangle keeps the strip's
+            // orientation; the provoking vertex i + 2 stays last.
+            const bool odd = (triangles_ & 1u) != 0;
+            const Ref vs[3] = {pend_[odd ? 1 : 0], pend_[odd ? 0 : 1], v};
+            // First-vertex convention: vertex i of the strip, the older of the two kept.
+            emitTriangle(vs[0], vs[1], v, firstConvention ? pend_[0] : v, isFront(vs, 3), true, true, true);
+            ++triangles_;
+            pend_[0] = pend_[1];
+            pend_[1] = v;
             return;
+        }
         case GL_TRIANGLE_FAN:
             if (i == 0) {
                 first_ = v;
             } else if (i >= 2) {
-                const LitVertex* vs[3] = {&first_, &prev_, &v};
+                const Ref vs[3] = {first_, prev_, v};
                 // First-vertex convention: vertex i + 1, the first after the centre.
-                emitTriangle(first_, prev_, v, s_.provokingFirst ? prev_ : v, isFront(vs, 3), true, true, true);
+                emitTriangle(first_, prev_, v, firstConvention ? prev_ : v, isFront(vs, 3), true, true, true);
             }
             prev_ = v;
             return;
-        case GL_QUADS:
-            pend_.push_back(v);
-            if (pend_.size() == 4) {
-                // One face for the whole quad; flat colors come from v3 (4i). The split only
-                // decides how smooth colors interpolate (see AssemblyState::quadsAsInLists).
-                const LitVertex* vs[4] = {&pend_[0], &pend_[1], &pend_[2], &pend_[3]};
-                const bool front = isFront(vs, 4);
-                const LitVertex& p = s_.quadsFirst ? pend_[0] : pend_[3];
-                const bool e0 = pend_[0].edgeFlag, e1 = pend_[1].edgeFlag, e2 = pend_[2].edgeFlag, e3 = pend_[3].edgeFlag;
-                if (s_.quadsAsInLists) {
-                    emitTriangle(pend_[0], pend_[1], pend_[3], p, front, e0, false, e3);
-                    emitTriangle(pend_[1], pend_[2], pend_[3], p, front, e1, e2, false);
-                } else {
-                    emitTriangle(pend_[0], pend_[1], pend_[2], p, front, e0, e1, false);
-                    emitTriangle(pend_[0], pend_[2], pend_[3], p, front, false, e2, e3);
-                }
-                pend_.clear();
+        case GL_QUADS: {
+            if (pendCount_ < 3) {
+                pend_[pendCount_++] = v;
+                return;
             }
-            return;
-        case GL_QUAD_STRIP:
-            pend_.push_back(v);
-            if (pend_.size() == 4) {
-                // Quad of pairs (v0 v1)(v2 v3) is the polygon v0 v1 v3 v2, split as its fan
-                // (v0 v1 v3), (v0 v3 v2) like Mesa's rasterizer; provoking v3 (2i + 2).
-                const LitVertex &v0 = pend_[0], &v1 = pend_[1], &v2 = pend_[2], &v3 = pend_[3];
-                const LitVertex* vs[4] = {&v0, &v1, &v3, &v2};
-                const bool front = isFront(vs, 4);
-                const LitVertex& p = s_.quadsFirst ? v0 : v3;  // 2i − 1 first, 2i + 2 last
-                emitTriangle(v0, v1, v3, p, front, true, true, false);
-                emitTriangle(v0, v3, v2, p, front, false, true, true);
-                pend_.erase(pend_.begin(), pend_.begin() + 2);
+            // One face for the whole quad; flat colors come from v3 (4i). The split only
+            // decides how smooth colors interpolate (see AssemblyState::quadsAsInLists).
+            const Ref vs[4] = {pend_[0], pend_[1], pend_[2], v};
+            const bool front = isFront(vs, 4);
+            const Ref& p = s_.quadsFirst ? vs[0] : vs[3];
+            const bool e0 = edgeOf(vs[0]), e1 = edgeOf(vs[1]), e2 = edgeOf(vs[2]), e3 = edgeOf(vs[3]);
+            if (s_.quadsAsInLists) {
+                emitTriangle(vs[0], vs[1], vs[3], p, front, e0, false, e3);
+                emitTriangle(vs[1], vs[2], vs[3], p, front, e1, e2, false);
+            } else {
+                emitTriangle(vs[0], vs[1], vs[2], p, front, e0, e1, false);
+                emitTriangle(vs[0], vs[2], vs[3], p, front, false, e2, e3);
             }
+            pendCount_ = 0;
             return;
+        }
+        case GL_QUAD_STRIP: {
+            if (pendCount_ < 3) {
+                pend_[pendCount_++] = v;
+                return;
+            }
+            // Quad of pairs (v0 v1)(v2 v3) is the polygon v0 v1 v3 v2, split as its fan
+            // (v0 v1 v3), (v0 v3 v2) like Mesa's rasterizer; provoking v3 (2i + 2).
+            const Ref v0 = pend_[0], v1 = pend_[1], v2 = pend_[2], v3 = v;
+            const Ref vs[4] = {v0, v1, v3, v2};
+            const bool front = isFront(vs, 4);
+            const Ref& p = s_.quadsFirst ? v0 : v3;  // 2i − 1 first, 2i + 2 last
+            emitTriangle(v0, v1, v3, p, front, true, true, false);
+            emitTriangle(v0, v3, v2, p, front, false, true, true);
+            pend_[0] = v2;  // the next quad's first pair
+            pend_[1] = v3;
+            pendCount_ = 2;
+            return;
+        }
         case GL_POLYGON:
             if (polygonDecided_) return streamPolygon(v, i);
             decidePolygon(v);
@@ -402,11 +434,12 @@ void Assembler::pushMain(const LitVertex& v) {
 // too: once the fan so far has an area beyond its rounding error, its sign is the polygon's
 // and the rest streams. Until then (the first triangles, unless they have no area or are all
 // behind the eye) the vertices wait; a polygon that never decides is faced whole at glEnd.
-void Assembler::decidePolygon(const LitVertex& v) {
-    pend_.push_back(v);
-    const std::size_t n = pend_.size();
+void Assembler::decidePolygon(const Ref& v) {
+    polygonPend_.push_back(copyOf(v));
+    const std::size_t n = polygonPend_.size();
     if (n < 3) return;
-    const LitVertex* vs[3] = {&pend_[n - 2], &pend_[n - 1], &pend_[0]};
+    auto held = [this](std::size_t k) { return Ref{nullptr, 0, &polygonPend_[k]}; };
+    const Ref vs[3] = {held(n - 2), held(n - 1), held(0)};
     const Area t = windowArea(vs, 3);
     // A triangle with a non-finite coordinate says nothing about the others.
     if (!t.seen || !std::isfinite(t.signedArea) || !std::isfinite(t.magnitude)) return;
@@ -419,23 +452,23 @@ void Assembler::decidePolygon(const LitVertex& v) {
     if (!(std::abs(polygonArea_) > bound)) return;
     polygonDecided_ = true;
     polygonFront_ = polygonArea_ > 0.0;
-    std::vector<LitVertex> held;
-    held.swap(pend_);
-    for (std::size_t k = 0; k < held.size(); ++k) streamPolygon(held[k], k);
+    // NOTE: polygonPend_ no longer grows (until begin), so the Refs into it stay valid.
+    for (std::size_t k = 0; k < n; ++k) streamPolygon(held(k), k);
 }
 
 // One-sided, the face picks nothing (the driver culls each triangle, all of one orientation).
 // The fan streams one triangle behind, since only the last one has the closing edge
 // v_{n−1} → v_0 as a boundary edge. pend_[0] is v_{i−2}.
-void Assembler::streamPolygon(const LitVertex& v, std::uint64_t i) {
+void Assembler::streamPolygon(const Ref& v, std::uint64_t i) {
     if (i == 0) {
         first_ = v;
     } else if (i == 1) {
         prev_ = v;
     } else {
         if (i >= 3)
-            emitTriangle(pend_[0], prev_, first_, first_, polygonFront_, pend_[0].edgeFlag, false, i == 3 && first_.edgeFlag);
-        pend_.assign(1, prev_);
+            emitTriangle(pend_[0], prev_, first_, first_, polygonFront_, edgeOf(pend_[0]), false,
+                         i == 3 && edgeOf(first_));
+        pend_[0] = prev_;
         prev_ = v;
     }
 }
@@ -445,20 +478,24 @@ void Assembler::end() {
     if (s_.mode == GL_LINE_LOOP && count_ >= 2) emitLine(prev_, first_, s_.provokingFirst ? prev_ : first_);
     if (s_.mode == GL_POLYGON && polygonDecided_ && count_ >= 3) {
         // The streamed fan's last triangle (v_{n−2}, v_{n−1}, v_0), with its closing edge.
-        emitTriangle(pend_[0], prev_, first_, first_, polygonFront_, pend_[0].edgeFlag, prev_.edgeFlag,
-                     count_ == 3 && first_.edgeFlag);
-    } else if (s_.mode == GL_POLYGON && pend_.size() >= 3) {
-        const std::size_t n = pend_.size();
-        std::vector<const LitVertex*> vs(n);
-        for (std::size_t k = 0; k < n; ++k) vs[k] = &pend_[k];
-        const bool front = isFront(vs.data(), n);
-        // Fan (v_k, v_k+1, v_0): the provoking first vertex stays last in every triangle.
-        for (std::size_t k = 1; k + 1 < n; ++k)
-            emitTriangle(pend_[k], pend_[k + 1], pend_[0], pend_[0], front, pend_[k].edgeFlag,
-                         k + 2 == n ? pend_[k + 1].edgeFlag : false, k == 1 ? pend_[0].edgeFlag : false);
+        emitTriangle(pend_[0], prev_, first_, first_, polygonFront_, edgeOf(pend_[0]), edgeOf(prev_),
+                     count_ == 3 && edgeOf(first_));
+    } else if (s_.mode == GL_POLYGON && polygonPend_.size() >= 3) {
+        endUndecidedPolygon();
     }
-    pend_.clear();
+    polygonPend_.clear();
     flush();
+}
+
+void Assembler::endUndecidedPolygon() {
+    const std::size_t n = polygonPend_.size();
+    std::vector<Ref> vs(n);
+    for (std::size_t k = 0; k < n; ++k) vs[k] = Ref{nullptr, 0, &polygonPend_[k]};
+    const bool front = isFront(vs.data(), n);
+    // Fan (v_k, v_k+1, v_0): the provoking first vertex stays last in every triangle.
+    for (std::size_t k = 1; k + 1 < n; ++k)
+        emitTriangle(vs[k], vs[k + 1], vs[0], vs[0], front, edgeOf(vs[k]), k + 2 == n ? edgeOf(vs[k + 1]) : false,
+                     k == 1 ? edgeOf(vs[0]) : false);
 }
 
 void Assembler::flush() {

@@ -55,10 +55,34 @@ public:
     std::uint64_t primitivesEmitted() const { return primitives_; }
 
 private:
+    // A vertex as the primitive logic reads it, in place: vertex i of the view being pushed, or
+    // (kept non-null) a copy the assembler holds across pushes.
+    // NOTE: references, not LitVertex copies: the lit vertices are columns (LitView) and the
+    // output is columns (PrimitiveBatch); only the few a primitive still needs after a push
+    // returns are copied, by keep().
+    struct Ref {
+        const LitView* view = nullptr;
+        std::size_t i = 0;
+        const LitVertex* kept = nullptr;
+        bool empty() const { return view == nullptr && kept == nullptr; }
+    };
+    // Vertex r's attribute: LitView column C, or LitVertex member M of a kept copy.
+    template <Columns<4> LitView::*C, glm::vec4 LitVertex::*M>
+    static glm::vec4 read(const Ref& r) {
+        return r.kept ? r.kept->*M : (r.view->*C).at(r.i);
+    }
+    static bool edgeOf(const Ref& r);
+    static std::uint32_t serialOf(const Ref& r);
+    static LitVertex copyOf(const Ref& r);
+    // One vertex of the sequence, in the base mode or an adjacency mode.
+    void pushVertex(const Ref& v) { adjacency_ ? pushAdjacent(v) : pushMain(v); }
     // A vertex of the base mode's sequence.
-    void pushMain(const LitVertex& v);
+    void pushMain(const Ref& v);
     // A vertex of an adjacency mode's sequence: its main vertices go on in the base mode.
-    void pushAdjacent(const LitVertex& v);
+    void pushAdjacent(const Ref& v);
+    // Copies the vertices the primitive state still refers to out of the view a push is done
+    // with (into the other bank of kept_, which they may already point into).
+    void keep();
     // Window-space signed area of a polygon (GL 2.1 §2.14.1, after near/far clipping; its sign
     // already turned by glFrontFace), with the sum of the magnitudes of its terms, which bounds its
     // rounding error; seen is false when nothing of it is in front of the eye.
@@ -66,19 +90,21 @@ private:
         double signedArea = 0.0, magnitude = 0.0;
         bool seen = false;
     };
-    Area windowArea(const LitVertex* const* vs, std::size_t n) const;
-    bool isFront(const LitVertex* const* vs, std::size_t n) const;
+    Area windowArea(const Ref* vs, std::size_t n) const;
+    bool isFront(const Ref* vs, std::size_t n) const;
     // GL_POLYGON vertex i once its face is known (always, one-sided): the fan streams.
-    void streamPolygon(const LitVertex& v, std::uint64_t i);
+    void streamPolygon(const Ref& v, std::uint64_t i);
     // GL_POLYGON vertex under two-sided lighting while its face is not yet known.
-    void decidePolygon(const LitVertex& v);
-    void emitPoint(const LitVertex& v);
-    void emitLine(const LitVertex& a, const LitVertex& b, const LitVertex& provoking);
+    void decidePolygon(const Ref& v);
+    // The polygon of the vertices held undecided until glEnd, faced whole.
+    void endUndecidedPolygon();
+    void emitPoint(const Ref& v);
+    void emitLine(const Ref& a, const Ref& b, const Ref& provoking);
     // Triangles of one polygon (facing decided once for all of them, from `outline`).
-    void emitTriangle(const LitVertex& a, const LitVertex& b, const LitVertex& c, const LitVertex& provoking,
-                      bool front, bool ea, bool eb, bool ec);
+    void emitTriangle(const Ref& a, const Ref& b, const Ref& c, const Ref& provoking, bool front, bool ea, bool eb,
+                      bool ec);
     // Appends one output vertex (after unshareSecondaryColor: its secondary color is its own).
-    void emitVertex(const LitVertex& v, const LitVertex& provoking, bool front, bool edge);
+    void emitVertex(const Ref& v, const Ref& provoking, bool front, bool edge);
     // GL_POINTS: each vertex is its own primitive with its front colors (GL 2.1 §2.14.1,
     // Table 2.12).
     template <bool Sequential, typename Index>
@@ -89,9 +115,12 @@ private:
     glm::dmat4 mvp_{1.0};
     backends::Backend* backend_ = nullptr;
     backends::PrimitiveBatch out_;
-    std::vector<LitVertex> vertices_;  // a lit range as whole vertices (modes other than points)
-    std::vector<LitVertex> pend_;  // vertices of the primitive being completed
-    LitVertex first_, prev_;
+    // The primitive state: the first and previous vertices (strips' and fans' v_0, loops'
+    // closing vertex, the polygon fan's centre), the vertices of the primitive being completed
+    // (pend_[0 … pendCount_), a polygon's v_{i−2} in pend_[0]).
+    Ref first_, prev_;
+    std::array<Ref, 3> pend_{};
+    std::size_t pendCount_ = 0;
     std::uint64_t count_ = 0;      // vertices pushed since begin
     std::uint64_t triangles_ = 0;  // strip parity
     std::uint64_t primitives_ = 0;
@@ -99,12 +128,18 @@ private:
     // their primitive is complete.
     GLenum adjacency_ = 0;
     std::uint64_t adjacentCount_ = 0;
-    std::array<LitVertex, 3> heldMain_{};
+    std::array<Ref, 3> heldMain_{};
+    // Copies of the vertices above between pushes, one slot per Ref, in two banks: keep() reads
+    // one and writes the other.
+    static constexpr std::size_t kKeptRefs = 8;
+    std::array<std::array<LitVertex, kKeptRefs>, 2> kept_{};
+    unsigned keptBank_ = 0;
     // GL_POLYGON under two-sided lighting: the face, decided once the fan's area so far is
-    // beyond its rounding error (until then the vertices wait in pend_).
+    // beyond its rounding error (until then the vertices wait, copied, in polygonPend_).
     bool polygonDecided_ = true, polygonFront_ = true;
     double polygonArea_ = 0.0, polygonMagnitude_ = 0.0;
     std::uint64_t polygonTerms_ = 0;
+    std::vector<LitVertex> polygonPend_;
 };
 
 }  // namespace glshim::geometry
