@@ -250,11 +250,6 @@ void Assembler::push(const LitView& v, const std::uint32_t* indices, std::size_t
     for (std::size_t k = 0; k < count; ++k) pushVertex({&v, indices[k]});
 }
 
-void Assembler::push(const LitVertex& v) {
-    const AtExit done{[this] { keep(); }};
-    pushVertex({nullptr, 0, &v});
-}
-
 void Assembler::keep() {
     std::array<LitVertex, kKeptRefs>& bank = kept_[keptBank_ ^= 1u];
     Ref* const refs[kKeptRefs] = {&first_,   &prev_,        &pend_[0],     &pend_[1],

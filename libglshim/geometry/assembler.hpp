@@ -37,14 +37,19 @@ struct AssemblyState {
     const backends::ExtraAttributes* extras = nullptr;
 };
 
-// Consumes lit vertices one at a time in submission order and emits independent points, lines
-// and triangles to a backend, in bounded batches.
+// Consumes lit vertices in submission order and emits independent points, lines and triangles
+// to a backend, in bounded batches.
+// NOTE: not copyable: between begin and end its primitive state refers into its own storage
+// (the kept vertices).
 class Assembler {
 public:
     static constexpr std::size_t kFlushVertices = 3 * 1024;
 
+    Assembler() = default;
+    Assembler(const Assembler&) = delete;
+    Assembler& operator=(const Assembler&) = delete;
+
     void begin(const AssemblyState& s, backends::Backend* backend);
-    void push(const LitVertex& v);
     // Vertices [0, v.count) of a lit range, in order; points go straight to the output batch.
     void push(const LitView& v);
     // Vertices v[indices[i]] for i in [0, count), in order.
