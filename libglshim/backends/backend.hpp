@@ -85,17 +85,6 @@ struct PrimitiveBatch {
         std::fill(secondaryColor.begin() + 1, secondaryColor.begin() + static_cast<std::ptrdiff_t>(count),
                   secondaryColor[0]);
     }
-    void push(const OutVertex& v) {
-        unshareSecondaryColor();
-        if (count == position.size()) reserve(2 * count + 16);
-        position[count] = v.position;
-        color[count] = v.color;
-        secondaryColor[count] = v.secondaryColor;
-        texCoord[count] = v.texCoord;
-        edgeFlag[count] = v.edgeFlag ? GL_TRUE : GL_FALSE;
-        serial[count] = 0;
-        ++count;
-    }
     OutVertex vertex(std::size_t i) const {
         const glm::vec4& secondary = secondaryColor[sharedSecondaryColor ? 0 : i];
         return {position[i], color[i], secondary, texCoord[i], edgeFlag[i] != GL_FALSE};
