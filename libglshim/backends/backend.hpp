@@ -165,6 +165,11 @@ struct DriverSync {
     // The lighting state, for a draw whose vertex stage is the program's (nullptr otherwise: the
     // driver's copy is left as it was).
     const DriverLighting* lighting = nullptr;
+    // Generations of the matrices and of the lighting group (state::MatrixStack::generation,
+    // state::Context::lightingGeneration): a backend looks again only at what moved since it last
+    // gave it to the driver. 0: not known; the values are compared.
+    std::uint64_t modelviewGeneration = 0, projectionGeneration = 0, lightingGeneration = 0;
+    std::array<std::uint64_t, kTextureUnits> textureGenerations{};
 };
 
 // Where lit primitives go. Two sides: drawing (lit primitive batches, and direct draws a driver

@@ -668,6 +668,10 @@ backends::DriverSync driverSync(const state::Context& c, const float* rasterPosi
     s.modelview = c.modelview.top();
     s.projection = c.projection.top();
     for (std::size_t u = 0; u < s.textures.size(); ++u) s.textures[u] = c.textures[u].top();
+    s.modelviewGeneration = c.modelview.generation();
+    s.projectionGeneration = c.projection.generation();
+    for (std::size_t u = 0; u < s.textures.size(); ++u) s.textureGenerations[u] = c.textures[u].generation();
+    s.lightingGeneration = c.lightingGeneration();
     s.activeTexture = GL_TEXTURE0 + c.activeTexture;
     s.viewport = c.viewport.viewport;
     s.depthRange = c.viewport.depthRange;

@@ -148,11 +148,13 @@ void ForwardBackend::loadMatrices(const glm::mat4& modelview, const glm::mat4& p
         mode(GL_PROJECTION);
         load(&projection[0][0]);
         last_.projection = projection;
+        projectionGeneration_ = 0;  // a draw's matrix: the sync that follows compares
     }
     if (!synced_ || std::memcmp(&modelview, &last_.modelview, sizeof(glm::mat4)) != 0) {
         mode(GL_MODELVIEW);
         load(&modelview[0][0]);
         last_.modelview = modelview;
+        modelviewGeneration_ = 0;
     }
     mode(GL_MODELVIEW);
 }
@@ -161,15 +163,25 @@ namespace {
 
 void setEnabled(Driver& d, GLenum cap, bool on) { (on ? d.enable : d.disable).get()(cap); }
 
+// A state generation that moved since the driver was given `known` (0: unknown, either side).
+bool moved(std::uint64_t generation, std::uint64_t known) { return generation == 0 || generation != known; }
+
 }  // namespace
 
 void ForwardBackend::sync(const DriverSync& s) {
     noteRestores();
     Driver& d = driverEntries();
-    loadMatrices(s.modelview, s.projection);
+    if (!synced_ || moved(s.modelviewGeneration, modelviewGeneration_) ||
+        moved(s.projectionGeneration, projectionGeneration_)) {
+        loadMatrices(s.modelview, s.projection);
+        modelviewGeneration_ = s.modelviewGeneration;
+        projectionGeneration_ = s.projectionGeneration;
+    }
     // Each texture unit's matrix, the driver's unit selection put back.
     bool selected = false;
     for (std::size_t u = 0; u < s.textures.size(); ++u) {
+        if (synced_ && !moved(s.textureGenerations[u], textureGenerations_[u])) continue;
+        textureGenerations_[u] = s.textureGenerations[u];
         if (synced_ && std::memcmp(&s.textures[u], &last_.textures[u], sizeof(glm::mat4)) == 0) continue;
         auto* mode = d.matrixMode.get();
         if (!mode) break;
@@ -235,15 +247,17 @@ void ForwardBackend::sync(const DriverSync& s) {
         if (auto* f = d.edgeFlag.get()) f(s.edgeFlag ? GL_TRUE : GL_FALSE);
         last_.edgeFlag = s.edgeFlag;
     }
-    if (s.lighting) syncLighting(*s.lighting);
+    if (s.lighting) syncLighting(*s.lighting, s.lightingGeneration);
     synced_ = true;
     currentSynced_ = true;
 }
 
 // NOTE: the positions and spot directions are eye-space values already: they are given with an
 // identity modelview, so that the driver stores them unchanged.
-void ForwardBackend::syncLighting(const DriverLighting& l) {
+void ForwardBackend::syncLighting(const DriverLighting& l, std::uint64_t generation) {
     Driver& d = driverEntries();
+    if (lightingSynced_ && !moved(generation, lightingGeneration_)) return;
+    lightingGeneration_ = generation;
     if (lightingSynced_ && l == lastLighting_) return;
     if (!d.lightfv.get() || !d.lightf.get() || !d.materialfv.get() || !d.materialf.get() || !d.lightModelfv.get() ||
         !d.lightModeli.get() || !d.matrixMode.get() || !d.loadMatrixf.get())

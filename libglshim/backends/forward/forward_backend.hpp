@@ -21,7 +21,7 @@ private:
     // colors, lighting): they are given again before their next use.
     void noteRestores();
     void loadMatrices(const glm::mat4& modelview, const glm::mat4& projection);
-    void syncLighting(const DriverLighting& l);
+    void syncLighting(const DriverLighting& l, std::uint64_t generation);
     DriverPassthrough driver_{DriverPassthrough::Profile::Compatibility};
     std::uint64_t restoresSeen_ = 0;
     bool synced_ = false;
@@ -29,6 +29,10 @@ private:
     bool lightingSynced_ = false;
     bool currentSynced_ = false;  // last_'s current values are the driver's
     DriverLighting lastLighting_;
+    // The generations of the state the driver's matrices and lighting were given from
+    // (DriverSync; 0: not known, the values are compared).
+    std::uint64_t modelviewGeneration_ = 0, projectionGeneration_ = 0, lightingGeneration_ = 0;
+    std::array<std::uint64_t, DriverSync::kTextureUnits> textureGenerations_{};
 };
 
 }  // namespace glshim::backends
