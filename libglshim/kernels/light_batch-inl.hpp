@@ -379,164 +379,172 @@ KernelPlan PlanKernel(const validate::DerivedLightingT<T>& g) {
     return p;
 }
 
-// Lights the N vertices at offset i of io.
-// approximate: GLSHIM_PRECISION=fast in float lanes (a run-time flag: it changes one product).
-// Returns a probe of the inputs it read: NaN in a lane iff one of them may be non-finite there (0·x
-// is NaN exactly for x = ±∞ or NaN; a sum that overflows to ∞ only asks for a closer look).
-template <class D, bool kCM, int kSides, Single kSingle>
-HWY_INLINE hn::Vec<D> LightVector(D d, const validate::DerivedLightingT<hn::TFromD<D>>& g, const KernelPlan& plan,
-                                  bool approximate, const SoaIo& io, std::size_t i) {
+// LightVector's stages (GL 2.1 §2.14.1 for one vector of vertices), each inlined into it: the
+// vertices' eye-space inputs (VertexInputs), each side's colors before the lights (SideColors),
+// each light's factors (LightFactors) and terms (SideColors again), the gray sums, the stores.
+// The stages take the same operations in the same order as one function would.
+
+// Whether side s of the key tracks material property a or b with the vertex color (GL 2.1
+// §2.14.3).
+HWY_INLINE bool Tracks(const validate::LightingKey& key, int s, validate::ColorMaterialMode a, validate::ColorMaterialMode b) {
+    const auto mode = static_cast<validate::ColorMaterialMode>(key.colorMaterial[s]);
+    return mode == a || mode == b;
+}
+
+// One vector of vertices' inputs to the lighting equation, in eye space, and the probe of the
+// inputs read (LightVector's).
+// NOTE: GCC keeps the members in registers only while no address of the struct outlives the
+// inlining (see Cosines): a member kept by address would put the whole struct on the stack.
+template <class D, bool kCM>
+struct VertexInputs {
     using T = hn::TFromD<D>;
     using V = hn::Vec<D>;
-    const validate::LightingKey& key = g.key;
-    const V zero = hn::Zero(d), one = hn::Set(d, T(1));
-    auto bc = [d](T x) { return hn::Set(d, x); };
-    constexpr int sides = kSides;
+    V nx, ny, nz;       // n
+    V vx, vy, vz;       // the eye-space vertex, dehomogenized (needEyePosition, else 0)
+    V ex, ey, ez;       // VP_e (local viewer, else 0)
+    V ne;               // n·VP_e
+    hn::Mask<D> wZero;  // eye w = 0
+    V cr, cg, cb, ca;   // the vertex color (kCM, else (0, 0, 0, 1))
+    V probe;
 
-    // The eye-space normal (GL 2.1 §2.11.3): rescale is folded into the matrix.
-    V nox, noy, noz;
-    if (io.packedNormal) {
-        LoadPacked3(d, io.in[kNx] + 3 * i, nox, noy, noz);
-    } else {
-        nox = LoadStream(d, io.in[kNx] + i);
-        noy = LoadStream(d, io.in[kNy] + i);
-        noz = LoadStream(d, io.in[kNz] + i);
-    }
-    const T* nm = g.normalMatrix;
-    V nx = hn::MulAdd(bc(nm[2]), noz, hn::MulAdd(bc(nm[1]), noy, hn::Mul(bc(nm[0]), nox)));
-    V ny = hn::MulAdd(bc(nm[5]), noz, hn::MulAdd(bc(nm[4]), noy, hn::Mul(bc(nm[3]), nox)));
-    V nz = hn::MulAdd(bc(nm[8]), noz, hn::MulAdd(bc(nm[7]), noy, hn::Mul(bc(nm[6]), nox)));
-    // The probe of the inputs: a non-finite component of a vector makes every sum of products
-    // of it non-finite (±∞·c is ±∞ or, for c = 0, NaN), so one such sum stands for the vector.
-    V probe = nx;
-    // Unit normals (or 0) make n·h a cosine of unit vectors: its powers cannot overflow.
-    const bool unitNormals = key.normalMode == static_cast<std::uint8_t>(validate::NormalMode::Normalize);
-    if (unitNormals) {
-        NormalizeInPlace(d, nx, ny, nz);  // zero stays zero (spec notes §10)
-    }
-
-    // Eye-space vertex: eye w = 0 gives the unlit result (spec notes §10).
-    const T* m = g.modelview;
-    const bool xyz = key.needEyePosition || !key.affineModelview;
-    V ox = zero, oy = zero, oz = zero, ow;
-    if (io.packedPosition) {
-        V px, py, pz;
-        LoadPacked4(d, io.in[kPx] + 4 * i, px, py, pz, ow);
-        if (xyz) {
-            ox = px;
-            oy = py;
-            oz = pz;
-        }
-    } else {
-        if (xyz) {
-            ox = LoadStream(d, io.in[kPx] + i);
-            oy = LoadStream(d, io.in[kPy] + i);
-            oz = LoadStream(d, io.in[kPz] + i);
-        }
-        ow = LoadStream(d, io.in[kPw] + i);
-    }
-    V ew = key.affineModelview ? ow
-                               : hn::MulAdd(bc(m[15]), ow, hn::MulAdd(bc(m[11]), oz, hn::MulAdd(bc(m[7]), oy, hn::Mul(bc(m[3]), ox))));
-    const auto wZero = hn::Eq(ew, zero);
-    if (!key.needEyePosition) probe = hn::Add(probe, ew);  // every position component read
-    V vx = zero, vy = zero, vz = zero, ex = zero, ey = zero, ez = zero;
-    if (key.needEyePosition) {
-        vx = hn::MulAdd(bc(m[12]), ow, hn::MulAdd(bc(m[8]), oz, hn::MulAdd(bc(m[4]), oy, hn::Mul(bc(m[0]), ox))));
-        vy = hn::MulAdd(bc(m[13]), ow, hn::MulAdd(bc(m[9]), oz, hn::MulAdd(bc(m[5]), oy, hn::Mul(bc(m[1]), ox))));
-        vz = hn::MulAdd(bc(m[14]), ow, hn::MulAdd(bc(m[10]), oz, hn::MulAdd(bc(m[6]), oy, hn::Mul(bc(m[2]), ox))));
-        probe = hn::Add(probe, hn::Add(vx, ew));  // x, y, z and w
-        // Dehomogenize (x·(1/w)); where every eye w is 1 (the usual glVertex3), 1/w is exactly 1
-        // and the product changes nothing, so the divider is skipped.
-        if (HWY_UNLIKELY(!hn::AllTrue(d, hn::Eq(ew, one)))) {
-            const V invW = hn::Div(one, hn::IfThenElse(wZero, one, ew));
-            vx = hn::Mul(vx, invW);
-            vy = hn::Mul(vy, invW);
-            vz = hn::Mul(vz, invW);
-        }
-        if (key.localViewer) {  // VP_e = unit(−V)
-            ex = hn::Neg(vx);
-            ey = hn::Neg(vy);
-            ez = hn::Neg(vz);
-            NormalizeInPlace(d, ex, ey, ez);
-        }
-    }
-    // n·VP_e, the viewer's share of every n·h: VP_e is (0, 0, 1) for the infinite viewer.
-    const V ne = key.localViewer ? Dot3<D>(nx, ny, nz, ex, ey, ez) : nz;
-
-    // Per-side material: constants, or the vertex color for the tracked properties.
-    V cr = zero, cg = zero, cb = zero, ca = one;
-    if constexpr (kCM) {
-        if (io.packedColor) {
-            LoadPacked4(d, io.in[kCr] + 4 * i, cr, cg, cb, ca);
+    // n, the eye-space normal (GL 2.1 §2.11.3): rescale is folded into the matrix. Unit (or 0)
+    // when unitNormals.
+    HWY_INLINE void LoadNormal(D d, const validate::DerivedLightingT<T>& g, const SoaIo& io, std::size_t i, bool unitNormals) {
+        auto bc = [d](T x) { return hn::Set(d, x); };
+        V nox, noy, noz;
+        if (io.packedNormal) {
+            LoadPacked3(d, io.in[kNx] + 3 * i, nox, noy, noz);
         } else {
-            cr = LoadStream(d, io.in[kCr] + i);
-            cg = LoadStream(d, io.in[kCg] + i);
-            cb = LoadStream(d, io.in[kCb] + i);
-            ca = LoadStream(d, io.in[kCa] + i);
+            nox = LoadStream(d, io.in[kNx] + i);
+            noy = LoadStream(d, io.in[kNy] + i);
+            noz = LoadStream(d, io.in[kNz] + i);
+        }
+        const T* nm = g.normalMatrix;
+        nx = hn::MulAdd(bc(nm[2]), noz, hn::MulAdd(bc(nm[1]), noy, hn::Mul(bc(nm[0]), nox)));
+        ny = hn::MulAdd(bc(nm[5]), noz, hn::MulAdd(bc(nm[4]), noy, hn::Mul(bc(nm[3]), nox)));
+        nz = hn::MulAdd(bc(nm[8]), noz, hn::MulAdd(bc(nm[7]), noy, hn::Mul(bc(nm[6]), nox)));
+        // The probe of the inputs: a non-finite component of a vector makes every sum of products
+        // of it non-finite (±∞·c is ±∞ or, for c = 0, NaN), so one such sum stands for the vector.
+        probe = nx;
+        if (unitNormals) {
+            NormalizeInPlace(d, nx, ny, nz);  // zero stays zero (spec notes §10)
         }
     }
-    if constexpr (kCM) probe = hn::Add(probe, hn::Add(hn::Add(cr, cg), hn::Add(cb, ca)));
-    probe = hn::Mul(probe, zero);
-    using validate::ColorMaterialMode;
-    auto tracks = [&key](int s, ColorMaterialMode a, ColorMaterialMode b) {
-        const auto mode = static_cast<ColorMaterialMode>(key.colorMaterial[s]);
-        return mode == a || mode == b;
-    };
 
-    // The unlit color (eye w = 0, spec notes §10): emission + ambient material × scene ambient.
-    auto unlitOf = [&](int s, int k) -> V {
-        if constexpr (kCM) {
-            const V c[3] = {cr, cg, cb};
-            const V e = tracks(s, ColorMaterialMode::Emission, ColorMaterialMode::Emission) ? c[k] : bc(g.emission[s][k]);
-            const V a = tracks(s, ColorMaterialMode::Ambient, ColorMaterialMode::AmbientAndDiffuse) ? c[k] : bc(g.ambient[s][k]);
-            return hn::MulAdd(a, bc(g.sceneAmbient[k]), e);
-        } else {
-            return bc(g.unlitBase[s][k]);
-        }
-    };
-    V pri[2][3], sec[2][3], alpha[2];
-    _Pragma("GCC unroll 2")
-    for (int s = 0; s < sides; ++s) {
-        const int su = static_cast<int>(s);
-        if constexpr (kCM) {
-            const bool tE = tracks(s, ColorMaterialMode::Emission, ColorMaterialMode::Emission);
-            const bool tA = tracks(s, ColorMaterialMode::Ambient, ColorMaterialMode::AmbientAndDiffuse);
-            const bool tD = tracks(s, ColorMaterialMode::Diffuse, ColorMaterialMode::AmbientAndDiffuse);
-            const V c[3] = {cr, cg, cb};
-            _Pragma("GCC unroll 3")
-            for (int k = 0; k < 3; ++k) {
-                const V e = tE ? c[k] : bc(g.emission[su][k]);
-                const V a = tA ? c[k] : bc(g.ambient[su][k]);
-                pri[s][k] = hn::MulAdd(a, bc(g.sceneAmbient[k]), e);
+    // V, the eye-space vertex (GL 2.1 §2.11), VP_e and n·VP_e (GL 2.1 §2.14.1, eq. 2.3).
+    HWY_INLINE void LoadPosition(D d, const validate::DerivedLightingT<T>& g, const SoaIo& io, std::size_t i) {
+        const validate::LightingKey& key = g.key;
+        const V zero = hn::Zero(d), one = hn::Set(d, T(1));
+        auto bc = [d](T x) { return hn::Set(d, x); };
+        // Eye-space vertex: eye w = 0 gives the unlit result (spec notes §10).
+        const T* m = g.modelview;
+        const bool xyz = key.needEyePosition || !key.affineModelview;
+        V ox = zero, oy = zero, oz = zero, ow;
+        if (io.packedPosition) {
+            V px, py, pz;
+            LoadPacked4(d, io.in[kPx] + 4 * i, px, py, pz, ow);
+            if (xyz) {
+                ox = px;
+                oy = py;
+                oz = pz;
             }
-            alpha[s] = tD ? ca : bc(g.alpha[su]);
         } else {
-            _Pragma("GCC unroll 3")
-            for (int k = 0; k < 3; ++k) pri[s][k] = bc(g.base[su][k]);
-            alpha[s] = bc(g.alpha[su]);
+            if (xyz) {
+                ox = LoadStream(d, io.in[kPx] + i);
+                oy = LoadStream(d, io.in[kPy] + i);
+                oz = LoadStream(d, io.in[kPz] + i);
+            }
+            ow = LoadStream(d, io.in[kPw] + i);
         }
-        _Pragma("GCC unroll 3")
-        for (int k = 0; k < 3; ++k) sec[s][k] = zero;
+        V ew = key.affineModelview
+                   ? ow
+                   : hn::MulAdd(bc(m[15]), ow, hn::MulAdd(bc(m[11]), oz, hn::MulAdd(bc(m[7]), oy, hn::Mul(bc(m[3]), ox))));
+        wZero = hn::Eq(ew, zero);
+        if (!key.needEyePosition) probe = hn::Add(probe, ew);  // every position component read
+        vx = zero;
+        vy = zero;
+        vz = zero;
+        ex = zero;
+        ey = zero;
+        ez = zero;
+        if (key.needEyePosition) {
+            vx = hn::MulAdd(bc(m[12]), ow, hn::MulAdd(bc(m[8]), oz, hn::MulAdd(bc(m[4]), oy, hn::Mul(bc(m[0]), ox))));
+            vy = hn::MulAdd(bc(m[13]), ow, hn::MulAdd(bc(m[9]), oz, hn::MulAdd(bc(m[5]), oy, hn::Mul(bc(m[1]), ox))));
+            vz = hn::MulAdd(bc(m[14]), ow, hn::MulAdd(bc(m[10]), oz, hn::MulAdd(bc(m[6]), oy, hn::Mul(bc(m[2]), ox))));
+            probe = hn::Add(probe, hn::Add(vx, ew));  // x, y, z and w
+            // Dehomogenize (x·(1/w)); where every eye w is 1 (the usual glVertex3), 1/w is exactly 1
+            // and the product changes nothing, so the divider is skipped.
+            if (HWY_UNLIKELY(!hn::AllTrue(d, hn::Eq(ew, one)))) {
+                const V invW = hn::Div(one, hn::IfThenElse(wZero, one, ew));
+                vx = hn::Mul(vx, invW);
+                vy = hn::Mul(vy, invW);
+                vz = hn::Mul(vz, invW);
+            }
+            if (key.localViewer) {  // VP_e = unit(−V)
+                ex = hn::Neg(vx);
+                ey = hn::Neg(vy);
+                ez = hn::Neg(vz);
+                NormalizeInPlace(d, ex, ey, ez);
+            }
+        }
+        // n·VP_e, the viewer's share of every n·h: VP_e is (0, 0, 1) for the infinite viewer.
+        ne = key.localViewer ? Dot3<D>(nx, ny, nz, ex, ey, ez) : nz;
     }
 
-    // Mirrored lights' gray terms: the ambient, the same on both sides, and each side's specular.
-    V grayCommon = zero, grayFront = zero, grayBack = zero;
-    const int count = kSingle == Single::Any ? key.lightCount : 1;
-    for (int l = 0; l < count; ++l) {
-        const validate::LightKey lk = key.lights[l];
-        const validate::DerivedLightT<T>& L = g.lights[l];
-        const LightPlan& lp = plan.lights[l];
-        const auto kind = kSingle == Single::Directional ? validate::LightKind::Directional : static_cast<validate::LightKind>(lk.kind);
-        V px, py, pz;  // VP
-        V attSpot = one;
-        bool scaled = false;
+    // The vertex color, the tracked material properties under color material (GL 2.1 §2.14.3);
+    // ends the probe.
+    HWY_INLINE void LoadColor(D d, const SoaIo& io, std::size_t i) {
+        const V zero = hn::Zero(d), one = hn::Set(d, T(1));
+        // Per-side material: constants, or the vertex color for the tracked properties.
+        cr = zero;
+        cg = zero;
+        cb = zero;
+        ca = one;
+        if constexpr (kCM) {
+            if (io.packedColor) {
+                LoadPacked4(d, io.in[kCr] + 4 * i, cr, cg, cb, ca);
+            } else {
+                cr = LoadStream(d, io.in[kCr] + i);
+                cg = LoadStream(d, io.in[kCg] + i);
+                cb = LoadStream(d, io.in[kCb] + i);
+                ca = LoadStream(d, io.in[kCa] + i);
+            }
+        }
+        if constexpr (kCM) probe = hn::Add(probe, hn::Add(hn::Add(cr, cg), hn::Add(cb, ca)));
+        probe = hn::Mul(probe, zero);
+    }
+};
+
+// One light's per-vertex factors for one vector of vertices (GL 2.1 §2.14.1): VP, att·spot, n·VP,
+// n·ĥ (or its square), which side each vertex lights and the specular powers.
+template <class D, bool kCM, int kSides>
+struct LightFactors {
+    using T = hn::TFromD<D>;
+    using V = hn::Vec<D>;
+    V px, py, pz;  // VP
+    V attSpot;     // att_i · spot_i, where scaled (else 1)
+    bool scaled;   // attSpot is not known to be 1
+    V nl;          // n·VP
+    V nh;
+    V cos2;  // lp.squaredCosine: (n·ĥ)² where n·ĥ has the sign of n·VP, else 0
+    hn::Mask<D> facing[2];
+    V spec[2];
+    V power;  // the shared power, unmasked
+
+    // VP and att_i · spot_i (GL 2.1 §2.14.1, eq. 2.4 and 2.5).
+    HWY_INLINE void AttenuationAndSpot(D d, const validate::LightKey& lk, const validate::DerivedLightT<T>& L, const LightPlan& lp,
+                                       validate::LightKind kind, bool approximate, const VertexInputs<D, kCM>& v) {
+        const V one = hn::Set(d, T(1));
+        auto bc = [d](T x) { return hn::Set(d, x); };
+        attSpot = one;
+        scaled = false;
         if (kind == validate::LightKind::Directional) {
             px = bc(L.direction[0]);
             py = bc(L.direction[1]);
             pz = bc(L.direction[2]);
         } else {
-            const V dx = hn::Sub(bc(L.position[0]), vx), dy = hn::Sub(bc(L.position[1]), vy),
-                    dz = hn::Sub(bc(L.position[2]), vz);
+            const V dx = hn::Sub(bc(L.position[0]), v.vx), dy = hn::Sub(bc(L.position[1]), v.vy),
+                    dz = hn::Sub(bc(L.position[2]), v.vz);
             px = dx;
             py = dy;
             pz = dz;
@@ -566,20 +574,29 @@ HWY_INLINE hn::Vec<D> LightVector(D d, const validate::DerivedLightingT<hn::TFro
                 scaled = true;
             }
         }
-        const V nl = Dot3<D>(nx, ny, nz, px, py, pz);
-        V nh = zero;
-        V cos2 = zero;  // lp.squaredCosine: (n·ĥ)² where n·ĥ has the sign of n·VP, else 0
+    }
+
+    // n·VP and n·ĥ, or (n·ĥ)² for lp.squaredCosine (GL 2.1 §2.14.1, eq. 2.3).
+    HWY_INLINE void Cosines(D d, const validate::LightingKey& key, const validate::LightKey& lk, const validate::DerivedLightT<T>& L,
+                            const LightPlan& lp, validate::LightKind kind, const VertexInputs<D, kCM>& v) {
+        const V zero = hn::Zero(d), one = hn::Set(d, T(1));
+        auto bc = [d](T x) { return hn::Set(d, x); };
+        nl = Dot3<D>(v.nx, v.ny, v.nz, px, py, pz);
+        nh = zero;
+        cos2 = zero;
         if (lk.specularActive) {
             if (kind == validate::LightKind::Directional && !key.localViewer) {
-                nh = Dot3<D>(nx, ny, nz, bc(L.halfVector[0]), bc(L.halfVector[1]), bc(L.halfVector[2]));
+                nh = Dot3<D>(v.nx, v.ny, v.nz, bc(L.halfVector[0]), bc(L.halfVector[1]), bc(L.halfVector[2]));
             } else {
                 // h = VP + VP_e, and n·h = n·VP + n·VP_e: the second term is the vertex's.
-                const V hx = key.localViewer ? hn::Add(px, ex) : px;
-                const V hy = key.localViewer ? hn::Add(py, ey) : py;
-                const V hz = hn::Add(pz, key.localViewer ? ez : one);
+                const V hx = key.localViewer ? hn::Add(px, v.ex) : px;
+                const V hy = key.localViewer ? hn::Add(py, v.ey) : py;
+                // NOTE: a choice of the addend, not `key.localViewer ? v.ez : one`: a conditional
+                // of two lvalues is taken by address, which would keep all of v in memory.
+                const V hz = key.localViewer ? hn::Add(pz, v.ez) : hn::Add(pz, one);
                 // VP and VP_e are unit, zero or NaN (NormalizeInPlace): |h|² ≤ 4 or NaN.
                 const V h2 = Dot3<D>(hx, hy, hz, hx, hy, hz);
-                const V r = hn::Add(nl, ne);
+                const V r = hn::Add(nl, v.ne);
                 if (lp.squaredCosine) {
                     // (n·h)²/|h|², where |h|² ≥ 1e-30 (a normal float for 1/x; (n·h)² underflows
                     // only where n·ĥ < 1e-4, whose powers are 0 in float); other lanes square
@@ -597,14 +614,21 @@ HWY_INLINE hn::Vec<D> LightVector(D d, const validate::DerivedLightingT<hn::TFro
                 }
             }
         }
+    }
+
+    // f_i per side and the specular powers (n·ĥ)^s_rm (GL 2.1 §2.14.1, eq. 2.2; spec notes §1.6).
+    HWY_INLINE void SpecularPowers(D d, const validate::DerivedLightingT<T>& g, const KernelPlan& plan, const LightPlan& lp,
+                                   bool unitNormals) {
+        const V zero = hn::Zero(d), one = hn::Set(d, T(1));
+        constexpr int sides = kSides;
         // Which side each vertex lights (eq. 2.2; the back side uses −n, spec notes §1.6), and the
         // specular powers: a vertex has n·VP > 0 for the front or < 0 for the back, never both, so
         // with one shininess a single power per vertex serves both sides. A side that no vertex of
         // the vector faces needs no power of its own (its specular is 0 whatever the power).
-        hn::Mask<D> facing[2];
         const bool* sideSpec = lp.spec;
-        V spec[2] = {zero, zero};
-        V power = zero;  // the shared power, unmasked
+        spec[0] = zero;
+        spec[1] = zero;
+        power = zero;
         _Pragma("GCC unroll 2")
         for (int s = 0; s < sides; ++s) {
             facing[s] = s == 0 ? hn::Gt(nl, zero) : hn::Lt(nl, zero);  // −n·VP > 0 as n·VP < 0
@@ -632,69 +656,134 @@ HWY_INLINE hn::Vec<D> LightVector(D d, const validate::DerivedLightingT<hn::TFro
                 spec[s] = hn::IfThenElseZero(facing[s], p);
             }
         }
-        if (sides == 2 && lp.mirrored) {
-            // Both sides have the same light × material products (GL_FRONT_AND_BACK materials)
-            // and one power, and a vertex faces at most one side: the attenuated diffuse and
-            // specular factors are formed once and masked per side (the back's n·VP is negative
-            // and is subtracted). Gray products go to sums for the three channels that the
-            // sides take at the end: the ambient one, the same on both sides, and the specular.
-            const V t = scaled ? hn::Mul(attSpot, nl) : nl;
-            const V dF = hn::IfThenElseZero(facing[0], t), dB = hn::IfThenElseZero(facing[1], t);
-            V sF = zero, sB = zero;
-            if (sideSpec[0]) {
-                const V sA = scaled ? hn::Mul(attSpot, power) : power;
-                sF = hn::IfThenElseZero(facing[0], sA);
-                sB = hn::IfThenElseZero(facing[1], sA);
-                if (lp.graySpecular) {
-                    grayFront = hn::MulAdd(sF, bc(L.specular[0][0]), grayFront);
-                    grayBack = hn::MulAdd(sB, bc(L.specular[0][0]), grayBack);
+    }
+};
+
+// Each side's color sums for one vector of vertices (GL 2.1 §2.14.1): primary, secondary and
+// alpha, and the mirrored lights' gray sums, from the scene's share to the stores.
+template <class D, bool kCM, int kSides>
+struct SideColors {
+    using T = hn::TFromD<D>;
+    using V = hn::Vec<D>;
+    V pri[2][3], sec[2][3], alpha[2];
+    // Mirrored lights' gray terms: the ambient, the same on both sides, and each side's specular.
+    V grayCommon, grayFront, grayBack;
+
+    // e_cm + a_cm·a_cs per side, c_sec = 0, and alpha, d_cm's (GL 2.1 §2.14.1): before the lights.
+    HWY_INLINE void Init(D d, const validate::DerivedLightingT<T>& g, const VertexInputs<D, kCM>& v) {
+        const V zero = hn::Zero(d);
+        auto bc = [d](T x) { return hn::Set(d, x); };
+        constexpr int sides = kSides;
+        using validate::ColorMaterialMode;
+        _Pragma("GCC unroll 2")
+        for (int s = 0; s < sides; ++s) {
+            const int su = static_cast<int>(s);
+            if constexpr (kCM) {
+                const bool tE = Tracks(g.key, s, ColorMaterialMode::Emission, ColorMaterialMode::Emission);
+                const bool tA = Tracks(g.key, s, ColorMaterialMode::Ambient, ColorMaterialMode::AmbientAndDiffuse);
+                const bool tD = Tracks(g.key, s, ColorMaterialMode::Diffuse, ColorMaterialMode::AmbientAndDiffuse);
+                const V c[3] = {v.cr, v.cg, v.cb};
+                _Pragma("GCC unroll 3")
+                for (int k = 0; k < 3; ++k) {
+                    const V e = tE ? c[k] : bc(g.emission[su][k]);
+                    const V a = tA ? c[k] : bc(g.ambient[su][k]);
+                    pri[s][k] = hn::MulAdd(a, bc(g.sceneAmbient[k]), e);
                 }
+                alpha[s] = tD ? v.ca : bc(g.alpha[su]);
+            } else {
+                _Pragma("GCC unroll 3")
+                for (int k = 0; k < 3; ++k) pri[s][k] = bc(g.base[su][k]);
+                alpha[s] = bc(g.alpha[su]);
             }
-            if (lp.grayAmbient)
-                grayCommon = scaled ? hn::MulAdd(attSpot, bc(L.ambient[0][0]), grayCommon) : hn::Add(grayCommon, bc(L.ambient[0][0]));
             _Pragma("GCC unroll 3")
-            for (int k = 0; k < 3; ++k) {
-                pri[0][k] = hn::MulAdd(dF, bc(L.diffuse[0][k]), pri[0][k]);
-                pri[1][k] = hn::NegMulAdd(dB, bc(L.diffuse[0][k]), pri[1][k]);
-                if (sideSpec[0] && !lp.graySpecular) {
-                    pri[0][k] = hn::MulAdd(sF, bc(L.specular[0][k]), pri[0][k]);
-                    pri[1][k] = hn::MulAdd(sB, bc(L.specular[0][k]), pri[1][k]);
-                }
-                if (!L.ambientFolded && !lp.grayAmbient) {
-                    const V a = scaled ? hn::Mul(attSpot, bc(L.ambient[0][k])) : bc(L.ambient[0][k]);
-                    pri[0][k] = hn::Add(pri[0][k], a);
-                    pri[1][k] = hn::Add(pri[1][k], a);
-                }
-            }
-            continue;
+            for (int k = 0; k < 3; ++k) sec[s][k] = zero;
         }
+        grayCommon = zero;
+        grayFront = zero;
+        grayBack = zero;
+    }
+
+    // A mirrored light's att·spot·(a_cm·a_cli + f·(n·VP)·d_cm·d_cli + f·(n·ĥ)^s_rm·s_cm·s_cli) on
+    // both sides (GL 2.1 §2.14.1; the back with −n, spec notes §1.6).
+    HWY_INLINE void AddMirrored(D d, const validate::DerivedLightT<T>& L, const LightPlan& lp, const LightFactors<D, kCM, kSides>& f) {
+        const V zero = hn::Zero(d);
+        auto bc = [d](T x) { return hn::Set(d, x); };
+        const bool* sideSpec = lp.spec;
+        const bool scaled = f.scaled;
+        const V attSpot = f.attSpot;
+        // Both sides have the same light × material products (GL_FRONT_AND_BACK materials)
+        // and one power, and a vertex faces at most one side: the attenuated diffuse and
+        // specular factors are formed once and masked per side (the back's n·VP is negative
+        // and is subtracted). Gray products go to sums for the three channels that the
+        // sides take at the end: the ambient one, the same on both sides, and the specular.
+        const V t = scaled ? hn::Mul(attSpot, f.nl) : f.nl;
+        const V dF = hn::IfThenElseZero(f.facing[0], t), dB = hn::IfThenElseZero(f.facing[1], t);
+        V sF = zero, sB = zero;
+        if (sideSpec[0]) {
+            const V sA = scaled ? hn::Mul(attSpot, f.power) : f.power;
+            sF = hn::IfThenElseZero(f.facing[0], sA);
+            sB = hn::IfThenElseZero(f.facing[1], sA);
+            if (lp.graySpecular) {
+                grayFront = hn::MulAdd(sF, bc(L.specular[0][0]), grayFront);
+                grayBack = hn::MulAdd(sB, bc(L.specular[0][0]), grayBack);
+            }
+        }
+        if (lp.grayAmbient)
+            grayCommon = scaled ? hn::MulAdd(attSpot, bc(L.ambient[0][0]), grayCommon) : hn::Add(grayCommon, bc(L.ambient[0][0]));
+        _Pragma("GCC unroll 3")
+        for (int k = 0; k < 3; ++k) {
+            pri[0][k] = hn::MulAdd(dF, bc(L.diffuse[0][k]), pri[0][k]);
+            pri[1][k] = hn::NegMulAdd(dB, bc(L.diffuse[0][k]), pri[1][k]);
+            if (sideSpec[0] && !lp.graySpecular) {
+                pri[0][k] = hn::MulAdd(sF, bc(L.specular[0][k]), pri[0][k]);
+                pri[1][k] = hn::MulAdd(sB, bc(L.specular[0][k]), pri[1][k]);
+            }
+            if (!L.ambientFolded && !lp.grayAmbient) {
+                const V a = scaled ? hn::Mul(attSpot, bc(L.ambient[0][k])) : bc(L.ambient[0][k]);
+                pri[0][k] = hn::Add(pri[0][k], a);
+                pri[1][k] = hn::Add(pri[1][k], a);
+            }
+        }
+    }
+
+    // A light's att·spot·(a_cm·a_cli + f·(n·VP)·d_cm·d_cli) per side to c_pri, and its
+    // att·spot·f·(n·ĥ)^s_rm·s_cm·s_cli to c_pri or c_sec (GL 2.1 §2.14.1; spec notes §1.6).
+    HWY_INLINE void AddLight(D d, const validate::LightingKey& key, const validate::LightKey& lk, const validate::DerivedLightT<T>& L,
+                             const LightPlan& lp, const LightFactors<D, kCM, kSides>& f, const VertexInputs<D, kCM>& v) {
+        const V zero = hn::Zero(d);
+        auto bc = [d](T x) { return hn::Set(d, x); };
+        constexpr int sides = kSides;
+        using validate::ColorMaterialMode;
+        const bool* sideSpec = lp.spec;
+        const bool scaled = f.scaled;
+        const V attSpot = f.attSpot;
         _Pragma("GCC unroll 2")
         for (int s = 0; s < sides; ++s) {
             const int su = s;
-            const V diff = hn::IfThenElseZero(facing[s], s == 0 ? nl : hn::Neg(nl));
+            const V diff = hn::IfThenElseZero(f.facing[s], s == 0 ? f.nl : hn::Neg(f.nl));
             const bool hasSpec = sideSpec[s];
             // Without infinite attenuation, the attenuation and spot factor scale the per-vertex
             // diffuse and specular factors once, not each channel's sum.
             const bool saturating = lk.attenuationMayBeInfinite;
             const V dA = scaled && !saturating ? hn::Mul(attSpot, diff) : diff;
-            const V sA = scaled && !saturating ? hn::Mul(attSpot, spec[s]) : spec[s];
-            V cols[3] = {cr, cg, cb};
+            const V sA = scaled && !saturating ? hn::Mul(attSpot, f.spec[s]) : f.spec[s];
+            V cols[3] = {v.cr, v.cg, v.cb};
             _Pragma("GCC unroll 3")
             for (int k = 0; k < 3; ++k) {
                 V amb = L.ambientFolded ? zero : bc(L.ambient[su][k]);
                 V dif = bc(L.diffuse[su][k]);
                 V spc = bc(L.specular[su][k]);
                 if constexpr (kCM) {
-                    if (!L.ambientFolded && tracks(s, ColorMaterialMode::Ambient, ColorMaterialMode::AmbientAndDiffuse))
+                    if (!L.ambientFolded && Tracks(key, s, ColorMaterialMode::Ambient, ColorMaterialMode::AmbientAndDiffuse))
                         amb = hn::Mul(amb, cols[k]);
-                    if (tracks(s, ColorMaterialMode::Diffuse, ColorMaterialMode::AmbientAndDiffuse))
+                    if (Tracks(key, s, ColorMaterialMode::Diffuse, ColorMaterialMode::AmbientAndDiffuse))
                         dif = hn::Mul(dif, cols[k]);
-                    if (tracks(s, ColorMaterialMode::Specular, ColorMaterialMode::Specular)) spc = hn::Mul(spc, cols[k]);
+                    if (Tracks(key, s, ColorMaterialMode::Specular, ColorMaterialMode::Specular)) spc = hn::Mul(spc, cols[k]);
                 }
                 if (saturating) {
                     // 0·∞ = 0 (spec notes §10): the factor multiplies each term's sum, saturating.
                     const V ad = hn::MulAdd(diff, dif, amb);
-                    const V sp = hasSpec ? hn::Mul(spec[s], spc) : zero;
+                    const V sp = hasSpec ? hn::Mul(f.spec[s], spc) : zero;
                     if (key.separateSpecular) {
                         pri[s][k] = hn::Add(pri[s][k], scaled ? MulSat(d, attSpot, ad) : ad);
                         if (hasSpec) sec[s][k] = hn::Add(sec[s][k], scaled ? MulSat(d, attSpot, sp) : sp);
@@ -718,43 +807,105 @@ HWY_INLINE hn::Vec<D> LightVector(D d, const validate::DerivedLightingT<hn::TFro
         }
     }
 
-    if (sides == 2 && (plan.anyGrayAmbient || plan.anyGraySpecular)) {
-        const V front = hn::Add(grayCommon, grayFront), back = hn::Add(grayCommon, grayBack);
-        _Pragma("GCC unroll 3")
-        for (int k = 0; k < 3; ++k) {
-            pri[0][k] = hn::Add(pri[0][k], front);
-            pri[1][k] = hn::Add(pri[1][k], back);
+    // The mirrored lights' gray sums, the three channels' share of the Σ_i of GL 2.1 §2.14.1.
+    HWY_INLINE void AddGray(const KernelPlan& plan) {
+        constexpr int sides = kSides;
+        if (sides == 2 && (plan.anyGrayAmbient || plan.anyGraySpecular)) {
+            const V front = hn::Add(grayCommon, grayFront), back = hn::Add(grayCommon, grayBack);
+            _Pragma("GCC unroll 3")
+            for (int k = 0; k < 3; ++k) {
+                pri[0][k] = hn::Add(pri[0][k], front);
+                pri[1][k] = hn::Add(pri[1][k], back);
+            }
         }
     }
 
-    // Clamp (NaN → 0) and store; one-sided lighting stores the front colors as the back ones.
-    _Pragma("GCC unroll 2")
-    for (int o = 0; o < 2; ++o) {
-        const int s = key.twoSided ? o : 0;
-        const int gp = o == 0 ? kFrontPrimary : kBackPrimary, gs = o == 0 ? kFrontSecondary : kBackSecondary;
-        float* const* prim = io.out + gp;
-        float* const* secd = io.out + gs;
-        auto primary = [&](int k) { return Clamp01(d, hn::IfThenElse(wZero, unlitOf(s, k), pri[s][k])); };
-        auto secondary = [&](int k) { return Clamp01(d, hn::IfThenZeroElse(wZero, sec[s][k])); };
-        if (io.packedOut[gp / 4]) {
-            StorePacked4(d, primary(0), primary(1), primary(2), Clamp01(d, alpha[s]), prim[0] + 4 * i);
+    // The unlit color (eye w = 0, spec notes §10): emission + ambient material × scene ambient.
+    HWY_INLINE V Unlit(D d, const validate::DerivedLightingT<T>& g, const VertexInputs<D, kCM>& v, int s, int k) const {
+        auto bc = [d](T x) { return hn::Set(d, x); };
+        using validate::ColorMaterialMode;
+        if constexpr (kCM) {
+            const V c[3] = {v.cr, v.cg, v.cb};
+            const V e = Tracks(g.key, s, ColorMaterialMode::Emission, ColorMaterialMode::Emission) ? c[k] : bc(g.emission[s][k]);
+            const V a = Tracks(g.key, s, ColorMaterialMode::Ambient, ColorMaterialMode::AmbientAndDiffuse) ? c[k] : bc(g.ambient[s][k]);
+            return hn::MulAdd(a, bc(g.sceneAmbient[k]), e);
         } else {
-            // NOTE: each channel stored as soon as it is clamped (fewer live registers).
-            _Pragma("GCC unroll 3")
-            for (int k = 0; k < 3; ++k)
-                if (prim[k]) StoreStream(d, primary(k), prim[k] + i);
-            if (prim[3]) StoreStream(d, Clamp01(d, alpha[s]), prim[3] + i);
-        }
-        if (io.packedOut[gs / 4]) {
-            StorePacked4(d, secondary(0), secondary(1), secondary(2), one, secd[0] + 4 * i);
-        } else {
-            _Pragma("GCC unroll 3")
-            for (int k = 0; k < 3; ++k)
-                if (secd[k]) StoreStream(d, secondary(k), secd[k] + i);
-            if (secd[3]) StoreStream(d, one, secd[3] + i);
+            return bc(g.unlitBase[s][k]);
         }
     }
-    return probe;
+
+    // Both sides' colors clamped to [0, 1] (GL 2.1 §2.14.6) and stored.
+    HWY_INLINE void Store(D d, const validate::DerivedLightingT<T>& g, const VertexInputs<D, kCM>& v, const SoaIo& io,
+                          std::size_t i) const {
+        const V one = hn::Set(d, T(1));
+        // Clamp (NaN → 0) and store; one-sided lighting stores the front colors as the back ones.
+        _Pragma("GCC unroll 2")
+        for (int o = 0; o < 2; ++o) {
+            const int s = g.key.twoSided ? o : 0;
+            const int gp = o == 0 ? kFrontPrimary : kBackPrimary, gs = o == 0 ? kFrontSecondary : kBackSecondary;
+            float* const* prim = io.out + gp;
+            float* const* secd = io.out + gs;
+            auto primary = [&](int k) { return Clamp01(d, hn::IfThenElse(v.wZero, Unlit(d, g, v, s, k), pri[s][k])); };
+            auto secondary = [&](int k) { return Clamp01(d, hn::IfThenZeroElse(v.wZero, sec[s][k])); };
+            if (io.packedOut[gp / 4]) {
+                StorePacked4(d, primary(0), primary(1), primary(2), Clamp01(d, alpha[s]), prim[0] + 4 * i);
+            } else {
+                // NOTE: each channel stored as soon as it is clamped (fewer live registers).
+                _Pragma("GCC unroll 3")
+                for (int k = 0; k < 3; ++k)
+                    if (prim[k]) StoreStream(d, primary(k), prim[k] + i);
+                if (prim[3]) StoreStream(d, Clamp01(d, alpha[s]), prim[3] + i);
+            }
+            if (io.packedOut[gs / 4]) {
+                StorePacked4(d, secondary(0), secondary(1), secondary(2), one, secd[0] + 4 * i);
+            } else {
+                _Pragma("GCC unroll 3")
+                for (int k = 0; k < 3; ++k)
+                    if (secd[k]) StoreStream(d, secondary(k), secd[k] + i);
+                if (secd[3]) StoreStream(d, one, secd[3] + i);
+            }
+        }
+    }
+};
+
+// Lights the N vertices at offset i of io.
+// approximate: GLSHIM_PRECISION=fast in float lanes (a run-time flag: it changes one product).
+// Returns a probe of the inputs it read: NaN in a lane iff one of them may be non-finite there (0·x
+// is NaN exactly for x = ±∞ or NaN; a sum that overflows to ∞ only asks for a closer look).
+template <class D, bool kCM, int kSides, Single kSingle>
+HWY_INLINE hn::Vec<D> LightVector(D d, const validate::DerivedLightingT<hn::TFromD<D>>& g, const KernelPlan& plan,
+                                  bool approximate, const SoaIo& io, std::size_t i) {
+    using T = hn::TFromD<D>;
+    const validate::LightingKey& key = g.key;
+    constexpr int sides = kSides;
+
+    // Unit normals (or 0) make n·h a cosine of unit vectors: its powers cannot overflow.
+    const bool unitNormals = key.normalMode == static_cast<std::uint8_t>(validate::NormalMode::Normalize);
+    VertexInputs<D, kCM> v;
+    v.LoadNormal(d, g, io, i, unitNormals);
+    v.LoadPosition(d, g, io, i);
+    v.LoadColor(d, io, i);
+
+    SideColors<D, kCM, kSides> c;
+    c.Init(d, g, v);
+    const int count = kSingle == Single::Any ? key.lightCount : 1;
+    for (int l = 0; l < count; ++l) {
+        const validate::LightKey lk = key.lights[l];
+        const validate::DerivedLightT<T>& L = g.lights[l];
+        const LightPlan& lp = plan.lights[l];
+        const auto kind = kSingle == Single::Directional ? validate::LightKind::Directional : static_cast<validate::LightKind>(lk.kind);
+        LightFactors<D, kCM, kSides> f;
+        f.AttenuationAndSpot(d, lk, L, lp, kind, approximate, v);
+        f.Cosines(d, key, lk, L, lp, kind, v);
+        f.SpecularPowers(d, g, plan, lp, unitNormals);
+        if (sides == 2 && lp.mirrored)
+            c.AddMirrored(d, L, lp, f);
+        else
+            c.AddLight(d, key, lk, L, lp, f, v);
+    }
+    c.AddGray(plan);
+    c.Store(d, g, v, io, i);
+    return v.probe;
 }
 
 // True if some input it read may be non-finite (LightVector's probe).
