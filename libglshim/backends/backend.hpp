@@ -33,7 +33,7 @@ struct OutVertex {
 class ExtraAttributes {
 public:
     virtual ~ExtraAttributes() = default;
-    // Attribute bits that vary per vertex (geometry::kAttrFogCoord, unitTexCoordBit(u), kAttrNormal).
+    // Attribute bits that vary per vertex (state/vertex_attribs.hpp: kAttrFogCoord, unitTexCoordBit(u), kAttrNormal).
     unsigned mask = 0;
     // Attribute `bit` of vertices serials[0 … n) as 4 floats each into out (a normal: x y z, 0).
     virtual void fetch(unsigned bit, const std::uint32_t* serials, std::size_t n, float* out) const = 0;

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "backends/forward/proc.hpp"
+#include "state/vertex_attribs.hpp"
 
 namespace glshim::backends {
 
@@ -106,19 +107,18 @@ void extraArrays(Driver& d, const PrimitiveBatch& batch) {
     const int count = __builtin_popcount(bits);
     if (storage.size() < static_cast<std::size_t>(count) * 4 * n) storage.resize(static_cast<std::size_t>(count) * 4 * n);
     float* out = storage.data();
-    constexpr unsigned kNormal = 1u << 0, kFog = 1u << 5, kUnit1 = 1u << 6;  // geometry::VertexAttribBits
     for (; bits != 0; bits &= bits - 1) {
         const unsigned bit = bits & (~bits + 1u);
         batch.extras->fetch(bit, batch.serial.data(), n, out);
-        if (bit == kNormal) {
+        if (bit == state::kAttrNormal) {
             d.enableClientState.get()(GL_NORMAL_ARRAY);
             if (auto* f = d.normalPointer.get()) f(GL_FLOAT, 4 * sizeof(float), out);
-        } else if (bit == kFog) {
+        } else if (bit == state::kAttrFogCoord) {
             d.enableClientState.get()(GL_FOG_COORD_ARRAY);
             if (auto* f = d.fogCoordPointer.get()) f(GL_FLOAT, 4 * sizeof(float), out);
         } else if (auto* cat = d.clientActiveTexture.get()) {
             GLenum unit = 1;
-            while ((kUnit1 << (unit - 1)) != bit) ++unit;
+            while (state::unitTexCoordBit(unit) != bit) ++unit;
             cat(GL_TEXTURE0 + unit);
             d.enableClientState.get()(GL_TEXTURE_COORD_ARRAY);
             d.texCoordPointer.get()(4, GL_FLOAT, 0, out);
