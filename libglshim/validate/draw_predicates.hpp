@@ -16,8 +16,9 @@ struct DrawPredicates {
     // Lit with GL_SEPARATE_SPECULAR_COLOR: the evaluator computes secondary colors (GL 2.1
     // §2.14.1); unlit, secondary colors are the program's.
     bool litSecondary = false;
-    // Secondary colors reach the fragments (color sum, GL 2.1 §3.9): lit with separate specular,
-    // or unlit with GL_COLOR_SUM.
+    // Secondary colors change the fragments (color sum, GL 2.1 §3.9): lit, the sum always
+    // applies, GL_COLOR_SUM ignored, but the secondary color is (0, 0, 0) unless separate
+    // specular; unlit, only with GL_COLOR_SUM.
     bool colorSum = false;
     bool localViewer = false;  // lit with GL_LIGHT_MODEL_LOCAL_VIEWER
     bool flat = false;         // GL_FLAT: each primitive takes its provoking vertex's colors (GL 2.1 §2.14.7)

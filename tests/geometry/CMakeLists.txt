@@ -9,5 +9,5 @@ endif()
 
 # Dirty tracking of the lighting inputs, counted inside the context (built against the library's
 # own headers, as tests/stress's reference path is).
-glshim_add_gtest(glshim_derivation_tests derivations.cpp)
+glshim_add_gtest(glshim_derivation_tests derivations.cpp draw_predicates.cpp)
 target_link_libraries(glshim_derivation_tests PRIVATE glshim_internals)
